@@ -369,55 +369,45 @@ impl LoadedModel {
         out
     }
 
-    /// Linearisation of a node about a state: gap, ∇g over (w, v, γ) and ∂g/∂θ.
+    /// Linearisation of a node about a state: the hat-weighted mean gap ḡ, its
+    /// gradient over the section displacement (w, v, γ) and ∂ḡ/∂θ. The gradient is the
+    /// hat-weighted mean of the pointwise gradients (central differences of the exact
+    /// gap at each quadrature point), so that ḡ + ∇ḡ·(ū − ū_ref) is the first-order
+    /// change of ḡ for a section displacement uniform over the hat — the Jacobian of
+    /// the Galerkin gap, which makes the forces derivable from the strain energy.
     fn linearise(
         &self,
         setup: &MeshSetup,
         field: &dyn DisplacementField,
         node: ToothNode,
     ) -> Option<Linear> {
-        let gap = self.node_gap(setup, field, node)?;
-        let z0 = self.face_nodes[node.hat];
         let (center, from_major) = setup.tooth_angles(node.tooth);
-        let d = field.at(from_major, z0);
         let r = self.geometry.mid_radius;
-        let at = |dd: MidSurface| -> Option<f64> {
-            Some(setup.contact_gap(&ToothPose::new(center, r, &dd), node.flank))
-        };
         let (hw, hg) = (1e-7, 1e-6);
-        let diff = |plus: MidSurface, minus: MidSurface, h: f64| -> Option<f64> {
-            Some((at(plus)? - at(minus)?) / (2.0 * h))
-        };
-        let dw = diff(
-            MidSurface { w: d.w + hw, ..d },
-            MidSurface { w: d.w - hw, ..d },
-            hw,
-        )?;
-        let dv = diff(
-            MidSurface { v: d.v + hw, ..d },
-            MidSurface { v: d.v - hw, ..d },
-            hw,
-        )?;
-        let dg = diff(
-            MidSurface {
-                rotation: d.rotation + hg,
-                ..d
-            },
-            MidSurface {
-                rotation: d.rotation - hg,
-                ..d
-            },
-            hg,
-        )?;
-        let (mut sp, mut sm) = (setup.clone_with_windup(hg), setup.clone_with_windup(-hg));
-        sp.psi = setup.psi;
-        sm.psi = setup.psi;
-        let gp = sp.contact_gap(&sp.pose(node.tooth, z0, field).0, node.flank);
-        let gm = sm.contact_gap(&sm.pose(node.tooth, z0, field).0, node.flank);
-        Some(Linear {
+        let (sp, sm) = (setup.clone_with_windup(hg), setup.clone_with_windup(-hg));
+        let mut sum = [0.0; 5];
+        for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
+            let d = field.at(from_major, z);
+            let at = |dd: MidSurface| setup.contact_gap(&ToothPose::new(center, r, &dd), node.flank);
+            let diff = |plus: MidSurface, minus: MidSurface, h: f64| (at(plus) - at(minus)) / (2.0 * h);
+            let dw = diff(MidSurface { w: d.w + hw, ..d }, MidSurface { w: d.w - hw, ..d }, hw);
+            let dv = diff(MidSurface { v: d.v + hw, ..d }, MidSurface { v: d.v - hw, ..d }, hw);
+            let dg = diff(
+                MidSurface { rotation: d.rotation + hg, ..d },
+                MidSurface { rotation: d.rotation - hg, ..d },
+                hg,
+            );
+            let gp = sp.contact_gap(&sp.pose(node.tooth, z, field).0, node.flank);
+            let gm = sm.contact_gap(&sm.pose(node.tooth, z, field).0, node.flank);
+            for (acc, x) in sum.iter_mut().zip([at(d), dw, dv, dg, (gp - gm) / (2.0 * hg)]) {
+                *acc += k * x;
+            }
+        }
+        let [gap, dw, dv, dg, windup] = sum.map(|x| x / self.face_weights[node.hat]);
+        (gap.is_finite() && dw.is_finite() && dv.is_finite() && dg.is_finite()).then_some(Linear {
             gap,
             grad: [dw, dv, dg],
-            windup: (gp - gm) / (2.0 * hg),
+            windup,
             angle: from_major,
         })
     }
@@ -432,9 +422,21 @@ impl LoadedModel {
                 "must be finite and not negative",
             ));
         }
-        let g = &self.generator;
         let (ri, ro) = self.races;
         let cage = kinematics::cage_turn(&self.drive, psi, ri, ro);
+        self.solve_with_cage(psi, cage, torque, start)
+    }
+
+    /// [`Self::solve`] with the cage angle (ball 0 from the major axis, rad) given
+    /// instead of following the generator by rolling; for energy checks.
+    pub fn solve_with_cage(
+        &self,
+        psi: f64,
+        cage: f64,
+        torque: f64,
+        start: Option<&LoadedState>,
+    ) -> Result<LoadedState> {
+        let g = &self.generator;
         let base = g.problem(self.cam_amplitude, cage);
         let (nb, nh) = (g.balls, g.hats);
         let r = self.geometry.mid_radius;
@@ -612,6 +614,7 @@ impl LoadedModel {
             }
             previous = if joined == 0 { Some(sol.clone()) } else { None };
             last_error = err;
+            if std::env::var_os("SW_DEBUG").is_some() { eprintln!("round {round}: err {err:.3e} joined {joined} nodes {} loaded {} theta {:.6e} iters {}", nodes.len(), forces[nb + nh..].iter().filter(|f| **f > 0.0).count(), theta, sol.iterations); }
             if err < LINEAR_TOL && joined == 0 {
                 let ball_angles = g.ball_angles(cage);
                 let ball_loads = forces[..nb].to_vec();
