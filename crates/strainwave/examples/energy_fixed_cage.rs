@@ -5,7 +5,7 @@ fn main() -> Result<(), strainwave::Error> {
     let torque: f64 = args.first().and_then(|a| a.parse().ok()).unwrap_or(800.0);
     let psi0: f64 = args.get(1).and_then(|a| a.parse::<f64>().ok()).unwrap_or(1.5).to_radians();
     let sets: Vec<String> = args.iter().skip(2).cloned().collect();
-    let d = strainwave::presets::find("paper-1")?.load(&sets)?.drive;
+    let d = strainwave::presets::find(&std::env::var("SW_PRESET").unwrap_or("paper-1".into()))?.load(&sets)?.drive;
     let model = LoadedModel::new(&d)?;
     let zg = d.gears.teeth_flexspline as f64;
     let mid = model.solve(psi0, torque, None)?;

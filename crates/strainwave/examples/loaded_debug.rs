@@ -5,7 +5,7 @@ fn main() -> Result<(), strainwave::Error> {
     let torque: f64 = args[0].parse().unwrap();
     let angles: Vec<f64> = args[1].split(',').map(|a| a.parse::<f64>().unwrap().to_radians()).collect();
     let sets: Vec<String> = args.iter().skip(2).cloned().collect();
-    let d = strainwave::presets::find("paper-1")?.load(&sets)?.drive;
+    let d = strainwave::presets::find(&std::env::var("SW_PRESET").unwrap_or("paper-1".into()))?.load(&sets)?.drive;
     let model = LoadedModel::new(&d)?;
     let mut prev = None;
     for &p in &angles {

@@ -475,6 +475,7 @@ impl LoadedModel {
             }
         }
         let mut last_error = f64::INFINITY;
+        let mut frozen = false;
         for round in 1..=30 {
             let (field, rim) = self.field(
                 &forces[nb..nb + nh],
@@ -496,7 +497,17 @@ impl LoadedModel {
             }
             let lin: Vec<Option<Linear>> = nodes
                 .iter()
-                .map(|&n| self.linearise(&setup, &field, n))
+                .zip(&lin_prev)
+                .map(|(&n, old)| {
+                    let fresh = self.linearise(&setup, &field, n)?;
+                    Some(match old {
+                        Some(o) if frozen => Linear {
+                            gap: fresh.gap,
+                            ..*o
+                        },
+                        _ => fresh,
+                    })
+                })
                 .collect();
             // Drop nodes that left the mesh entirely (no gap at their peak).
             let keep: Vec<usize> = (0..nodes.len()).filter(|&i| lin[i].is_some()).collect();
@@ -597,16 +608,32 @@ impl LoadedModel {
             let setup = self.setup(psi, rim);
             let mut err: f64 = 0.0;
             for (a, &node) in nodes.iter().enumerate() {
+                let exact = self.node_gap(&setup, &field, node).unwrap_or(f64::INFINITY);
                 if forces[nb + nh + a] > 0.0 {
-                    let exact = self.node_gap(&setup, &field, node).unwrap_or(f64::INFINITY);
                     let linear = sol.gaps[nb + nh + a]
                         - forces[nb + nh + a] / (self.layer * self.face_weights[node.hat]);
                     err = err.max((exact - linear).abs());
+                } else if exact < 0.0 {
+                    // An unloaded node the new pose has pushed into overlap.
+                    err = err.max(-exact);
                 }
             }
             // Flanks that the new pose brings into overlap join.
             let fresh = self.flanks_below(&setup, &field, &nodes, 0.0);
             let joined = fresh.len();
+            if std::env::var_os("SW_DEBUG").is_some() {
+                let max_ball = forces[..nb].iter().copied().fold(0.0, f64::max);
+                let teeth: f64 = forces[nb + nh..].iter().sum();
+                eprintln!("round {round}: max ball {max_ball:.0} N, teeth {teeth:.0} N, err {err:.3e}, joined {joined}, nodes {}, theta {theta:.6e}", nodes.len());
+            }
+            let converged = err < LINEAR_TOL && joined == 0;
+            if !converged && round >= 3 && err > 0.5 * last_error {
+                // Contact points that jump between the flank and the tip corner make
+                // the Jacobian jump and the plain iteration cycle: from here on keep
+                // the force directions and gradients (a chord iteration; the gaps are
+                // still exact at each reference).
+                frozen = true;
+            }
             for node in fresh {
                 nodes.push(node);
                 forces.push(0.0);
@@ -614,8 +641,7 @@ impl LoadedModel {
             }
             previous = if joined == 0 { Some(sol.clone()) } else { None };
             last_error = err;
-            if std::env::var_os("SW_DEBUG").is_some() { eprintln!("round {round}: err {err:.3e} joined {joined} nodes {} loaded {} theta {:.6e} iters {}", nodes.len(), forces[nb + nh..].iter().filter(|f| **f > 0.0).count(), theta, sol.iterations); }
-            if err < LINEAR_TOL && joined == 0 {
+            if converged {
                 let ball_angles = g.ball_angles(cage);
                 let ball_loads = forces[..nb].to_vec();
                 let driving_torque = -self.cam_amplitude
