@@ -31,6 +31,10 @@ enum Command {
     Calibrate(commands::calibrate::Args),
     /// The assembled drive with no torque: flexspline displacements, ball loads, bore pressure.
     Deform(commands::deform::Args),
+    /// The loaded drive at one generator angle: ball and tooth loads, windup, driving torque.
+    Analyze(commands::analyze::Args),
+    /// Windup against output torque: the torsional stiffness.
+    Stiffness(commands::stiffness::Args),
 }
 
 fn main() -> miette::Result<()> {
@@ -41,6 +45,8 @@ fn main() -> miette::Result<()> {
         Command::Geometry(a) => commands::geometry::run(&a),
         Command::Calibrate(a) => commands::calibrate::run(&a),
         Command::Deform(a) => commands::deform::run(&a),
+        Command::Analyze(a) => commands::analyze::run(&a),
+        Command::Stiffness(a) => commands::stiffness::run(&a),
     }?;
     // Each command builds its whole report first, so a failure prints no partial
     // output; a closed pipe (`| head`) is not an error.

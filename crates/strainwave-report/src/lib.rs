@@ -174,6 +174,116 @@ impl Plot {
     }
 }
 
+/// A heat map: rectangular cells coloured by value (white at zero, through yellow and
+/// red to black at the largest value), with a colour scale along the right edge.
+#[derive(Debug, Clone)]
+pub struct HeatCell {
+    /// Cell extent in x (low, high).
+    pub x: (f64, f64),
+    /// Cell extent in y (low, high).
+    pub y: (f64, f64),
+    /// Value (≥ 0 is coloured; the scale runs from 0 to the largest value).
+    pub value: f64,
+}
+
+fn heat_colour(t: f64) -> RGBColor {
+    let t = t.clamp(0.0, 1.0);
+    // White → yellow → red → dark red.
+    let (r, g, b) = if t < 0.33 {
+        let u = t / 0.33;
+        (255.0, 255.0, 255.0 * (1.0 - u))
+    } else if t < 0.66 {
+        let u = (t - 0.33) / 0.33;
+        (255.0, 255.0 * (1.0 - u), 0.0)
+    } else {
+        let u = (t - 0.66) / 0.34;
+        (255.0 * (1.0 - 0.6 * u), 0.0, 0.0)
+    };
+    RGBColor(r as u8, g as u8, b as u8)
+}
+
+impl Plot {
+    /// Renders a heat map of `cells` as SVG text; `value_label` names the colour scale.
+    pub fn heat_svg(&self, cells: &[HeatCell], value_label: &str) -> Result<String, PlotError> {
+        let fail = |e: &dyn std::fmt::Display| PlotError {
+            title: self.title.clone(),
+            message: e.to_string(),
+        };
+        let finite: Vec<&HeatCell> = cells
+            .iter()
+            .filter(|c| c.value.is_finite() && c.x.0.is_finite() && c.x.1.is_finite())
+            .filter(|c| c.y.0.is_finite() && c.y.1.is_finite())
+            .collect();
+        let fold = |f: &dyn Fn(&HeatCell) -> f64, min: bool| {
+            finite.iter().map(|c| f(c)).fold(
+                if min {
+                    f64::INFINITY
+                } else {
+                    f64::NEG_INFINITY
+                },
+                |a, b| if min { a.min(b) } else { a.max(b) },
+            )
+        };
+        let (mut x0, mut x1) = (fold(&|c| c.x.0, true), fold(&|c| c.x.1, false));
+        let (mut y0, mut y1) = (fold(&|c| c.y.0, true), fold(&|c| c.y.1, false));
+        if !(x0 < x1 && y0 < y1) {
+            (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
+        }
+        let vmax = fold(&|c| c.value, false).max(f64::MIN_POSITIVE);
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, self.size).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| fail(&e))?;
+            let (main, legend) = root.split_horizontally(self.size.0 - 110);
+            let mut chart = ChartBuilder::on(&main)
+                .caption(&self.title, ("sans-serif", 18))
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(60)
+                .build_cartesian_2d(x0..x1, y0..y1)
+                .map_err(|e| fail(&e))?;
+            chart
+                .configure_mesh()
+                .x_desc(&self.x_label)
+                .y_desc(&self.y_label)
+                .disable_mesh()
+                .draw()
+                .map_err(|e| fail(&e))?;
+            chart
+                .draw_series(finite.iter().map(|c| {
+                    Rectangle::new(
+                        [(c.x.0, c.y.0), (c.x.1, c.y.1)],
+                        heat_colour(c.value / vmax).filled(),
+                    )
+                }))
+                .map_err(|e| fail(&e))?;
+            let mut bar = ChartBuilder::on(&legend)
+                .margin_top(40)
+                .margin_bottom(52)
+                .margin_right(8)
+                .y_label_area_size(56)
+                .caption(value_label, ("sans-serif", 12))
+                .build_cartesian_2d(0.0..1.0, 0.0..vmax)
+                .map_err(|e| fail(&e))?;
+            bar.configure_mesh()
+                .disable_x_axis()
+                .disable_mesh()
+                .draw()
+                .map_err(|e| fail(&e))?;
+            bar.draw_series((0..64).map(|i| {
+                let (a, b) = (vmax * i as f64 / 64.0, vmax * (i + 1) as f64 / 64.0);
+                Rectangle::new(
+                    [(0.0, a), (1.0, b)],
+                    heat_colour((i as f64 + 0.5) / 64.0).filled(),
+                )
+            }))
+            .map_err(|e| fail(&e))?;
+            root.present().map_err(|e| fail(&e))?;
+        }
+        Ok(out)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -188,6 +298,30 @@ mod tests {
             .unwrap();
         assert!(s.starts_with("<svg"));
         assert!(s.contains("Ball loads") && s.contains("angle, deg") && s.contains("paper-1"));
+    }
+
+    #[test]
+    fn heat_map_colours_cells_by_value() {
+        let cells = vec![
+            HeatCell {
+                x: (0.0, 1.0),
+                y: (0.0, 1.0),
+                value: 0.0,
+            },
+            HeatCell {
+                x: (1.0, 2.0),
+                y: (0.0, 1.0),
+                value: 5.0,
+            },
+        ];
+        let s = Plot::new("q map", "tooth angle, deg", "z, mm")
+            .heat_svg(&cells, "q, N/mm")
+            .unwrap();
+        assert!(s.contains("q map") && s.contains("q, N/mm"));
+        // The largest value is drawn dark red, zero white.
+        assert!(s.contains("#660000"), "the largest cell is not dark red");
+        assert_eq!(heat_colour(0.0), RGBColor(255, 255, 255));
+        assert_eq!(heat_colour(1.0), RGBColor(102, 0, 0));
     }
 
     #[test]

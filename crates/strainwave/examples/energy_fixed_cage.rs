@@ -3,9 +3,15 @@ use strainwave::analysis::loaded::LoadedModel;
 fn main() -> Result<(), strainwave::Error> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let torque: f64 = args.first().and_then(|a| a.parse().ok()).unwrap_or(800.0);
-    let psi0: f64 = args.get(1).and_then(|a| a.parse::<f64>().ok()).unwrap_or(1.5).to_radians();
+    let psi0: f64 = args
+        .get(1)
+        .and_then(|a| a.parse::<f64>().ok())
+        .unwrap_or(1.5)
+        .to_radians();
     let sets: Vec<String> = args.iter().skip(2).cloned().collect();
-    let d = strainwave::presets::find(&std::env::var("SW_PRESET").unwrap_or("paper-1".into()))?.load(&sets)?.drive;
+    let d = strainwave::presets::find(&std::env::var("SW_PRESET").unwrap_or("paper-1".into()))?
+        .load(&sets)?
+        .drive;
     let model = LoadedModel::new(&d)?;
     let zg = d.gears.teeth_flexspline as f64;
     let mid = model.solve(psi0, torque, None)?;
@@ -33,7 +39,10 @@ fn main() -> Result<(), strainwave::Error> {
         let out = torque * (2.0 / zg - dth);
         println!(
             "{label:18}: M_d = {:.4}  M_c(2/Zg − dθ/dψ) = {:.4}  dE/dψ = {:.4}  sum = {:.4}",
-            m.driving_torque, out, de, out + de
+            m.driving_torque,
+            out,
+            de,
+            out + de
         );
     }
     Ok(())

@@ -3,9 +3,14 @@ use strainwave::analysis::loaded::LoadedModel;
 fn main() -> Result<(), strainwave::Error> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let torque: f64 = args[0].parse().unwrap();
-    let angles: Vec<f64> = args[1].split(',').map(|a| a.parse::<f64>().unwrap().to_radians()).collect();
+    let angles: Vec<f64> = args[1]
+        .split(',')
+        .map(|a| a.parse::<f64>().unwrap().to_radians())
+        .collect();
     let sets: Vec<String> = args.iter().skip(2).cloned().collect();
-    let d = strainwave::presets::find(&std::env::var("SW_PRESET").unwrap_or("paper-1".into()))?.load(&sets)?.drive;
+    let d = strainwave::presets::find(&std::env::var("SW_PRESET").unwrap_or("paper-1".into()))?
+        .load(&sets)?
+        .drive;
     let model = LoadedModel::new(&d)?;
     let mut prev = None;
     for &p in &angles {

@@ -15,7 +15,9 @@ fn main() -> Result<(), strainwave::Error> {
         .filter(|a| *a != "--set")
         .cloned()
         .collect();
-    let d = strainwave::presets::find(&std::env::var("SW_PRESET").unwrap_or("paper-1".into()))?.load(&sets)?.drive;
+    let d = strainwave::presets::find(&std::env::var("SW_PRESET").unwrap_or("paper-1".into()))?
+        .load(&sets)?
+        .drive;
     let model = LoadedModel::new(&d)?;
     let u = strainwave::kinematics::gear_ratio(&d).abs();
     // One period of the ball pattern relative to the cam.

@@ -1,6 +1,8 @@
 //! One module per subcommand.
 
+pub mod analyze;
 pub mod calibrate;
 pub mod deform;
 pub mod geometry;
 pub mod presets;
+pub mod stiffness;

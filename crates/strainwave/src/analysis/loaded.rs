@@ -70,7 +70,7 @@ use super::generator::{hat_factor, GeneratorModel};
 use crate::drive::Drive;
 use crate::error::{Error, Result};
 use crate::flexspline::hermite::AxialLoad;
-use crate::flexspline::response::{add_harmonic, mid_surface, FlexsplineField, Response};
+use crate::flexspline::response::{add_harmonic_sums, mid_surface, FlexsplineField, Response};
 use crate::geometry::DriveGeometry;
 use crate::kinematics;
 use crate::mesh::field::{DisplacementField, MidSurface};
@@ -109,6 +109,11 @@ pub struct LoadedModel {
     pub layer: f64,
     /// Inner and outer race radii, m.
     races: (f64, f64),
+    /// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
+    /// factor ((1, 0) for k = 0).
+    hat_trig: Vec<Vec<(f64, f64)>>,
+    /// Most linearisation rounds before [`Error::NoConvergence`] (default 30).
+    pub max_rounds: usize,
 }
 
 /// One tooth node.
@@ -124,11 +129,15 @@ pub struct ToothNode {
 
 /// Linearisation data of a node.
 #[derive(Debug, Clone, Copy)]
-struct Linear {
-    gap: f64,
-    grad: [f64; 3],
-    windup: f64,
-    angle: f64,
+pub(crate) struct Linear {
+    /// Hat-weighted mean gap, m.
+    pub(crate) gap: f64,
+    /// ∂ḡ/∂(w, v, γ): the direction of the node's generalised force on the shell.
+    pub(crate) grad: [f64; 3],
+    /// ∂ḡ/∂θ: the node force's torque arm about the axis, m.
+    pub(crate) windup: f64,
+    /// Angle of the node's tooth from the major axis, rad.
+    pub(crate) angle: f64,
 }
 
 /// The loaded drive at one generator angle.
@@ -163,7 +172,7 @@ pub struct LoadedState {
     /// The contact solution of the last linearisation.
     pub solution: Solution,
     /// Linearisation of each node (force directions), for warm starts.
-    linear: Vec<Linear>,
+    pub(crate) linear: Vec<Linear>,
     /// Linearisation rounds.
     pub rounds: usize,
     /// Largest difference between exact and linearised gaps of loaded nodes, m.
@@ -287,6 +296,24 @@ impl LoadedModel {
         );
         let torsion = ((b / 2.0) / h0 + (l - b).max(0.0) / h1) / (TAU * r.powi(3) * gmod);
         let outer = generator.outer_race_radius;
+        let hat_half = TAU / generator.hats as f64;
+        let hat_trig = generator
+            .hat_angles()
+            .iter()
+            .map(|&ph| {
+                (0..=harmonics)
+                    .map(|k| {
+                        if k == 0 {
+                            (1.0, 0.0)
+                        } else {
+                            let (sn, cs) = (k as f64 * ph).sin_cos();
+                            let f = hat_factor(k, hat_half);
+                            (f * cs, f * sn)
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
         Ok(LoadedModel {
             drive: drive.clone(),
             geometry,
@@ -299,6 +326,8 @@ impl LoadedModel {
             torsion,
             layer: drive.mesh.tooth_pair_stiffness_n_per_mm_um * 1e9,
             races: (outer - generator.ball_diameter, outer),
+            max_rounds: 30,
+            hat_trig,
             generator,
         })
     }
@@ -388,18 +417,37 @@ impl LoadedModel {
         let mut sum = [0.0; 5];
         for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
             let d = field.at(from_major, z);
-            let at = |dd: MidSurface| setup.contact_gap(&ToothPose::new(center, r, &dd), node.flank);
-            let diff = |plus: MidSurface, minus: MidSurface, h: f64| (at(plus) - at(minus)) / (2.0 * h);
-            let dw = diff(MidSurface { w: d.w + hw, ..d }, MidSurface { w: d.w - hw, ..d }, hw);
-            let dv = diff(MidSurface { v: d.v + hw, ..d }, MidSurface { v: d.v - hw, ..d }, hw);
+            let at =
+                |dd: MidSurface| setup.contact_gap(&ToothPose::new(center, r, &dd), node.flank);
+            let diff =
+                |plus: MidSurface, minus: MidSurface, h: f64| (at(plus) - at(minus)) / (2.0 * h);
+            let dw = diff(
+                MidSurface { w: d.w + hw, ..d },
+                MidSurface { w: d.w - hw, ..d },
+                hw,
+            );
+            let dv = diff(
+                MidSurface { v: d.v + hw, ..d },
+                MidSurface { v: d.v - hw, ..d },
+                hw,
+            );
             let dg = diff(
-                MidSurface { rotation: d.rotation + hg, ..d },
-                MidSurface { rotation: d.rotation - hg, ..d },
+                MidSurface {
+                    rotation: d.rotation + hg,
+                    ..d
+                },
+                MidSurface {
+                    rotation: d.rotation - hg,
+                    ..d
+                },
                 hg,
             );
             let gp = sp.contact_gap(&sp.pose(node.tooth, z, field).0, node.flank);
             let gm = sm.contact_gap(&sm.pose(node.tooth, z, field).0, node.flank);
-            for (acc, x) in sum.iter_mut().zip([at(d), dw, dv, dg, (gp - gm) / (2.0 * hg)]) {
+            for (acc, x) in sum
+                .iter_mut()
+                .zip([at(d), dw, dv, dg, (gp - gm) / (2.0 * hg)])
+            {
                 *acc += k * x;
             }
         }
@@ -442,7 +490,6 @@ impl LoadedModel {
         let r = self.geometry.mid_radius;
         let nz = self.face_nodes.len();
         let harmonics = g.harmonics();
-        let hat_half = TAU / nh as f64;
         let hat_angles = g.hat_angles();
         let band = g.flexspline.band.1 - g.flexspline.band.0;
 
@@ -476,7 +523,8 @@ impl LoadedModel {
         }
         let mut last_error = f64::INFINITY;
         let mut frozen = false;
-        for round in 1..=30 {
+        let mut before_last = f64::INFINITY;
+        for round in 1..=self.max_rounds {
             let (field, rim) = self.field(
                 &forces[nb..nb + nh],
                 &lin_prev,
@@ -546,18 +594,21 @@ impl LoadedModel {
                     c[(nb + nh + a, nb + nh + bb)] = sum;
                     c[(nb + nh + bb, nb + nh + a)] = sum;
                 }
-                for (h, &ph) in hat_angles.iter().enumerate() {
-                    let mut sum = 0.0;
-                    for (k, qa) in q[a].iter().enumerate() {
-                        let s = hat_factor(k, hat_half);
-                        let (hc, hs) = if k == 0 {
-                            (1.0, 0.0)
-                        } else {
-                            (s * (k as f64 * ph).cos(), s * (k as f64 * ph).sin())
-                        };
-                        sum +=
-                            (qa.0 * hc + qa.1 * hs) * self.band_on_face[k][ma] * kappa(k, r) / band;
-                    }
+                // Tooth node a's weights per harmonic, then one dot product per hat.
+                let wa: Vec<(f64, f64)> = q[a]
+                    .iter()
+                    .enumerate()
+                    .map(|(k, qa)| {
+                        let w = self.band_on_face[k][ma] * kappa(k, r) / band;
+                        (qa.0 * w, qa.1 * w)
+                    })
+                    .collect();
+                for (h, trig) in self.hat_trig.iter().enumerate() {
+                    let sum: f64 = wa
+                        .iter()
+                        .zip(trig)
+                        .map(|(w, t)| w.0 * t.0 + w.1 * t.1)
+                        .sum();
                     c[(nb + nh + a, nb + h)] = sum;
                     c[(nb + h, nb + nh + a)] = sum;
                 }
@@ -627,7 +678,7 @@ impl LoadedModel {
                 eprintln!("round {round}: max ball {max_ball:.0} N, teeth {teeth:.0} N, err {err:.3e}, joined {joined}, nodes {}, theta {theta:.6e}", nodes.len());
             }
             let converged = err < LINEAR_TOL && joined == 0;
-            if !converged && round >= 3 && err > 0.5 * last_error {
+            if !converged && round >= 4 && err > 0.9 * before_last {
                 // Contact points that jump between the flank and the tip corner make
                 // the Jacobian jump and the plain iteration cycle: from here on keep
                 // the force directions and gradients (a chord iteration; the gaps are
@@ -640,6 +691,7 @@ impl LoadedModel {
                 lin_prev.push(None);
             }
             previous = if joined == 0 { Some(sol.clone()) } else { None };
+            before_last = last_error;
             last_error = err;
             if converged {
                 let ball_angles = g.ball_angles(cage);
@@ -679,7 +731,7 @@ impl LoadedModel {
         }
         Err(Error::NoConvergence {
             method: "tooth-contact linearisation".into(),
-            iterations: 30,
+            iterations: self.max_rounds,
             residual: last_error,
             changes: 0,
         })
@@ -688,7 +740,7 @@ impl LoadedModel {
     /// The displacement field and the rim windup for given bore-hat forces, tooth
     /// nodes with their linearisation (force directions) and forces, and output
     /// windup θ.
-    fn field<'a>(
+    pub(crate) fn field<'a>(
         &'a self,
         hat_forces: &[f64],
         lin: &[Option<Linear>],
@@ -731,6 +783,19 @@ impl LoadedModel {
     pub fn line_load(&self, node: ToothNode, force: f64) -> f64 {
         force / self.face_weights[node.hat]
     }
+
+    /// The flexspline's displacement field in a solved state.
+    pub fn deformation<'a>(&'a self, state: &LoadedState) -> LoadedField<'a> {
+        let lin: Vec<Option<Linear>> = state.linear.iter().map(|l| Some(*l)).collect();
+        self.field(
+            &state.hat_forces,
+            &lin,
+            &state.node_forces,
+            &state.nodes,
+            state.windup,
+        )
+        .0
+    }
 }
 
 /// A displacement field that remembers the points it was asked for: within one
@@ -771,17 +836,29 @@ pub struct LoadedField<'a> {
 }
 
 impl DisplacementField for LoadedField<'_> {
+    /// Bore and tooth loads summed per harmonic, then one harmonic term each.
     fn at(&self, phi: f64, z: f64) -> MidSurface {
-        let b = self.bore.at(phi, z);
         let r = self.model.geometry.mid_radius;
-        let mut acc = [b.w, b.v, b.u, b.v - b.rotation * r];
         let length = self.model.generator.flexspline.length;
+        let mut acc = [0.0; 4];
         for (n, row) in self.teeth.iter().enumerate() {
-            for (m, &cs) in row.iter().enumerate() {
-                if cs != (0.0, 0.0) {
-                    let resp = self.model.face_responses[n][m].at(z, length);
-                    add_harmonic(&mut acc, n, cs, resp, phi, r);
+            let (bc, bs) = self.bore.coefficients()[n];
+            let mut sums = [0.0; 4];
+            if (bc, bs) != (0.0, 0.0) {
+                let (u, du) = self.bore.response.unit(n, z);
+                sums = [bc * u, bs * u, bc * du, bs * du];
+            }
+            for (m, &(c, s)) in row.iter().enumerate() {
+                if (c, s) != (0.0, 0.0) {
+                    let (u, du) = self.model.face_responses[n][m].at(z, length);
+                    sums[0] += c * u;
+                    sums[1] += s * u;
+                    sums[2] += c * du;
+                    sums[3] += s * du;
                 }
+            }
+            if sums != [0.0; 4] {
+                add_harmonic_sums(&mut acc, n, sums, phi, r);
             }
         }
         mid_surface(acc, r)

@@ -3,4 +3,5 @@
 pub mod complementarity;
 pub mod generator;
 pub mod loaded;
+pub mod summary;
 pub mod unloaded;

@@ -322,7 +322,7 @@ impl FlexsplineResponse {
 /// The flexspline's displacement field under a given bore load.
 #[derive(Debug, Clone)]
 pub struct FlexsplineField<'a> {
-    response: &'a FlexsplineResponse,
+    pub(crate) response: &'a FlexsplineResponse,
     /// (C_n, S_n) per harmonic, already divided by (π R B) or (2π R B).
     coefficients: Vec<(f64, f64)>,
 }
@@ -346,17 +346,24 @@ pub fn add_harmonic(
     phi: f64,
     radius: f64,
 ) {
+    add_harmonic_sums(acc, n, [c * un, s * un, c * dun, s * dun], phi, radius);
+}
+
+/// [`add_harmonic`] for a sum of loads on one harmonic, given the sums
+/// [Σ C U, Σ S U, Σ C U′, Σ S U′] (one sin/cos for all of them).
+pub fn add_harmonic_sums(acc: &mut [f64; 4], n: usize, sums: [f64; 4], phi: f64, radius: f64) {
+    let [cu, su, cdu, sdu] = sums;
     if n == 0 {
-        acc[0] += c * un;
+        acc[0] += cu;
         return;
     }
     let nf = n as f64;
     let (sn, cn) = (nf * phi).sin_cos();
-    let radial = c * cn + s * sn;
-    acc[0] += radial * un;
-    acc[1] += (s * cn - c * sn) * un / nf;
-    acc[2] += -radius * dun * radial / (nf * nf);
-    acc[3] += nf * (s * cn - c * sn) * un;
+    let tangential = su * cn - cu * sn;
+    acc[0] += cu * cn + su * sn;
+    acc[1] += tangential / nf;
+    acc[2] += -radius * (cdu * cn + sdu * sn) / (nf * nf);
+    acc[3] += nf * tangential;
 }
 
 /// The mid-surface displacement from accumulated (w, v, u, ∂w/∂φ): the rotation is

@@ -1,0 +1,364 @@
+//! `strainwave analyze`: the loaded drive at one generator angle — ball loads, the tooth
+//! load map, mesh zones, bore contact, windup and the driving torque against virtual
+//! work.
+
+use std::path::{Path, PathBuf};
+
+use serde_json::{json, Value};
+use strainwave::analysis::loaded::{LoadedModel, LoadedState};
+use strainwave::analysis::summary::Summary;
+use strainwave::mesh::DisplacementField;
+use strainwave_report::{HeatCell, Plot, Series};
+
+use crate::files::{ensure_dir, write_atomic};
+use crate::input::{report, DriveArgs, Input};
+use crate::output::{mm, provenance, provenance_text, to_json};
+
+/// The contact solver, as on the command line.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum SolverArg {
+    /// Primal–dual active set (the default).
+    ActiveSet,
+    /// The paper's restoring-forces method.
+    RestoringForces,
+}
+
+/// Load and solver options shared by the loaded-drive commands.
+#[derive(Debug, Clone, clap::Args)]
+pub struct LoadArgs {
+    /// Contact solver (overrides `numerics.solver`).
+    #[arg(long, value_enum)]
+    pub solver: Option<SolverArg>,
+}
+
+impl LoadArgs {
+    /// Reads the drive with the command's overrides appended (so they show in the
+    /// output's `overrides`).
+    pub fn input(&self, drive: &DriveArgs, torque_nm: Option<f64>) -> miette::Result<Input> {
+        let mut drive = drive.clone();
+        if let Some(t) = torque_nm {
+            if !(t.is_finite() && t >= 0.0) {
+                return Err(miette::miette!(
+                    "--torque {t} must be a finite, non-negative torque in N·m"
+                ));
+            }
+            drive.set.push(format!("load.output_torque_nm={t:?}"));
+        }
+        if let Some(s) = self.solver {
+            let name = match s {
+                SolverArg::ActiveSet => "active-set",
+                SolverArg::RestoringForces => "restoring-forces",
+            };
+            drive.set.push(format!("numerics.solver={name}"));
+        }
+        drive.load()
+    }
+}
+
+/// Arguments of `analyze`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub drive: DriveArgs,
+    /// Output torque M_c, N·m (overrides `load.output_torque_nm`).
+    #[arg(long, value_name = "N·m")]
+    pub torque: Option<f64>,
+    /// Generator angle ψ, degrees.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub angle_deg: f64,
+    #[command(flatten)]
+    pub load: LoadArgs,
+    /// Write SVG plots into this folder (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+    /// JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs the command.
+pub fn run(a: &Args) -> miette::Result<String> {
+    if !a.angle_deg.is_finite() {
+        return Err(miette::miette!(
+            "--angle-deg {} is not a finite angle",
+            a.angle_deg
+        ));
+    }
+    let input = a.load.input(&a.drive, a.torque)?;
+    let drive = &input.loaded.drive;
+    let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
+    let model = LoadedModel::new(drive).map_err(fail)?;
+    let torque = drive.load.output_torque_nm;
+    let st = model
+        .solve(a.angle_deg.to_radians(), torque, None)
+        .map_err(fail)?;
+    let sm = Summary::new(&model, &st);
+    let plots = match &a.plot {
+        Some(dir) => plot(dir, &model, &st, &sm)?,
+        None => Vec::new(),
+    };
+    let sol = &st.solution;
+    let deg = |x: f64| x.to_degrees();
+    if a.json {
+        let balls: Vec<Value> = st
+            .ball_angles
+            .iter()
+            .zip(&st.ball_loads)
+            .zip(&sm.ball_deflections)
+            .map(|((t, p), d)| json!({"angle_deg": deg(*t).rem_euclid(360.0), "load_n": p, "deflection_um": d * 1e6}))
+            .collect();
+        let teeth: Vec<Value> = sm
+            .teeth
+            .iter()
+            .map(|t| {
+                json!({
+                    "index": t.tooth,
+                    "angle_deg": deg(t.angle),
+                    "flank": t.flank.name(),
+                    "force_n": t.force,
+                    "samples": t.samples.iter().map(|(z, q)| json!({"z_mm": mm(*z), "load_n_per_mm": q * 1e-3})).collect::<Vec<_>>(),
+                })
+            })
+            .collect();
+        let bore: Vec<Value> = st
+            .hat_angles
+            .iter()
+            .zip(&sm.bore_pressure)
+            .map(|(t, p)| json!({"angle_deg": deg(*t), "pressure_n_per_mm": p * 1e-3}))
+            .collect();
+        return to_json(&json!({
+            "torque_nm": torque,
+            "angle_deg": a.angle_deg,
+            "cage_angle_deg": deg(st.cage_angle),
+            "driving_torque_nm": st.driving_torque,
+            "driving_torque_virtual_work_nm": sm.virtual_work_torque,
+            "driving_torque_error": sm.virtual_work_error(st.driving_torque),
+            "driving_torque_note": "virtual work holds for the mean over the generator angle; at one angle M_d ripples with the teeth and balls",
+            "windup_deg": deg(st.windup),
+            "rim_windup_deg": deg(st.rim_windup),
+            "balls": balls,
+            "teeth": teeth,
+            "total_tooth_force_n": sm.total_tooth_force,
+            "tooth_torque_nm": -sm.tooth_torque,
+            "bore_contact": bore,
+            "contact_zone_deg": sm.zones.iter().map(|(s, e)| json!([deg(*s), deg(*e)])).collect::<Vec<_>>(),
+            "flexspline_net_force_n": sm.flexspline_net_force,
+            "outer_ring_net_force_n": sm.outer_ring_net_force,
+            "strain_energy_j": st.energy,
+            "solver": {
+                "method": sol.method.name(),
+                "iterations": sol.iterations,
+                "newton_iterations": sol.newton_iterations,
+                "residual": sol.residual,
+                "linearisation_rounds": st.rounds,
+                "linearisation_error_um": st.linearisation_error * 1e6,
+            },
+            "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
+            "drive": provenance(&input),
+        }));
+    }
+
+    let mut out = String::new();
+    outln!(
+        out,
+        "strainwave analyze — {} at M_c = {torque} N·m, ψ = {}°",
+        input.source.name,
+        a.angle_deg
+    );
+    outln!(out);
+    outln!(
+        out,
+        "driving torque M_d = {:.4} N·m; virtual work M_c/|U| = {:.4} N·m ({:+.2} % at this angle; the balance holds for the mean over ψ)",
+        st.driving_torque,
+        sm.virtual_work_torque,
+        100.0 * sm.virtual_work_error(st.driving_torque)
+    );
+    outln!(
+        out,
+        "windup of the output against the circular spline = {:.5}° (rim {:.5}°)",
+        deg(st.windup),
+        deg(st.rim_windup)
+    );
+    let pmax = st.ball_loads.iter().fold(0.0f64, |m, &p| m.max(p));
+    outln!(
+        out,
+        "balls: {} of {} loaded, largest {:.1} N; teeth: {} flanks loaded, total {:.0} N",
+        st.ball_loads.iter().filter(|&&p| p > 0.0).count(),
+        st.ball_loads.len(),
+        pmax,
+        sm.teeth.len(),
+        sm.total_tooth_force
+    );
+    let zones: Vec<String> = sm
+        .zones
+        .iter()
+        .map(|(s, e)| format!("{:.1}° to {:.1}°", deg(*s), deg(*e)))
+        .collect();
+    outln!(
+        out,
+        "mesh zones (tooth angles from the major axis): {}",
+        zones.join(", ")
+    );
+    outln!(
+        out,
+        "solver: {}, {} linearisation rounds (gap error {:.2e} µm), residual {:.1e}",
+        sol.method.name(),
+        st.rounds,
+        st.linearisation_error * 1e6,
+        sol.residual
+    );
+    outln!(out);
+    outln!(
+        out,
+        "{:>9} {:>10} {:>12}",
+        "ball at°",
+        "load, N",
+        "approach, µm"
+    );
+    for ((t, p), d) in st
+        .ball_angles
+        .iter()
+        .zip(&st.ball_loads)
+        .zip(&sm.ball_deflections)
+    {
+        outln!(
+            out,
+            "{:>9.2} {:>10.2} {:>12.3}",
+            deg(*t).rem_euclid(360.0),
+            p,
+            d * 1e6
+        );
+    }
+    outln!(out);
+    outln!(
+        out,
+        "most loaded flanks (line load q at the face nodes, N/mm):"
+    );
+    let mut heavy: Vec<_> = sm.teeth.iter().collect();
+    heavy.sort_by(|a, b| b.force.total_cmp(&a.force));
+    for t in heavy.iter().take(8) {
+        let q: Vec<String> = t
+            .samples
+            .iter()
+            .map(|(_, q)| format!("{:6.1}", q * 1e-3))
+            .collect();
+        outln!(
+            out,
+            "tooth {:>3} ({:>7.2}°, {:<8}) {:>8.1} N: {}",
+            t.tooth,
+            deg(t.angle),
+            t.flank.name(),
+            t.force,
+            q.join(" ")
+        );
+    }
+    for p in &plots {
+        outln!(out, "wrote {}", p.display());
+    }
+    outln!(out);
+    outln!(out, "{}", provenance_text(&input));
+    Ok(out)
+}
+
+/// Writes the analyze plots; returns their paths.
+fn plot(
+    dir: &Path,
+    model: &LoadedModel,
+    st: &LoadedState,
+    sm: &Summary,
+) -> miette::Result<Vec<PathBuf>> {
+    ensure_dir(dir)?;
+    let draw = |e: strainwave_report::PlotError| miette::miette!("{e}");
+    let mut balls: Vec<(f64, f64)> = st
+        .ball_angles
+        .iter()
+        .zip(&st.ball_loads)
+        .map(|(t, p)| (t.to_degrees().rem_euclid(360.0), *p))
+        .collect();
+    balls.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let svg_balls = Plot::new(
+        format!("Ball loads, M_c = {} N·m", st.torque),
+        "angle from the major axis, deg",
+        "ball load, N",
+    )
+    .svg(&[Series::marked("ball load", balls)])
+    .map_err(draw)?;
+
+    // Tooth load map: one column per loaded flank (working above, opposite below the
+    // middle line would hide overlaps, so the flanks are summed per tooth), one row per
+    // face node.
+    let pitch = model.geometry.flexspline.angular_pitch().to_degrees();
+    let b = model.drive.flexspline.face_width_mm;
+    let nz = model.face_nodes.len();
+    let dz = b / (nz - 1).max(1) as f64;
+    let mut cells = Vec::new();
+    for t in &sm.teeth {
+        let a = t.angle.to_degrees();
+        for &(z, q) in &t.samples {
+            let zm = z * 1e3;
+            cells.push(HeatCell {
+                x: (a - pitch / 2.0, a + pitch / 2.0),
+                y: ((zm - dz / 2.0).max(0.0), (zm + dz / 2.0).min(b)),
+                value: q * 1e-3,
+            });
+        }
+    }
+    let svg_map = Plot::new(
+        "Tooth line load q over tooth angle and face width",
+        "tooth angle from the major axis, deg",
+        "z from the front face, mm",
+    )
+    .heat_svg(&cells, "q, N/mm")
+    .map_err(draw)?;
+
+    let field = model.deformation(st);
+    let r = model.geometry.mid_radius;
+    let wmax = model.drive.w0_m().max(1e-9);
+    let k = 0.1 * r / wmax;
+    let ring = |z: f64| -> Vec<(f64, f64)> {
+        (0..=720)
+            .map(|i| {
+                let p = std::f64::consts::TAU * i as f64 / 720.0;
+                let rr = (r + k * field.at(p, z).w) * 1e3;
+                (rr * p.cos(), rr * p.sin())
+            })
+            .collect()
+    };
+    let circle: Vec<(f64, f64)> = (0..=720)
+        .map(|i| {
+            let p = std::f64::consts::TAU * i as f64 / 720.0;
+            (r * 1e3 * p.cos(), r * 1e3 * p.sin())
+        })
+        .collect();
+    let mut series = vec![Series::line("undeformed mid-surface", circle)];
+    for z in [0.0, model.generator.flexspline.ball_plane, b * 1e-3] {
+        series.push(Series::line(format!("z = {:.1} mm", z * 1e3), ring(z)));
+    }
+    let svg_def = Plot::new(
+        format!("Deformed flexspline under load (radial deviations × {k:.0})"),
+        "x, mm",
+        "y, mm",
+    )
+    .equal()
+    .svg(&series)
+    .map_err(draw)?;
+    let bore: Vec<(f64, f64)> = st
+        .hat_angles
+        .iter()
+        .zip(&sm.bore_pressure)
+        .map(|(t, p)| (t.to_degrees(), p * 1e-3))
+        .collect();
+    let svg_bore = Plot::new(
+        "Outer ring on the flexspline bore",
+        "angle from the major axis, deg",
+        "line pressure, N/mm",
+    )
+    .svg(&[Series::marked("bore pressure", bore)])
+    .map_err(draw)?;
+    Ok(vec![
+        write_atomic(&dir.join("ball-loads.svg"), svg_balls.as_bytes())?,
+        write_atomic(&dir.join("tooth-load-map.svg"), svg_map.as_bytes())?,
+        write_atomic(&dir.join("deformed.svg"), svg_def.as_bytes())?,
+        write_atomic(&dir.join("bore-pressure.svg"), svg_bore.as_bytes())?,
+    ])
+}

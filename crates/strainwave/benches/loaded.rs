@@ -1,0 +1,71 @@
+//! Cost of one loaded-drive analysis (issue 4) and of a load sweep that reuses the
+//! load-independent model, on paper drive 1 at X_b = 4.34 (see docs/loaded.md for why
+//! not the preset's X_b), and how one analysis grows with the resolution.
+//!
+//! Run: `cargo bench -p strainwave --bench loaded`. Numbers are in docs/performance.md.
+
+use divan::Bencher;
+use strainwave::analysis::loaded::{LoadedModel, LoadedState};
+use strainwave::drive::Drive;
+
+fn main() {
+    divan::main();
+}
+
+fn drive(extra: &[&str]) -> Drive {
+    let sets: Vec<String> = ["gears.shift_circular=4.34"]
+        .iter()
+        .chain(extra)
+        .map(|s| s.to_string())
+        .collect();
+    strainwave::presets::find("paper-1")
+        .and_then(|p| p.load(&sets))
+        .expect("paper-1 loads")
+        .drive
+}
+
+/// What `strainwave analyze` computes: the model (shell responses, generator, cam
+/// sizing) and one solve at 800 N·m.
+#[divan::bench(sample_count = 10, sample_size = 1)]
+fn analyze(bencher: Bencher) {
+    let d = drive(&[]);
+    bencher.bench(|| {
+        let model = LoadedModel::new(divan::black_box(&d)).unwrap();
+        model.solve(0.0, 800.0, None).unwrap().driving_torque
+    });
+}
+
+/// The load-independent model alone.
+#[divan::bench(sample_count = 10, sample_size = 1)]
+fn model_only(bencher: Bencher) {
+    let d = drive(&[]);
+    bencher.bench(|| LoadedModel::new(divan::black_box(&d)).unwrap().torsion);
+}
+
+/// A sweep of 20 torques (80 to 1600 N·m) on one model, each solve warm-started from
+/// the previous one.
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn sweep_20_torques(bencher: Bencher) {
+    let d = drive(&[]);
+    let model = LoadedModel::new(&d).unwrap();
+    bencher.bench(|| {
+        let mut prev: Option<LoadedState> = None;
+        let mut sum = 0.0;
+        for i in 1..=20 {
+            let st = model.solve(0.0, 80.0 * i as f64, prev.as_ref()).unwrap();
+            sum += st.driving_torque;
+            prev = Some(st);
+        }
+        sum
+    });
+}
+
+/// One analysis against the resolution knobs.
+#[divan::bench(args = ["numerics.harmonics=64", "numerics.harmonics=128", "numerics.face_hats=4", "numerics.face_hats=11", "numerics.flank_samples=48"], sample_count = 5, sample_size = 1)]
+fn analyze_resolution(bencher: Bencher, set: &str) {
+    let d = drive(&[set, "numerics.bore_hats=64"]);
+    bencher.bench(|| {
+        let model = LoadedModel::new(divan::black_box(&d)).unwrap();
+        model.solve(0.0, 800.0, None).unwrap().driving_torque
+    });
+}

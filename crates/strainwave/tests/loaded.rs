@@ -1,0 +1,204 @@
+//! The loaded drive (issue 4): virtual work, two-wave symmetry, equilibrium of the
+//! flexspline and the outer ring, load monotonicity, solver agreement and the typed
+//! non-convergence error.
+//!
+//! Resolution is reduced so the suite stays fast, and the circular spline's shift is
+//! raised to X_b = 4.34, where paper-1 has almost no interference: with the preset's
+//! 0.21 mm the linearisation still fails to converge at some generator angles (see
+//! docs/loaded.md).
+
+use strainwave::analysis::loaded::{LoadedModel, LoadedState};
+use strainwave::analysis::summary::Summary;
+use strainwave::drive::Drive;
+use strainwave::presets;
+use strainwave::Error;
+
+const REDUCED: [&str; 3] = [
+    "numerics.harmonics=64",
+    "numerics.bore_hats=64",
+    "gears.shift_circular=4.34",
+];
+
+fn drive(extra: &[&str]) -> Drive {
+    let sets: Vec<String> = REDUCED.iter().chain(extra).map(|s| s.to_string()).collect();
+    presets::find("paper-1").unwrap().load(&sets).unwrap().drive
+}
+
+fn solve(model: &LoadedModel, psi_deg: f64, torque: f64) -> LoadedState {
+    model.solve(psi_deg.to_radians(), torque, None).unwrap()
+}
+
+/// Mean cam torque over one period of the ball pattern relative to the cam.
+fn mean_driving_torque(model: &LoadedModel, torque: f64, steps: usize) -> f64 {
+    let d = &model.drive;
+    let balls = d.bearing.ball_count as f64;
+    // The cage's turn per generator turn, read off two neighbouring states.
+    let probe = model.solve(0.0, torque, None).unwrap();
+    let one = model.solve(1e-3, torque, Some(&probe)).unwrap();
+    let cage_per_psi = ((one.cage_angle - probe.cage_angle) / 1e-3).abs();
+    let period = std::f64::consts::TAU / balls / cage_per_psi;
+    let mut prev = Some(probe);
+    let mut sum = 0.0;
+    for i in 0..steps {
+        let psi = period * i as f64 / steps as f64;
+        let st = model.solve(psi, torque, prev.as_ref()).unwrap();
+        sum += st.driving_torque;
+        prev = Some(st);
+    }
+    sum / steps as f64
+}
+
+/// paper-1 at the default resolution (X_b = 4.34).
+fn default_resolution() -> Drive {
+    let sets = vec!["gears.shift_circular=4.34".to_string()];
+    presets::find("paper-1").unwrap().load(&sets).unwrap().drive
+}
+
+#[test]
+fn virtual_work_holds_on_average_and_converges_with_refinement() {
+    let torque = 800.0;
+    let err = |d: &Drive, steps: usize| {
+        let model = LoadedModel::new(d).unwrap();
+        let u = strainwave::kinematics::gear_ratio(d).abs();
+        mean_driving_torque(&model, torque, steps) * u / torque - 1.0
+    };
+    let coarse = err(&drive(&[]), 24);
+    let fine = err(&default_resolution(), 24);
+    assert!(fine.abs() < 0.02, "default resolution: {fine:+.4}");
+    assert!(
+        fine.abs() < coarse.abs(),
+        "no convergence: {coarse:+.4} → {fine:+.4}"
+    );
+}
+
+#[test]
+fn local_energy_balance_holds_at_one_angle() {
+    // M_d = M_c (dθ_out/dψ) + dE/dψ: the cam's work goes into the output and the
+    // stored energy (central differences over ±0.01°).
+    let model = LoadedModel::new(&default_resolution()).unwrap();
+    let zg = model.drive.gears.teeth_flexspline as f64;
+    let (p0, h, torque) = (1.5f64.to_radians(), 0.01f64.to_radians(), 800.0);
+    let mid = model.solve(p0, torque, None).unwrap();
+    let a = model.solve(p0 - h, torque, Some(&mid)).unwrap();
+    let b = model.solve(p0 + h, torque, Some(&mid)).unwrap();
+    let de = (b.energy - a.energy) / (2.0 * h);
+    let dth = (b.windup - a.windup) / (2.0 * h);
+    let rhs = torque * (2.0 / zg - dth) + de;
+    let rel = mid.driving_torque / rhs - 1.0;
+    assert!(
+        rel.abs() < 0.005,
+        "M_d {} against {rhs}: {rel:+.4}",
+        mid.driving_torque
+    );
+}
+
+#[test]
+fn loads_repeat_every_half_turn() {
+    // Z_g = 196 and 24 balls are both even: at ψ = 0 the drive is symmetric under a
+    // half turn, so ball j and ball j + 12, tooth k and tooth k + 98 carry the same.
+    let model = LoadedModel::new(&drive(&[])).unwrap();
+    let st = solve(&model, 0.0, 800.0);
+    let nb = st.ball_loads.len();
+    let pmax = st.ball_loads.iter().fold(0.0f64, |m, &p| m.max(p));
+    for j in 0..nb / 2 {
+        let (a, b) = (st.ball_loads[j], st.ball_loads[j + nb / 2]);
+        assert!((a - b).abs() < 1e-6 * pmax, "ball {j}: {a} {b}");
+    }
+    let sm = Summary::new(&model, &st);
+    let half = model.geometry.flexspline.z as usize / 2;
+    let fmax = sm.teeth.iter().fold(0.0f64, |m, t| m.max(t.force));
+    for t in &sm.teeth {
+        let twin = sm
+            .teeth
+            .iter()
+            .find(|o| o.tooth == (t.tooth + half) % (2 * half) && o.flank == t.flank);
+        let other = twin.map_or(0.0, |o| o.force);
+        assert!(
+            (t.force - other).abs() < 1e-5 * fmax,
+            "tooth {}: {} {other}",
+            t.tooth,
+            t.force
+        );
+    }
+}
+
+#[test]
+fn flexspline_and_outer_ring_are_in_equilibrium() {
+    let model = LoadedModel::new(&drive(&[])).unwrap();
+    for psi in [0.0, 2.0] {
+        let st = solve(&model, psi, 800.0);
+        let sm = Summary::new(&model, &st);
+        // Torque: the tooth forces carry exactly the output torque.
+        assert!(
+            (sm.tooth_torque + 800.0).abs() < 1e-6 * 800.0,
+            "ψ = {psi}: tooth torque {}",
+            sm.tooth_torque
+        );
+        // The outer ring is free: balls and bore balance.
+        let ring = sm.outer_ring_net_force;
+        assert!(
+            ring[0].hypot(ring[1]) < 1e-6 * sm.force_scale,
+            "ψ = {psi}: ring {ring:?}"
+        );
+        // The flexspline: with two waves the net force of teeth and bore, which the
+        // diaphragm would take, cancels to the discreteness of teeth and balls.
+        let fs = sm.flexspline_net_force;
+        assert!(
+            fs[0].hypot(fs[1]) < 1e-3 * (sm.force_scale + sm.total_tooth_force),
+            "ψ = {psi}: flexspline {fs:?}"
+        );
+    }
+}
+
+#[test]
+fn more_torque_loads_more_teeth_harder() {
+    let model = LoadedModel::new(&drive(&[])).unwrap();
+    let mut prev: Option<(f64, usize, f64)> = None;
+    let mut start: Option<LoadedState> = None;
+    for torque in [100.0, 400.0, 800.0, 1600.0] {
+        let st = model.solve(0.0, torque, start.as_ref()).unwrap();
+        let sm = Summary::new(&model, &st);
+        let flanks = sm.teeth.len();
+        if let Some((f, n, w)) = prev {
+            assert!(
+                sm.total_tooth_force > f,
+                "M_c {torque}: {} ≤ {f}",
+                sm.total_tooth_force
+            );
+            assert!(flanks >= n, "M_c {torque}: {flanks} flanks < {n}");
+            assert!(st.windup > w, "M_c {torque}: windup {} ≤ {w}", st.windup);
+        }
+        prev = Some((sm.total_tooth_force, flanks, st.windup));
+        start = Some(st);
+    }
+}
+
+#[test]
+fn restoring_forces_and_active_set_agree() {
+    let a = LoadedModel::new(&drive(&[])).unwrap();
+    let b = LoadedModel::new(&drive(&["numerics.solver=restoring-forces"])).unwrap();
+    let (sa, sb) = (solve(&a, 1.0, 800.0), solve(&b, 1.0, 800.0));
+    let pmax = sa.ball_loads.iter().fold(0.0f64, |m, &p| m.max(p));
+    for (x, y) in sa.ball_loads.iter().zip(&sb.ball_loads) {
+        assert!((x - y).abs() < 1e-6 * pmax, "balls {x} {y}");
+    }
+    assert!((sa.driving_torque - sb.driving_torque).abs() < 1e-6 * sa.driving_torque.abs());
+    assert!((sa.windup - sb.windup).abs() < 1e-6 * sa.windup.abs());
+}
+
+#[test]
+fn non_convergence_is_a_typed_error() {
+    let mut model = LoadedModel::new(&drive(&[])).unwrap();
+    model.max_rounds = 1;
+    match model.solve(0.0, 800.0, None) {
+        Err(Error::NoConvergence {
+            iterations,
+            residual,
+            ..
+        }) => {
+            assert_eq!(iterations, 1);
+            assert!(residual > 0.0 && residual.is_finite());
+        }
+        other => panic!("expected NoConvergence, got {other:?}"),
+    }
+}
