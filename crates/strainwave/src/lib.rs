@@ -17,7 +17,9 @@
 //! - [`mesh`]: tooth poses, the gap function and the interference;
 //! - [`contact`]: Hertz point contact;
 //! - [`bearing`]: the flexible ball bearing;
-//! - [`flexspline`]: the flexspline as a semi-momentless shell.
+//! - [`flexspline`]: the flexspline as a semi-momentless shell;
+//! - [`analysis`]: the contact problems — unloaded and loaded drive;
+//! - [`efficiency`]: rolling and mesh losses, averaged over the generator angle.
 
 pub mod analysis;
 pub mod bearing;
@@ -25,6 +27,7 @@ pub mod cam;
 mod checks;
 pub mod contact;
 pub mod drive;
+pub mod efficiency;
 pub mod error;
 pub mod flexspline;
 pub mod geometry;

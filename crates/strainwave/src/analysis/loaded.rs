@@ -784,6 +784,11 @@ impl LoadedModel {
         force / self.face_weights[node.hat]
     }
 
+    /// Angle of tooth `k` from the major axis in a solved state, rad.
+    pub fn tooth_angle(&self, state: &LoadedState, k: usize) -> f64 {
+        self.setup(state.psi, state.rim_windup).tooth_angles(k).1
+    }
+
     /// The flexspline's displacement field in a solved state.
     pub fn deformation<'a>(&'a self, state: &LoadedState) -> LoadedField<'a> {
         let lin: Vec<Option<Linear>> = state.linear.iter().map(|l| Some(*l)).collect();

@@ -181,6 +181,19 @@ pub struct Bearing {
     pub poisson_ratio: f64,
     /// Rolling resistance coefficient k of the paper's eq. (1), m³.
     pub rolling_resistance_k: f64,
+    /// Reduced radius ρ of eq. (2): `signed` (concave groove, the default) or `printed`.
+    pub reduced_radius: ReducedRadius,
+}
+
+/// Which reduced radius of the ball in its groove enters eq. (1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum ReducedRadius {
+    /// ρ = r_ж r_ш/(r_ж − r_ш): signed curvatures, the groove concave (default).
+    #[default]
+    Signed,
+    /// ρ = r_ж r_ш/(r_ж + r_ш), as printed in the paper's eq. (2).
+    Printed,
 }
 
 impl Default for Bearing {
@@ -199,6 +212,7 @@ impl Default for Bearing {
             young_modulus_mpa: 2.08e5,
             poisson_ratio: 0.3,
             rolling_resistance_k: 8.3e-10,
+            reduced_radius: ReducedRadius::Signed,
         }
     }
 }
@@ -358,6 +372,9 @@ pub struct Numerics {
     pub bore_hats: i64,
     /// Courant (hat) functions of each tooth's line load along the face width.
     pub face_hats: i64,
+    /// Generator positions over one period of the ball pattern for the averages of the
+    /// driving torque and the efficiencies.
+    pub generator_positions: i64,
     /// Contact solver: `active-set` or `restoring-forces`.
     pub solver: Solver,
     /// Relative tolerance of the contact solver.
@@ -374,6 +391,7 @@ impl Default for Numerics {
             shell_harmonics: 16,
             bore_hats: 96,
             face_hats: 6,
+            generator_positions: 12,
             solver: Solver::ActiveSet,
             tolerance: 1e-10,
         }

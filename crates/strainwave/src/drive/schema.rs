@@ -69,6 +69,7 @@ pub const KEYS: &[KeyDoc] = &[
     k("bearing.young_modulus_mpa", "MPa", "Young's modulus of rings and balls (default 2.08e5, bearing steel)"),
     k("bearing.poisson_ratio", "", "Poisson's ratio of rings and balls (default 0.3)"),
     k("bearing.rolling_resistance_k", "m^3", "rolling resistance coefficient k of eq. (1) (paper: 8.3e-10)"),
+    k("bearing.reduced_radius", "", "reduced radius ρ of eq. (2): `signed` r_ж r_ш/(r_ж − r_ш), the groove concave (default), or `printed` r_ж r_ш/(r_ж + r_ш) as the paper prints it (see docs/efficiency.md)"),
     k("cam.shape", "", "`four-force`, `cos2`, `ellipse`, `fourier` or `table` (default four-force)"),
     k("cam.beta_deg", "deg", "angle β of the forces from the major axis for `four-force` (default 30)"),
     k("cam.deformation_ratio", "", "w_0/m: largest radial deformation of the flexspline under the balls over the module"),
@@ -85,6 +86,7 @@ pub const KEYS: &[KeyDoc] = &[
     k("numerics.shell_harmonics", "", "highest harmonic solved as a shell along the axis; above it the semi-momentless theory is out of range and the load is felt locally (default 16)"),
     k("numerics.bore_hats", "", "hat functions of the outer-ring/bore pressure around the circumference (default 96)"),
     k("numerics.face_hats", "", "hat functions of each tooth's line load along the face width, nodes from the front to the back face (default 6)"),
+    k("numerics.generator_positions", "", "generator positions over one period of the ball pattern for the averages of M_d and the efficiencies (default 12)"),
     k("numerics.solver", "", "contact solver: `active-set` (default) or `restoring-forces` (the paper's)"),
     k("numerics.tolerance", "", "relative tolerance of the contact solver (default 1e-10)"),
 ];

@@ -188,6 +188,12 @@ impl Drive {
             ));
         }
         count("numerics.face_hats", n.face_hats, 2, 200)?;
+        count(
+            "numerics.generator_positions",
+            n.generator_positions,
+            2,
+            720,
+        )?;
         within("numerics.tolerance", n.tolerance, 0.0, 1e-2, "")?;
         let half = self.bearing.width_mm / 2.0;
         if f.bearing_position_mm - half < 0.0 || f.bearing_position_mm + half > f.length_mm {

@@ -1,0 +1,211 @@
+//! Efficiency of the wave generator and of the mesh (MODEL.md §6; the paper's
+//! equations (1)–(9)), averaged over the generator angle.
+//!
+//! **Averaging.** Balls and teeth are discrete, so everything ripples with two periods
+//! of the generator angle ψ: the ball pattern relative to the cam repeats after
+//! P_b = (2π/n)/|dc/dψ| (c the cage angle relative to the cam), the mesh pattern after
+//! P_t = 2π/Z_b (one circular-spline pitch passes the wave). P_t ≪ P_b, and a plain
+//! grid over P_b aliases the tooth ripple; the N positions are therefore a rank-1
+//! lattice on the torus of the two phases: position i has ball phase i/N and tooth
+//! phase (i·a mod N)/N, a the integer nearest N·0.618 that is coprime to N. The
+//! mean of a smooth periodic function over such a lattice converges much faster
+//! than over a line of samples.
+//!
+//! At each position the mesh friction (eq. 7) needs a second state a small turn
+//! Δψ = P_t/8 later; it is solved warm from the first.
+
+pub mod mesh;
+pub mod rolling;
+
+use std::f64::consts::TAU;
+
+use crate::analysis::loaded::{LoadedModel, LoadedState};
+use crate::error::Result;
+use crate::kinematics;
+
+/// Efficiency at one generator position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Position {
+    /// Generator angle ψ, rad.
+    pub psi: f64,
+    /// Lossless cam torque from the ball forces M_d0, N·m.
+    pub driving_torque: f64,
+    /// Rolling-loss moment on the cam L (eq. 3), N·m.
+    pub bearing_loss: f64,
+    /// Mesh friction work per unit generator turn, ΔA/Δψ, N·m.
+    pub mesh_loss: f64,
+    /// η_H (eq. 5).
+    pub eta_generator: f64,
+    /// η_mesh.
+    pub eta_mesh: f64,
+}
+
+/// Efficiencies averaged over the generator angle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Efficiency {
+    /// Output torque M_c, N·m.
+    pub torque: f64,
+    /// The positions, in lattice order.
+    pub positions: Vec<Position>,
+    /// Mean lossless cam torque, N·m.
+    pub driving_torque: f64,
+    /// M_c/|U|, N·m.
+    pub virtual_work_torque: f64,
+    /// Mean rolling-loss moment, N·m.
+    pub bearing_loss: f64,
+    /// Mean mesh friction torque on the cam, N·m.
+    pub mesh_loss: f64,
+    /// η_H of the means: M_d0/(M_d0 + L).
+    pub eta_generator: f64,
+    /// η_mesh of the sums: useful/(useful + ΔA).
+    pub eta_mesh: f64,
+    /// Ball period P_b and tooth period P_t of ψ, rad.
+    pub periods: (f64, f64),
+}
+
+impl Efficiency {
+    /// η = η_H · η_mesh (the paper's total).
+    pub fn eta_total(&self) -> f64 {
+        self.eta_generator * self.eta_mesh
+    }
+
+    /// Input torque on the cam: lossless part plus both losses, N·m.
+    pub fn input_torque(&self) -> f64 {
+        self.driving_torque + self.bearing_loss + self.mesh_loss
+    }
+
+    /// (min, max) over the positions of a quantity.
+    pub fn ripple(&self, f: impl Fn(&Position) -> f64) -> (f64, f64) {
+        self.positions
+            .iter()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                (lo.min(x), hi.max(x))
+            })
+    }
+}
+
+/// The two ripple periods of ψ: (ball pattern, mesh pattern), rad.
+pub fn periods(model: &LoadedModel) -> (f64, f64) {
+    let d = &model.drive;
+    let g = &model.generator;
+    let ro = g.outer_race_radius;
+    let ri = ro - g.ball_diameter;
+    let cage_rate = kinematics::cage_turn(d, 1.0, ri, ro).abs();
+    let balls = g.balls as f64;
+    (TAU / balls / cage_rate, TAU / d.gears.teeth_circular as f64)
+}
+
+/// The lattice of `n` generator positions over the two periods, rad.
+pub fn lattice(n: usize, (ball, tooth): (f64, f64)) -> Vec<f64> {
+    let gcd = |mut a: usize, mut b: usize| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    let golden = (n as f64 * 0.618_033_988_749_895).round() as usize;
+    let a = (0..n)
+        .flat_map(|d| [golden + d, golden.saturating_sub(d)])
+        .find(|&a| a > 0 && gcd(a, n) == 1)
+        .unwrap_or(1);
+    (0..n)
+        .map(|i| {
+            let base = ball * i as f64 / n as f64;
+            // Shift by less than one tooth period to the wanted tooth phase.
+            let want = ((i * a) % n) as f64 / n as f64;
+            let have = (base / tooth).rem_euclid(1.0);
+            base + (want - have).rem_euclid(1.0) * tooth
+        })
+        .collect()
+}
+
+/// Solves the drive at the lattice positions and evaluates the efficiencies.
+/// `progress` is called after each position.
+pub fn evaluate(
+    model: &LoadedModel,
+    torque: f64,
+    start: Option<&LoadedState>,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<(Efficiency, LoadedState)> {
+    let d = &model.drive;
+    let n = d.numerics.generator_positions.max(2) as usize;
+    let per = periods(model);
+    let psis = lattice(n, per);
+    let dpsi = per.1 / 8.0;
+    let u = kinematics::gear_ratio(d).abs();
+    let out_rate = 1.0 / u;
+    let g = &model.generator;
+    let rolling = rolling::Rolling::new(d, g.outer_race_radius);
+    let mut positions = Vec::with_capacity(n);
+    let mut prev: Option<LoadedState> = start.cloned();
+    let mut first: Option<LoadedState> = None;
+    for (i, &psi) in psis.iter().enumerate() {
+        let s0 = model.solve(psi, torque, prev.as_ref())?;
+        let s1 = model.solve(psi + dpsi, torque, Some(&s0))?;
+        let friction = mesh::friction_work(model, &s0, &s1);
+        let useful = torque * out_rate * dpsi;
+        let bearing_loss = rolling.loss_moment(&s0.ball_loads);
+        positions.push(Position {
+            psi,
+            driving_torque: s0.driving_torque,
+            bearing_loss,
+            mesh_loss: friction / dpsi,
+            eta_generator: rolling::generator_efficiency(s0.driving_torque, bearing_loss),
+            eta_mesh: mesh::mesh_efficiency(useful, friction),
+        });
+        if first.is_none() {
+            first = Some(s0.clone());
+        }
+        prev = Some(s0);
+        progress(i + 1, n);
+    }
+    let mean = |f: &dyn Fn(&Position) -> f64| positions.iter().map(f).sum::<f64>() / n as f64;
+    let driving_torque = mean(&|p| p.driving_torque);
+    let bearing_loss = mean(&|p| p.bearing_loss);
+    let mesh_loss = mean(&|p| p.mesh_loss);
+    let useful = torque * out_rate;
+    let eff = Efficiency {
+        torque,
+        driving_torque,
+        virtual_work_torque: torque * out_rate,
+        bearing_loss,
+        mesh_loss,
+        eta_generator: rolling::generator_efficiency(driving_torque, bearing_loss),
+        eta_mesh: mesh::mesh_efficiency(useful, mesh_loss),
+        positions,
+        periods: per,
+    };
+    // The first position's state: a warm start for the next torque of a sweep.
+    match first {
+        Some(f) => Ok((eff, f)),
+        None => Err(crate::Error::invalid(
+            "numerics.generator_positions",
+            n as f64,
+            "must be at least 2",
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lattice_covers_both_phases_once() {
+        let (ball, tooth) = (0.48, 0.0317);
+        for n in [6usize, 12, 13, 24] {
+            let p = lattice(n, (ball, tooth));
+            let mut tooth_phase: Vec<usize> = p
+                .iter()
+                .map(|&x| ((x / tooth).rem_euclid(1.0) * n as f64).round() as usize % n)
+                .collect();
+            tooth_phase.sort_unstable();
+            assert_eq!(tooth_phase, (0..n).collect::<Vec<_>>(), "n = {n}");
+            for (i, &x) in p.iter().enumerate() {
+                let base = ball * i as f64 / n as f64;
+                assert!(x >= base - 1e-15 && x < base + tooth, "n = {n}, i = {i}");
+            }
+        }
+    }
+}
