@@ -6,6 +6,7 @@ mod output;
 mod commands;
 mod files;
 mod input;
+mod studies;
 
 use std::io::Write;
 
@@ -35,6 +36,10 @@ enum Command {
     Analyze(commands::analyze::Args),
     /// Windup against output torque: the torsional stiffness.
     Stiffness(commands::stiffness::Args),
+    /// Generator and mesh efficiency under one torque, averaged over the generator angle.
+    Efficiency(commands::efficiency::Args),
+    /// Efficiency over a grid of drive keys and torques (CSV and SVG).
+    Sweep(commands::sweep::Args),
 }
 
 fn main() -> miette::Result<()> {
@@ -47,6 +52,8 @@ fn main() -> miette::Result<()> {
         Command::Deform(a) => commands::deform::run(&a),
         Command::Analyze(a) => commands::analyze::run(&a),
         Command::Stiffness(a) => commands::stiffness::run(&a),
+        Command::Efficiency(a) => commands::efficiency::run(&a),
+        Command::Sweep(a) => commands::sweep::run(&a),
     }?;
     // Each command builds its whole report first, so a failure prints no partial
     // output; a closed pipe (`| head`) is not an error.

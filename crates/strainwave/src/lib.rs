@@ -19,7 +19,8 @@
 //! - [`bearing`]: the flexible ball bearing;
 //! - [`flexspline`]: the flexspline as a semi-momentless shell;
 //! - [`analysis`]: the contact problems — unloaded and loaded drive;
-//! - [`efficiency`]: rolling and mesh losses, averaged over the generator angle.
+//! - [`efficiency`]: rolling and mesh losses, averaged over the generator angle;
+//! - [`study`]: parameter grids of efficiency (the paper's figures).
 
 pub mod analysis;
 pub mod bearing;
@@ -35,5 +36,6 @@ pub mod kinematics;
 pub mod mesh;
 pub mod presets;
 pub mod ring;
+pub mod study;
 
 pub use error::{Error, Result};

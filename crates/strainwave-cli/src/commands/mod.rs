@@ -3,6 +3,8 @@
 pub mod analyze;
 pub mod calibrate;
 pub mod deform;
+pub mod efficiency;
 pub mod geometry;
 pub mod presets;
 pub mod stiffness;
+pub mod sweep;

@@ -1,0 +1,143 @@
+//! `strainwave efficiency`: η_H (eqs. 1–6), η_mesh (eqs. 7–9) and η = η_H·η_mesh of a
+//! drive under one output torque, averaged over the generator angle.
+
+use serde_json::json;
+use strainwave::analysis::loaded::LoadedModel;
+use strainwave::efficiency::{self, mesh, rolling::Rolling};
+
+use super::analyze::LoadArgs;
+use crate::input::{report, DriveArgs};
+use crate::output::{provenance, provenance_text, to_json};
+
+/// Arguments of `efficiency`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub drive: DriveArgs,
+    /// Output torque M_c, N·m (overrides `load.output_torque_nm`).
+    #[arg(long, value_name = "N·m")]
+    pub torque: Option<f64>,
+    #[command(flatten)]
+    pub load: LoadArgs,
+    /// JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A progress bar on standard error (hidden when it is not a terminal).
+pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{msg} {bar:30} {pos}/{len} [{elapsed}<{eta}]")
+    {
+        bar.set_style(style);
+    }
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// Runs the command.
+pub fn run(a: &Args) -> miette::Result<String> {
+    let input = a.load.input(&a.drive, a.torque)?;
+    let drive = &input.loaded.drive;
+    let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
+    let model = LoadedModel::new(drive).map_err(fail)?;
+    let torque = drive.load.output_torque_nm;
+    let bar = progress(
+        drive.numerics.generator_positions as u64,
+        "generator positions",
+    );
+    let (e, _) = efficiency::evaluate(&model, torque, None, |i, _| bar.set_position(i as u64))
+        .map_err(fail)?;
+    bar.finish_and_clear();
+    let roll = Rolling::new(drive, model.generator.outer_race_radius);
+    let eta_h = e.ripple(|p| p.eta_generator);
+    let eta_m = e.ripple(|p| p.eta_mesh);
+    let form = match drive.bearing.reduced_radius {
+        strainwave::drive::ReducedRadius::Signed => "signed",
+        strainwave::drive::ReducedRadius::Printed => "printed",
+    };
+    if a.json {
+        return to_json(&json!({
+            "torque_nm": torque,
+            "eta_generator": e.eta_generator,
+            "eta_mesh": e.eta_mesh,
+            "eta_total": e.eta_total(),
+            "eta_generator_ripple": [eta_h.0, eta_h.1],
+            "eta_mesh_ripple": [eta_m.0, eta_m.1],
+            "loss_bearing_nm": e.bearing_loss,
+            "loss_mesh_nm": e.mesh_loss,
+            "driving_torque_nm": e.driving_torque,
+            "driving_torque_virtual_work_nm": e.virtual_work_torque,
+            "driving_torque_error": e.driving_torque / e.virtual_work_torque - 1.0,
+            "input_torque_nm": e.input_torque(),
+            "ball_speed_ratio": roll.ball_speed_ratio,
+            "reduced_radius": form,
+            "reduced_radius_mm": [roll.rho.0 * 1e3, roll.rho.1 * 1e3],
+            "profile_angle_deg": mesh::profile_angle(&model).to_degrees(),
+            "periods_deg": [e.periods.0.to_degrees(), e.periods.1.to_degrees()],
+            "positions": e.positions.iter().map(|p| json!({
+                "angle_deg": p.psi.to_degrees(),
+                "driving_torque_nm": p.driving_torque,
+                "loss_bearing_nm": p.bearing_loss,
+                "loss_mesh_nm": p.mesh_loss,
+                "eta_generator": p.eta_generator,
+                "eta_mesh": p.eta_mesh,
+            })).collect::<Vec<_>>(),
+            "drive": provenance(&input),
+        }));
+    }
+    let mut out = String::new();
+    outln!(
+        out,
+        "strainwave efficiency — {} at M_c = {torque} N·m",
+        input.source.name
+    );
+    outln!(out);
+    outln!(
+        out,
+        "η_H    = {:.4}  (ripple {:.4} … {:.4})",
+        e.eta_generator,
+        eta_h.0,
+        eta_h.1
+    );
+    outln!(
+        out,
+        "η_mesh = {:.4}  (ripple {:.4} … {:.4})",
+        e.eta_mesh,
+        eta_m.0,
+        eta_m.1
+    );
+    outln!(out, "η      = {:.4}", e.eta_total());
+    outln!(out);
+    outln!(
+        out,
+        "cam torque: lossless {:.4} N·m (virtual work M_c/|U| = {:.4}, {:+.2} %), bearing loss {:.4}, mesh loss {:.4}, input {:.4} N·m",
+        e.driving_torque,
+        e.virtual_work_torque,
+        100.0 * (e.driving_torque / e.virtual_work_torque - 1.0),
+        e.bearing_loss,
+        e.mesh_loss,
+        e.input_torque()
+    );
+    outln!(
+        out,
+        "rolling: ρ = {:.1} / {:.1} mm (inner/outer, {form}), ω_ball/ω_h = {:.3}, k = {:.2e} m³",
+        roll.rho.0 * 1e3,
+        roll.rho.1 * 1e3,
+        roll.ball_speed_ratio,
+        roll.k
+    );
+    outln!(
+        out,
+        "mesh: f = {}, profile angle {:.2}°; averaged over {} generator positions (ball period {:.2}°, tooth period {:.3}°)",
+        drive.mesh.friction_coefficient,
+        mesh::profile_angle(&model).to_degrees(),
+        e.positions.len(),
+        e.periods.0.to_degrees(),
+        e.periods.1.to_degrees()
+    );
+    outln!(out);
+    outln!(out, "{}", provenance_text(&input));
+    Ok(out)
+}

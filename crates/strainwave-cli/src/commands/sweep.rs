@@ -1,0 +1,85 @@
+//! `strainwave sweep`: efficiency over a grid of drive keys and torques, in parallel,
+//! as a tidy CSV and an SVG plot.
+
+use std::path::PathBuf;
+
+use strainwave::study::{Study, Vary};
+
+use crate::files::ensure_dir;
+use crate::input::{report, DriveArgs};
+use crate::output::provenance_text;
+use crate::studies::{self, Metric};
+
+/// Arguments of `sweep`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub drive: DriveArgs,
+    /// A varied key, `KEY=START:END:STEP` or `KEY=V1,V2,...` (repeatable; the grid is
+    /// the product). `preset=NAME,...` varies the base drive.
+    #[arg(long = "vary", value_name = "KEY=VALUES", required = true)]
+    pub vary: Vec<String>,
+    /// Re-choose gears.shift_circular at every point for this interference, mm.
+    #[arg(long, value_name = "MM")]
+    pub hold_interference_mm: Option<f64>,
+    /// Folder for sweep.csv and sweep.svg (created if needed).
+    #[arg(long, value_name = "DIR", default_value = "sweep")]
+    pub out: PathBuf,
+    /// What the plot shows.
+    #[arg(long, value_enum, default_value = "eta-generator")]
+    pub plot: Metric,
+    /// Worker threads (default: one per core).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+}
+
+/// Runs the command.
+pub fn run(a: &Args) -> miette::Result<String> {
+    let input = a.drive.load()?;
+    let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
+    let vary: Vec<Vary> = a
+        .vary
+        .iter()
+        .map(|s| Vary::parse(s))
+        .collect::<Result<_, _>>()
+        .map_err(fail)?;
+    if let Some(x) = a.hold_interference_mm {
+        if !(x.is_finite() && x > 0.0) {
+            return Err(miette::miette!(
+                "--hold-interference-mm {x} must be a positive interference in mm"
+            ));
+        }
+    }
+    let study = Study {
+        base: input.source.text.clone(),
+        fixed: input.overrides.clone(),
+        vary,
+        hold_interference: a.hold_interference_mm.map(|x| x * 1e-3),
+    };
+    // Check the first point's drive before starting the workers: a bad key fails here.
+    if let Some(p) = study.points().first() {
+        study.drive(p).map_err(fail)?;
+    }
+    let rows = studies::run(&study, a.threads, "sweep points")?;
+    ensure_dir(&a.out)?;
+    let paths = studies::write(&a.out, "sweep", &study, &rows, a.plot, "Sweep")?;
+    let failed = rows.iter().filter(|r| r.result.is_err()).count();
+    let mut out = String::new();
+    outln!(
+        out,
+        "strainwave sweep — {} points of {}, {failed} failed",
+        rows.len(),
+        input.source.name
+    );
+    for r in rows.iter().filter(|r| r.result.is_err()).take(5) {
+        if let Err(why) = &r.result {
+            outln!(out, "  failed at {}: {why}", r.point.values.join(", "));
+        }
+    }
+    for p in &paths {
+        outln!(out, "wrote {}", p.display());
+    }
+    outln!(out);
+    outln!(out, "{}", provenance_text(&input));
+    Ok(out)
+}

@@ -1,0 +1,225 @@
+//! Running a study: the points in parallel (rayon) with a progress bar, then a tidy
+//! CSV (one row per point, a column per varied key named by its dotted key, then the
+//! outputs) and an SVG plot. Each point depends only on its own inputs, so the rows
+//! are the same whatever the thread count; they are written in grid order.
+
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+use strainwave::study::{Row, Study, TORQUE_KEY};
+use strainwave_report::{Plot, Series};
+
+use crate::files::write_atomic;
+
+/// Output columns after the varied keys.
+pub const OUTPUT_COLUMNS: &[&str] = &[
+    "shift_circular",
+    "interference_mm",
+    "eta_generator",
+    "eta_generator_min",
+    "eta_generator_max",
+    "eta_mesh",
+    "eta_mesh_min",
+    "eta_mesh_max",
+    "eta_total",
+    "driving_torque_nm",
+    "driving_torque_virtual_work_nm",
+    "loss_bearing_nm",
+    "loss_mesh_nm",
+    "status",
+];
+
+/// Runs every point of `study` on `threads` threads (0: rayon's default).
+pub fn run(study: &Study, threads: usize, label: &str) -> miette::Result<Vec<Row>> {
+    let points = study.points();
+    let bar = crate::commands::efficiency::progress(points.len() as u64, label);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| miette::miette!("cannot start the worker threads: {e}"))?;
+    let rows: Vec<Row> = pool.install(|| {
+        points
+            .par_iter()
+            .map(|p| {
+                let r = study.evaluate(p);
+                bar.inc(1);
+                r
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    Ok(rows)
+}
+
+/// The output values of a row, as CSV fields (empty where the point failed).
+fn fields(row: &Row) -> Vec<String> {
+    let num = |x: f64| {
+        if x.is_finite() {
+            format!("{x}")
+        } else {
+            String::new()
+        }
+    };
+    let mut out = vec![num(row.shift_circular), num(row.interference * 1e3)];
+    match &row.result {
+        Ok(e) => {
+            let h = e.ripple(|p| p.eta_generator);
+            let m = e.ripple(|p| p.eta_mesh);
+            out.extend(
+                [
+                    e.eta_generator,
+                    h.0,
+                    h.1,
+                    e.eta_mesh,
+                    m.0,
+                    m.1,
+                    e.eta_total(),
+                    e.driving_torque,
+                    e.virtual_work_torque,
+                    e.bearing_loss,
+                    e.mesh_loss,
+                ]
+                .map(num),
+            );
+            out.push("ok".into());
+        }
+        Err(why) => {
+            out.extend(std::iter::repeat_n(String::new(), 11));
+            out.push(why.clone());
+        }
+    }
+    out
+}
+
+/// The tidy CSV of a study, as text.
+pub fn csv_text(study: &Study, rows: &[Row]) -> miette::Result<String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let header: Vec<&str> = study
+        .vary
+        .iter()
+        .map(|v| v.key.as_str())
+        .chain(OUTPUT_COLUMNS.iter().copied())
+        .collect();
+    let fail = |e: csv::Error| miette::miette!("cannot write CSV: {e}");
+    w.write_record(&header).map_err(fail)?;
+    for r in rows {
+        let rec: Vec<String> = r
+            .point
+            .values
+            .iter()
+            .map(|v| v.trim_matches('"').to_string())
+            .chain(fields(r))
+            .collect();
+        w.write_record(&rec).map_err(fail)?;
+    }
+    let bytes = w
+        .into_inner()
+        .map_err(|e| miette::miette!("cannot write CSV: {e}"))?;
+    String::from_utf8(bytes).map_err(|e| miette::miette!("CSV is not UTF-8: {e}"))
+}
+
+/// Which output a plot shows.
+#[derive(Debug, Clone, Copy, clap::ValueEnum, PartialEq, Eq)]
+pub enum Metric {
+    /// η_H.
+    EtaGenerator,
+    /// η_mesh.
+    EtaMesh,
+    /// η = η_H · η_mesh.
+    EtaTotal,
+}
+
+impl Metric {
+    /// Axis label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Metric::EtaGenerator => "generator efficiency η_H",
+            Metric::EtaMesh => "mesh efficiency η_mesh",
+            Metric::EtaTotal => "efficiency η = η_H η_mesh",
+        }
+    }
+
+    /// The value of a row.
+    pub fn of(self, row: &Row) -> Option<f64> {
+        row.result.as_ref().ok().map(|e| match self {
+            Metric::EtaGenerator => e.eta_generator,
+            Metric::EtaMesh => e.eta_mesh,
+            Metric::EtaTotal => e.eta_total(),
+        })
+    }
+}
+
+/// The x key of a plot: the torque if varied, else the first varied key.
+pub fn x_index(study: &Study) -> usize {
+    study
+        .vary
+        .iter()
+        .position(|v| v.key == TORQUE_KEY)
+        .unwrap_or(0)
+}
+
+/// An SVG plot of `metric` against the x key, one series per combination of the
+/// other varied keys.
+pub fn plot_svg(
+    study: &Study,
+    rows: &[Row],
+    metric: Metric,
+    title: &str,
+) -> miette::Result<String> {
+    let xi = x_index(study);
+    let mut series: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    for r in rows {
+        let name: Vec<String> = study
+            .vary
+            .iter()
+            .zip(&r.point.values)
+            .enumerate()
+            .filter(|(i, _)| *i != xi)
+            .map(|(_, (v, x))| format!("{} = {}", v.key, x.trim_matches('"')))
+            .collect();
+        let name = if name.is_empty() {
+            metric.label().to_string()
+        } else {
+            name.join(", ")
+        };
+        let x = r.point.values.get(xi).and_then(|v| v.parse::<f64>().ok());
+        let (Some(x), Some(y)) = (x, metric.of(r)) else {
+            continue;
+        };
+        match series.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, pts)) => pts.push((x, y)),
+            None => series.push((name, vec![(x, y)])),
+        }
+    }
+    let xlabel = study.vary.get(xi).map_or("point".to_string(), |v| {
+        if v.key == TORQUE_KEY {
+            "output torque M_c, N·m".to_string()
+        } else {
+            v.key.clone()
+        }
+    });
+    let s: Vec<Series> = series
+        .into_iter()
+        .map(|(n, p)| Series::marked(n, p))
+        .collect();
+    Plot::new(title, xlabel, metric.label())
+        .svg(&s)
+        .map_err(|e| miette::miette!("{e}"))
+}
+
+/// Writes `stem.csv` and `stem.svg` into `dir`; returns their paths.
+pub fn write(
+    dir: &Path,
+    stem: &str,
+    study: &Study,
+    rows: &[Row],
+    metric: Metric,
+    title: &str,
+) -> miette::Result<Vec<PathBuf>> {
+    let csv = csv_text(study, rows)?;
+    let svg = plot_svg(study, rows, metric, title)?;
+    Ok(vec![
+        write_atomic(&dir.join(format!("{stem}.csv")), csv.as_bytes())?,
+        write_atomic(&dir.join(format!("{stem}.svg")), svg.as_bytes())?,
+    ])
+}
