@@ -40,6 +40,8 @@ enum Command {
     Efficiency(commands::efficiency::Args),
     /// Efficiency over a grid of drive keys and torques (CSV and SVG).
     Sweep(commands::sweep::Args),
+    /// The paper's figures 2–8 and conclusions 1–8 on the built-in drives (the main job).
+    Reproduce(commands::reproduce::Args),
 }
 
 fn main() -> miette::Result<()> {
@@ -54,6 +56,7 @@ fn main() -> miette::Result<()> {
         Command::Stiffness(a) => commands::stiffness::run(&a),
         Command::Efficiency(a) => commands::efficiency::run(&a),
         Command::Sweep(a) => commands::sweep::run(&a),
+        Command::Reproduce(a) => commands::reproduce::run(&a),
     }?;
     // Each command builds its whole report first, so a failure prints no partial
     // output; a closed pipe (`| head`) is not an error.

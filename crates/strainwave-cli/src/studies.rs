@@ -6,7 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
-use strainwave::study::{Row, Study, TORQUE_KEY};
+use strainwave::study::figures::Metric;
+use strainwave::study::{Point, Row, Study, TORQUE_KEY};
 use strainwave_report::{Plot, Series};
 
 use crate::files::write_atomic;
@@ -29,26 +30,35 @@ pub const OUTPUT_COLUMNS: &[&str] = &[
     "status",
 ];
 
-/// Runs every point of `study` on `threads` threads (0: rayon's default).
-pub fn run(study: &Study, threads: usize, label: &str) -> miette::Result<Vec<Row>> {
-    let points = study.points();
-    let bar = crate::commands::efficiency::progress(points.len() as u64, label);
+/// Runs every point of every study on `threads` threads (0: rayon's default), all
+/// points in one pool so that long studies do not leave cores idle; rows come back in
+/// each study's grid order.
+pub fn run(studies: &[&Study], threads: usize, label: &str) -> miette::Result<Vec<Vec<Row>>> {
+    let jobs: Vec<(usize, Point)> = studies
+        .iter()
+        .enumerate()
+        .flat_map(|(i, s)| s.points().into_iter().map(move |p| (i, p)))
+        .collect();
+    let bar = crate::commands::efficiency::progress(jobs.len() as u64, label);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| miette::miette!("cannot start the worker threads: {e}"))?;
-    let rows: Vec<Row> = pool.install(|| {
-        points
-            .par_iter()
-            .map(|p| {
-                let r = study.evaluate(p);
+    let rows: Vec<(usize, Row)> = pool.install(|| {
+        jobs.par_iter()
+            .map(|(i, p)| {
+                let r = studies[*i].evaluate(p);
                 bar.inc(1);
-                r
+                (*i, r)
             })
             .collect()
     });
     bar.finish_and_clear();
-    Ok(rows)
+    let mut out = vec![Vec::new(); studies.len()];
+    for (i, r) in rows {
+        out[i].push(r);
+    }
+    Ok(out)
 }
 
 /// The output values of a row, as CSV fields (empty where the point failed).
@@ -95,9 +105,8 @@ fn fields(row: &Row) -> Vec<String> {
 pub fn csv_text(study: &Study, rows: &[Row]) -> miette::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let header: Vec<&str> = study
-        .vary
-        .iter()
-        .map(|v| v.key.as_str())
+        .keys()
+        .into_iter()
         .chain(OUTPUT_COLUMNS.iter().copied())
         .collect();
     let fail = |e: csv::Error| miette::miette!("cannot write CSV: {e}");
@@ -118,43 +127,12 @@ pub fn csv_text(study: &Study, rows: &[Row]) -> miette::Result<String> {
     String::from_utf8(bytes).map_err(|e| miette::miette!("CSV is not UTF-8: {e}"))
 }
 
-/// Which output a plot shows.
-#[derive(Debug, Clone, Copy, clap::ValueEnum, PartialEq, Eq)]
-pub enum Metric {
-    /// η_H.
-    EtaGenerator,
-    /// η_mesh.
-    EtaMesh,
-    /// η = η_H · η_mesh.
-    EtaTotal,
-}
-
-impl Metric {
-    /// Axis label.
-    pub fn label(self) -> &'static str {
-        match self {
-            Metric::EtaGenerator => "generator efficiency η_H",
-            Metric::EtaMesh => "mesh efficiency η_mesh",
-            Metric::EtaTotal => "efficiency η = η_H η_mesh",
-        }
-    }
-
-    /// The value of a row.
-    pub fn of(self, row: &Row) -> Option<f64> {
-        row.result.as_ref().ok().map(|e| match self {
-            Metric::EtaGenerator => e.eta_generator,
-            Metric::EtaMesh => e.eta_mesh,
-            Metric::EtaTotal => e.eta_total(),
-        })
-    }
-}
-
-/// The x key of a plot: the torque if varied, else the first varied key.
-pub fn x_index(study: &Study) -> usize {
-    study
-        .vary
-        .iter()
-        .position(|v| v.key == TORQUE_KEY)
+/// The x key of a plot: `x` if given and varied, else the torque if varied, else the
+/// first varied key.
+pub fn x_index(study: &Study, x: Option<&str>) -> usize {
+    let keys = study.keys();
+    x.and_then(|x| keys.iter().position(|k| *k == x))
+        .or_else(|| keys.iter().position(|k| *k == TORQUE_KEY))
         .unwrap_or(0)
 }
 
@@ -165,17 +143,18 @@ pub fn plot_svg(
     rows: &[Row],
     metric: Metric,
     title: &str,
+    x: Option<&str>,
 ) -> miette::Result<String> {
-    let xi = x_index(study);
+    let xi = x_index(study, x);
+    let keys = study.keys();
     let mut series: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     for r in rows {
-        let name: Vec<String> = study
-            .vary
+        let name: Vec<String> = keys
             .iter()
             .zip(&r.point.values)
             .enumerate()
             .filter(|(i, _)| *i != xi)
-            .map(|(_, (v, x))| format!("{} = {}", v.key, x.trim_matches('"')))
+            .map(|(_, (k, x))| format!("{k} = {}", x.trim_matches('"')))
             .collect();
         let name = if name.is_empty() {
             metric.label().to_string()
@@ -183,7 +162,7 @@ pub fn plot_svg(
             name.join(", ")
         };
         let x = r.point.values.get(xi).and_then(|v| v.parse::<f64>().ok());
-        let (Some(x), Some(y)) = (x, metric.of(r)) else {
+        let (Some(x), Some(y)) = (x, r.result.as_ref().ok().map(|e| metric.of(e))) else {
             continue;
         };
         match series.iter_mut().find(|(n, _)| *n == name) {
@@ -191,11 +170,11 @@ pub fn plot_svg(
             None => series.push((name, vec![(x, y)])),
         }
     }
-    let xlabel = study.vary.get(xi).map_or("point".to_string(), |v| {
-        if v.key == TORQUE_KEY {
+    let xlabel = keys.get(xi).map_or("point".to_string(), |k| {
+        if *k == TORQUE_KEY {
             "output torque M_c, N·m".to_string()
         } else {
-            v.key.clone()
+            k.to_string()
         }
     });
     let s: Vec<Series> = series
@@ -215,9 +194,10 @@ pub fn write(
     rows: &[Row],
     metric: Metric,
     title: &str,
+    x: Option<&str>,
 ) -> miette::Result<Vec<PathBuf>> {
     let csv = csv_text(study, rows)?;
-    let svg = plot_svg(study, rows, metric, title)?;
+    let svg = plot_svg(study, rows, metric, title, x)?;
     Ok(vec![
         write_atomic(&dir.join(format!("{stem}.csv")), csv.as_bytes())?,
         write_atomic(&dir.join(format!("{stem}.svg")), svg.as_bytes())?,

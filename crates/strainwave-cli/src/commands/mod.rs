@@ -6,5 +6,6 @@ pub mod deform;
 pub mod efficiency;
 pub mod geometry;
 pub mod presets;
+pub mod reproduce;
 pub mod stiffness;
 pub mod sweep;

@@ -8,7 +8,8 @@ use strainwave::study::{Study, Vary};
 use crate::files::ensure_dir;
 use crate::input::{report, DriveArgs};
 use crate::output::provenance_text;
-use crate::studies::{self, Metric};
+use crate::studies;
+use strainwave::study::figures::Metric;
 
 /// Arguments of `sweep`.
 #[derive(Debug, clap::Args)]
@@ -26,11 +27,15 @@ pub struct Args {
     #[arg(long, value_name = "DIR", default_value = "sweep")]
     pub out: PathBuf,
     /// What the plot shows.
-    #[arg(long, value_enum, default_value = "eta-generator")]
+    #[arg(long, value_name = "eta-generator|eta-mesh|eta-total", default_value = "eta-generator", value_parser = parse_metric)]
     pub plot: Metric,
     /// Worker threads (default: one per core).
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
+}
+
+fn parse_metric(s: &str) -> Result<Metric, String> {
+    s.parse().map_err(|e: strainwave::Error| e.to_string())
 }
 
 /// Runs the command.
@@ -60,9 +65,9 @@ pub fn run(a: &Args) -> miette::Result<String> {
     if let Some(p) = study.points().first() {
         study.drive(p).map_err(fail)?;
     }
-    let rows = studies::run(&study, a.threads, "sweep points")?;
+    let rows = studies::run(&[&study], a.threads, "sweep points")?.remove(0);
     ensure_dir(&a.out)?;
-    let paths = studies::write(&a.out, "sweep", &study, &rows, a.plot, "Sweep")?;
+    let paths = studies::write(&a.out, "sweep", &study, &rows, a.plot, "Sweep", None)?;
     let failed = rows.iter().filter(|r| r.result.is_err()).count();
     let mut out = String::new();
     outln!(

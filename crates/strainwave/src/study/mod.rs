@@ -6,6 +6,9 @@
 //! points in any order or in parallel — each point depends on its own inputs only, so
 //! the results do not depend on the order.
 
+pub mod conclusions;
+pub mod figures;
+
 use crate::analysis::loaded::LoadedModel;
 use crate::analysis::unloaded::Unloaded;
 use crate::drive::{self, Drive};
@@ -18,16 +21,36 @@ pub const TORQUE_KEY: &str = "load.output_torque_nm";
 /// A pseudo-key whose values are built-in drive names: the point's base drive.
 pub const PRESET_KEY: &str = "preset";
 
-/// One varied key and its values (TOML literals, as in `--set`).
+/// Varied keys and their values: one key over a list, or several keys varied together
+/// (each value a tuple, one entry per key).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Vary {
-    /// Dotted key.
-    pub key: String,
-    /// Values as TOML text.
-    pub values: Vec<String>,
+    /// Dotted keys.
+    pub keys: Vec<String>,
+    /// Values as TOML text: one tuple per step, one entry per key.
+    pub values: Vec<Vec<String>>,
 }
 
 impl Vary {
+    /// One key over values given as TOML text.
+    pub fn one(key: &str, values: &[&str]) -> Vary {
+        Vary {
+            keys: vec![key.to_string()],
+            values: values.iter().map(|v| vec![v.to_string()]).collect(),
+        }
+    }
+
+    /// Several keys varied together.
+    pub fn zipped(keys: &[&str], values: &[&[&str]]) -> Vary {
+        Vary {
+            keys: keys.iter().map(|k| k.to_string()).collect(),
+            values: values
+                .iter()
+                .map(|t| t.iter().map(|v| v.to_string()).collect())
+                .collect(),
+        }
+    }
+
     /// Parses `key=a:b:step` (inclusive range) or `key=v1,v2,...`.
     pub fn parse(spec: &str) -> Result<Vary> {
         let bad = |why: &str| Error::invalid("--vary", spec, why.to_string());
@@ -56,8 +79,12 @@ impl Vary {
             if n > 10_000 {
                 return Err(bad("more than 10000 values"));
             }
+            // Round to the step's decimals so 0.1 steps print as 0.3, not 0.30000000000000004.
             (0..n)
-                .map(|i| format!("{:?}", a + step * i as f64))
+                .map(|i| {
+                    let x = a + step * i as f64;
+                    format!("{:?}", (x * 1e9).round() / 1e9)
+                })
                 .collect()
         } else {
             rest.split(',')
@@ -68,7 +95,10 @@ impl Vary {
         if values.is_empty() {
             return Err(bad("no values"));
         }
-        Ok(Vary { key, values })
+        Ok(Vary {
+            keys: vec![key],
+            values: values.into_iter().map(|v| vec![v]).collect(),
+        })
     }
 }
 
@@ -88,7 +118,7 @@ pub struct Study {
 /// One grid point: the value of each varied key.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Point {
-    /// Values, in the order of [`Study::vary`].
+    /// Values, in the order of [`Study::keys`].
     pub values: Vec<String>,
 }
 
@@ -106,6 +136,14 @@ pub struct Row {
 }
 
 impl Study {
+    /// All varied keys, in column order.
+    pub fn keys(&self) -> Vec<&str> {
+        self.vary
+            .iter()
+            .flat_map(|v| v.keys.iter().map(String::as_str))
+            .collect()
+    }
+
     /// Every point of the grid.
     pub fn points(&self) -> Vec<Point> {
         let mut out = vec![Point { values: Vec::new() }];
@@ -115,7 +153,7 @@ impl Study {
                 .flat_map(|p| {
                     v.values.iter().map(move |x| {
                         let mut values = p.values.clone();
-                        values.push(x.clone());
+                        values.extend(x.iter().cloned());
                         Point { values }
                     })
                 })
@@ -128,11 +166,11 @@ impl Study {
     pub fn drive(&self, point: &Point) -> Result<(Drive, f64)> {
         let mut sets = self.fixed.clone();
         let mut base = self.base.as_str();
-        for (v, x) in self.vary.iter().zip(&point.values) {
-            if v.key == PRESET_KEY {
+        for (key, x) in self.keys().into_iter().zip(&point.values) {
+            if key == PRESET_KEY {
                 base = crate::presets::find(x)?.text;
             } else {
-                sets.push(format!("{}={x}", v.key));
+                sets.push(format!("{key}={x}"));
             }
         }
         let mut d = drive::load(base, &sets)?.drive;
@@ -182,13 +220,16 @@ mod tests {
 
     #[test]
     fn ranges_and_lists_parse() {
+        let flat = |v: Vary| v.values.into_iter().flatten().collect::<Vec<_>>();
         let v = Vary::parse("load.output_torque_nm=0:1600:400").unwrap();
-        assert_eq!(v.key, TORQUE_KEY);
-        assert_eq!(v.values, ["0.0", "400.0", "800.0", "1200.0", "1600.0"]);
+        assert_eq!(v.keys, [TORQUE_KEY]);
+        assert_eq!(flat(v), ["0.0", "400.0", "800.0", "1200.0", "1600.0"]);
+        let v = Vary::parse("cam.deformation_ratio=0.9:1.2:0.1").unwrap();
+        assert_eq!(flat(v), ["0.9", "1.0", "1.1", "1.2"]);
         let v = Vary::parse("gears.shift_circular=3.95, 3.97,3.99").unwrap();
-        assert_eq!(v.values, ["3.95", "3.97", "3.99"]);
+        assert_eq!(flat(v), ["3.95", "3.97", "3.99"]);
         let v = Vary::parse("cam.shape=cos2,four-force").unwrap();
-        assert_eq!(v.values, ["cos2", "four-force"]);
+        assert_eq!(flat(v), ["cos2", "four-force"]);
         for bad in [
             "nokey", "=1,2", "k=1:2", "k=2:1:1", "k=0:1:0", "k=a:b:c", "k=",
         ] {
@@ -203,11 +244,12 @@ mod tests {
             fixed: vec![],
             vary: vec![
                 Vary::parse("a=1,2").unwrap(),
-                Vary::parse("b=x,y,z").unwrap(),
+                Vary::zipped(&["b", "c"], &[&["x", "u"], &["y", "v"]]),
             ],
             hold_interference: None,
         };
+        assert_eq!(s.keys(), ["a", "b", "c"]);
         let p: Vec<String> = s.points().iter().map(|p| p.values.join("")).collect();
-        assert_eq!(p, ["1x", "1y", "1z", "2x", "2y", "2z"]);
+        assert_eq!(p, ["1xu", "1yv", "2xu", "2yv"]);
     }
 }

@@ -1,0 +1,272 @@
+//! The paper's figures 2–8 as studies on the built-in drives (MODEL.md §7).
+//!
+//! Choices the paper does not state, named here and in docs/results.md:
+//! - torques 100–1600 N·m (the paper's axes reach 1600 N·m; 0 is left out, where the
+//!   cam does no work and η is 0 by definition);
+//! - figure 7 keeps the interference at 0.191 mm while w_0 varies, as figure 5 does
+//!   (with X_b fixed the interference would grow by ~0.1 mm per 0.1 w_0/m);
+//! - figure 8 moves the flexspline tip circle with X_g (d_a = 164.3 + 2 m ΔX_g, the
+//!   preset's truncation kept) and holds the interference at 0.191 mm, at 800 N·m;
+//! - resolution: [`Resolution`]; the output names it.
+
+use std::str::FromStr;
+
+use super::{Study, Vary, PRESET_KEY, TORQUE_KEY};
+use crate::efficiency::Efficiency;
+use crate::error::{Error, Result};
+use crate::presets;
+
+/// Which efficiency a figure shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Metric {
+    /// η_H.
+    EtaGenerator,
+    /// η_mesh.
+    EtaMesh,
+    /// η = η_H · η_mesh.
+    EtaTotal,
+}
+
+impl Metric {
+    /// Axis label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Metric::EtaGenerator => "generator efficiency η_H",
+            Metric::EtaMesh => "mesh efficiency η_mesh",
+            Metric::EtaTotal => "efficiency η = η_H η_mesh",
+        }
+    }
+
+    /// The value in an efficiency result.
+    pub fn of(self, e: &Efficiency) -> f64 {
+        match self {
+            Metric::EtaGenerator => e.eta_generator,
+            Metric::EtaMesh => e.eta_mesh,
+            Metric::EtaTotal => e.eta_total(),
+        }
+    }
+}
+
+impl FromStr for Metric {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "eta-generator" => Ok(Metric::EtaGenerator),
+            "eta-mesh" => Ok(Metric::EtaMesh),
+            "eta-total" => Ok(Metric::EtaTotal),
+            _ => Err(Error::invalid(
+                "metric",
+                s,
+                "expected eta-generator, eta-mesh or eta-total",
+            )),
+        }
+    }
+}
+
+/// Resolution of the studies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Resolution {
+    /// What `reproduce` runs: 64 harmonics, 64 bore hats, 8 generator positions.
+    Study,
+    /// A smoke run for tests: 48 harmonics, 48 bore hats, 4 face hats, 4 positions,
+    /// three torques.
+    Quick,
+}
+
+impl Resolution {
+    /// The overrides it sets.
+    pub fn overrides(self) -> Vec<String> {
+        let s: &[&str] = match self {
+            Resolution::Study => &[
+                "numerics.harmonics=64",
+                "numerics.bore_hats=64",
+                "numerics.generator_positions=8",
+            ],
+            Resolution::Quick => &[
+                "numerics.harmonics=48",
+                "numerics.bore_hats=48",
+                "numerics.face_hats=4",
+                "numerics.generator_positions=4",
+            ],
+        };
+        s.iter().map(|x| x.to_string()).collect()
+    }
+
+    /// Output torques of the load curves, N·m.
+    pub fn torques(self) -> &'static [&'static str] {
+        match self {
+            Resolution::Study => &[
+                "100.0", "200.0", "400.0", "600.0", "800.0", "1000.0", "1200.0", "1400.0", "1600.0",
+            ],
+            Resolution::Quick => &["200.0", "800.0", "1400.0"],
+        }
+    }
+}
+
+/// A figure: its study, what it shows, and what the paper found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    /// `fig2` … `fig8`.
+    pub id: &'static str,
+    /// Title for the plot and the page.
+    pub title: &'static str,
+    /// The study.
+    pub study: Study,
+    /// The efficiency plotted.
+    pub metric: Metric,
+    /// The x key of the plot.
+    pub x_key: &'static str,
+    /// What the paper finds (MODEL.md §7).
+    pub paper: &'static str,
+}
+
+/// Interference held in figures 5, 7 and 8, m.
+pub const HELD_INTERFERENCE: f64 = 0.191e-3;
+
+/// The seven figures at a resolution.
+pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
+    let p1 = presets::find("paper-1")?.text.to_string();
+    let p2 = presets::find("paper-2")?.text.to_string();
+    let fixed = res.overrides();
+    let torque = || Vary {
+        keys: vec![TORQUE_KEY.to_string()],
+        values: res.torques().iter().map(|t| vec![t.to_string()]).collect(),
+    };
+    let study = |base: &str, vary: Vec<Vary>, hold: bool| Study {
+        base: base.to_string(),
+        fixed: fixed.clone(),
+        vary,
+        hold_interference: hold.then_some(HELD_INTERFERENCE),
+    };
+    let w0: &[&str] = match res {
+        Resolution::Study => &["0.9", "0.95", "1.0", "1.025", "1.05", "1.1", "1.2"],
+        Resolution::Quick => &["0.9", "1.0", "1.1"],
+    };
+    let xg: &[&[&str]] = match res {
+        Resolution::Study => &[
+            &["3.8", "163.868"],
+            &["3.9", "164.028"],
+            &["4.0", "164.188"],
+            &["4.07", "164.3"],
+            &["4.2", "164.508"],
+            &["4.3", "164.668"],
+        ],
+        Resolution::Quick => &[&["3.9", "164.028"], &["4.07", "164.3"], &["4.2", "164.508"]],
+    };
+    Ok(vec![
+        Figure {
+            id: "fig2",
+            title: "Figure 2: generator efficiency of drive 1 against load, X_b = 3.99, 3.97, 3.95",
+            study: study(&p1, vec![Vary::one("gears.shift_circular", &["3.99", "3.97", "3.95"]), torque()], false),
+            metric: Metric::EtaGenerator,
+            x_key: TORQUE_KEY,
+            paper: "η_H rises fast with load, levels off, peaks, then dips a little; the smaller interference (X_b = 3.99) is higher at low load and matches experiment best",
+        },
+        Figure {
+            id: "fig3",
+            title: "Figure 3: generator efficiency of drive 2 against load",
+            study: study(&p2, vec![torque()], false),
+            metric: Metric::EtaGenerator,
+            x_key: TORQUE_KEY,
+            paper: "the same shape as figure 2; matches experiment",
+        },
+        Figure {
+            id: "fig4",
+            title: "Figure 4: cam shape — four-force β = 35°, 30° and cos 2φ (drive 1)",
+            study: study(
+                &p1,
+                vec![
+                    Vary::zipped(
+                        &["cam.shape", "cam.beta_deg"],
+                        &[&["four-force", "35.0"], &["four-force", "30.0"], &["cos2", "30.0"]],
+                    ),
+                    torque(),
+                ],
+                false,
+            ),
+            metric: Metric::EtaGenerator,
+            x_key: TORQUE_KEY,
+            paper: "at low load cos 2φ is highest and larger β is higher; above 800 N·m larger β is lower; at 800 N·m the shape hardly matters",
+        },
+        Figure {
+            id: "fig5",
+            title: "Figure 5: radial deformation w_0/m = 0.9 … 1.2, interference held at 0.191 mm (drive 1)",
+            study: study(
+                &p1,
+                vec![Vary::one("cam.deformation_ratio", &["0.9", "1.0", "1.1", "1.2"]), torque()],
+                true,
+            ),
+            metric: Metric::EtaGenerator,
+            x_key: TORQUE_KEY,
+            paper: "η_H falls as w_0 grows",
+        },
+        Figure {
+            id: "fig6",
+            title: "Figure 6: gear ratio U = 69, 99, 129 (the three drives of the text)",
+            study: study(&p1, vec![Vary::one(PRESET_KEY, &["ratio-69", "ratio-99", "ratio-129"]), torque()], false),
+            metric: Metric::EtaGenerator,
+            x_key: TORQUE_KEY,
+            paper: "η_H falls as U grows; about 11 % gained from 129 to 69",
+        },
+        Figure {
+            id: "fig7",
+            title: "Figure 7: mesh efficiency against w_0/m at 800 and 1400 N·m, interference held at 0.191 mm (drive 1)",
+            study: study(
+                &p1,
+                vec![Vary::one(TORQUE_KEY, &["800.0", "1400.0"]), Vary::one("cam.deformation_ratio", w0)],
+                true,
+            ),
+            metric: Metric::EtaMesh,
+            x_key: "cam.deformation_ratio",
+            paper: "η_mesh peaks near w_0/m ≈ 1.0 (1.025 at 800, 1.05 at 1400 N·m); above ≈ 1.025 more load raises η_mesh, below it lowers it",
+        },
+        Figure {
+            id: "fig8",
+            title: "Figure 8: mesh efficiency against X_g, interference held at 0.191 mm, 800 N·m (drive 1)",
+            study: study(
+                &p1,
+                vec![
+                    Vary::one(TORQUE_KEY, &["800.0"]),
+                    Vary::zipped(&["gears.shift_flexspline", "gears.tip_diameter_flexspline_mm"], xg),
+                ],
+                true,
+            ),
+            metric: Metric::EtaMesh,
+            x_key: "gears.shift_flexspline",
+            paper: "η_mesh rises with X_g",
+        },
+    ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_figure_point_is_a_valid_drive_name() {
+        // The grids only name keys the drive file knows (checked without solving).
+        for f in paper_figures(Resolution::Quick).unwrap() {
+            for k in f.study.keys() {
+                assert!(
+                    k == PRESET_KEY || crate::drive::schema::find(k).is_some(),
+                    "{}: {k}",
+                    f.id
+                );
+            }
+            assert!(f.study.keys().contains(&f.x_key), "{}", f.id);
+        }
+    }
+
+    #[test]
+    fn figure_8_moves_the_tip_with_the_shift() {
+        // d_a = 164.3 + 2 m ΔX_g with m = 0.8 mm.
+        for res in [Resolution::Study, Resolution::Quick] {
+            let f = paper_figures(res).unwrap().remove(6);
+            for p in f.study.points() {
+                let (x, da): (f64, f64) =
+                    (p.values[1].parse().unwrap(), p.values[2].parse().unwrap());
+                assert!((da - (164.3 + 1.6 * (x - 4.07))).abs() < 1e-9, "{x} {da}");
+            }
+        }
+    }
+}
