@@ -70,7 +70,9 @@ use super::generator::{hat_factor, GeneratorModel};
 use crate::drive::Drive;
 use crate::error::{Error, Result};
 use crate::flexspline::hermite::AxialLoad;
-use crate::flexspline::response::{add_harmonic_sums, mid_surface, FlexsplineField, Response};
+use crate::flexspline::response::{
+    add_harmonic_slope, add_harmonic_sums, mid_surface, FlexsplineField, Response,
+};
 use crate::geometry::DriveGeometry;
 use crate::kinematics;
 use crate::mesh::field::{DisplacementField, MidSurface};
@@ -78,7 +80,9 @@ use crate::mesh::gap::{Flank, MeshSetup};
 use crate::mesh::pose::ToothPose;
 
 /// Flanks whose reference gap is below this join the problem at once (m).
-const CANDIDATE_GAP: f64 = 0.05e-3;
+const CANDIDATE_GAP: f64 = 0.02e-3;
+/// Unloaded nodes whose gap exceeds this keep their gradients between rounds (m).
+const FAR_GAP: f64 = 10e-6;
 /// Linearisation tolerance on the gaps of loaded nodes (m).
 const LINEAR_TOL: f64 = 1e-9;
 
@@ -114,6 +118,9 @@ pub struct LoadedModel {
     hat_trig: Vec<Vec<(f64, f64)>>,
     /// Most linearisation rounds before [`Error::NoConvergence`] (default 30).
     pub max_rounds: usize,
+    /// Rounding width of the contact gap's max/min switches, m
+    /// ([`crate::mesh::gap::CONTACT_SMOOTHING`] by default).
+    pub contact_smoothing: f64,
 }
 
 /// One tooth node.
@@ -327,6 +334,7 @@ impl LoadedModel {
             layer: drive.mesh.tooth_pair_stiffness_n_per_mm_um * 1e9,
             races: (outer - generator.ball_diameter, outer),
             max_rounds: 30,
+            contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
             hat_trig,
             generator,
         })
@@ -342,6 +350,12 @@ impl LoadedModel {
         }
     }
 
+    /// The contact gap at one section ([`MeshSetup::contact_gap_smoothed`] with this
+    /// model's rounding width).
+    fn gap_of(&self, setup: &MeshSetup, pose: &ToothPose, flank: Flank) -> f64 {
+        setup.contact_gap_smoothed(pose, flank, self.contact_smoothing)
+    }
+
     /// Exact contact gap of a node ([`MeshSetup::contact_gap`], hat-weighted over its
     /// face hat).
     fn node_gap(
@@ -353,7 +367,7 @@ impl LoadedModel {
         let m = node.hat;
         let sum: f64 = hat_quadrature(&self.face_nodes, m)
             .iter()
-            .map(|&(z, w)| w * setup.contact_gap(&setup.pose(node.tooth, z, field).0, node.flank))
+            .map(|&(z, w)| w * self.gap_of(setup, &setup.pose(node.tooth, z, field).0, node.flank))
             .sum();
         Some(sum / self.face_weights[m])
     }
@@ -388,7 +402,7 @@ impl LoadedModel {
                         hat: m,
                     };
                     if !nodes.contains(&node)
-                        && setup.contact_gap(&setup.pose(k, z, field).0, flank) < limit
+                        && self.gap_of(setup, &setup.pose(k, z, field).0, flank) < limit
                     {
                         out.push(node);
                     }
@@ -413,12 +427,11 @@ impl LoadedModel {
         let (center, from_major) = setup.tooth_angles(node.tooth);
         let r = self.geometry.mid_radius;
         let (hw, hg) = (1e-7, 1e-6);
-        let (sp, sm) = (setup.clone_with_windup(hg), setup.clone_with_windup(-hg));
         let mut sum = [0.0; 5];
         for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
             let d = field.at(from_major, z);
             let at =
-                |dd: MidSurface| setup.contact_gap(&ToothPose::new(center, r, &dd), node.flank);
+                |dd: MidSurface| self.gap_of(setup, &ToothPose::new(center, r, &dd), node.flank);
             let diff =
                 |plus: MidSurface, minus: MidSurface, h: f64| (at(plus) - at(minus)) / (2.0 * h);
             let dw = diff(
@@ -442,8 +455,19 @@ impl LoadedModel {
                 },
                 hg,
             );
-            let gp = sp.contact_gap(&sp.pose(node.tooth, z, field).0, node.flank);
-            let gm = sm.contact_gap(&sm.pose(node.tooth, z, field).0, node.flank);
+            // A windup δθ turns the tooth by δθ and moves it along the wave by δθ: its
+            // section displacement is d + δθ ∂d/∂φ.
+            let slope = field.slope(from_major, z);
+            let shifted = |t: f64| {
+                let dd = MidSurface {
+                    w: d.w + t * slope.w,
+                    v: d.v + t * slope.v,
+                    u: d.u + t * slope.u,
+                    rotation: d.rotation + t * slope.rotation,
+                };
+                self.gap_of(setup, &ToothPose::new(center + t, r, &dd), node.flank)
+            };
+            let (gp, gm) = (shifted(hg), shifted(-hg));
             for (acc, x) in sum
                 .iter_mut()
                 .zip([at(d), dw, dv, dg, (gp - gm) / (2.0 * hg)])
@@ -543,18 +567,21 @@ impl LoadedModel {
                     lin_prev.push(None);
                 }
             }
+            // Fresh gradients where they matter; elsewhere only the exact gap is new
+            // (chord rounds, and unloaded nodes well clear of contact, whose
+            // gradients do not enter the forces).
             let lin: Vec<Option<Linear>> = nodes
                 .iter()
                 .zip(&lin_prev)
-                .map(|(&n, old)| {
-                    let fresh = self.linearise(&setup, &field, n)?;
-                    Some(match old {
-                        Some(o) if frozen => Linear {
-                            gap: fresh.gap,
+                .enumerate()
+                .map(|(i, (&n, old))| match old {
+                    Some(o) if frozen || (forces[nb + nh + i] <= 0.0 && o.gap > FAR_GAP) => {
+                        Some(Linear {
+                            gap: self.node_gap(&setup, &field, n)?,
                             ..*o
-                        },
-                        _ => fresh,
-                    })
+                        })
+                    }
+                    _ => self.linearise(&setup, &field, n),
                 })
                 .collect();
             // Drop nodes that left the mesh entirely (no gap at their peak).
@@ -821,6 +848,10 @@ impl<'a> Cached<'a> {
 }
 
 impl DisplacementField for Cached<'_> {
+    fn slope(&self, phi: f64, z: f64) -> MidSurface {
+        self.inner.slope(phi, z)
+    }
+
     fn at(&self, phi: f64, z: f64) -> MidSurface {
         let key = (phi.to_bits(), z.to_bits());
         if let Some(d) = self.memo.borrow().get(&key) {
@@ -840,13 +871,12 @@ pub struct LoadedField<'a> {
     teeth: Vec<Vec<(f64, f64)>>,
 }
 
-impl DisplacementField for LoadedField<'_> {
-    /// Bore and tooth loads summed per harmonic, then one harmonic term each.
-    fn at(&self, phi: f64, z: f64) -> MidSurface {
-        let r = self.model.geometry.mid_radius;
+impl LoadedField<'_> {
+    /// The per-harmonic sums [Σ C U, Σ S U, Σ C U′, Σ S U′] of bore and tooth loads
+    /// at z, for each harmonic with a load.
+    fn sums(&self, z: f64) -> impl Iterator<Item = (usize, [f64; 4])> + '_ {
         let length = self.model.generator.flexspline.length;
-        let mut acc = [0.0; 4];
-        for (n, row) in self.teeth.iter().enumerate() {
+        self.teeth.iter().enumerate().filter_map(move |(n, row)| {
             let (bc, bs) = self.bore.coefficients()[n];
             let mut sums = [0.0; 4];
             if (bc, bs) != (0.0, 0.0) {
@@ -862,9 +892,28 @@ impl DisplacementField for LoadedField<'_> {
                     sums[3] += s * du;
                 }
             }
-            if sums != [0.0; 4] {
-                add_harmonic_sums(&mut acc, n, sums, phi, r);
-            }
+            (sums != [0.0; 4]).then_some((n, sums))
+        })
+    }
+}
+
+impl DisplacementField for LoadedField<'_> {
+    /// Bore and tooth loads summed per harmonic, then one harmonic term each.
+    fn at(&self, phi: f64, z: f64) -> MidSurface {
+        let r = self.model.geometry.mid_radius;
+        let mut acc = [0.0; 4];
+        for (n, sums) in self.sums(z) {
+            add_harmonic_sums(&mut acc, n, sums, phi, r);
+        }
+        mid_surface(acc, r)
+    }
+
+    /// In closed form, harmonic by harmonic.
+    fn slope(&self, phi: f64, z: f64) -> MidSurface {
+        let r = self.model.geometry.mid_radius;
+        let mut acc = [0.0; 4];
+        for (n, sums) in self.sums(z) {
+            add_harmonic_slope(&mut acc, n, sums, phi, r);
         }
         mid_surface(acc, r)
     }
@@ -919,7 +968,12 @@ mod tests {
             let g = setup.contact_gap(&pose, Flank::Working);
             match setup.flank_gap(&pose, Flank::Working) {
                 // Deep in mesh the radial clearance is strongly negative: the flank gap.
-                Some(f) if f < 0.0 => assert!(g >= f, "tooth {k}: {g} {f}"),
+                // (Less the rounding of the flank/tip-corner switch, at most a
+                // quarter of its width.)
+                Some(f) if f < 0.0 => assert!(
+                    g >= f - 0.25 * crate::mesh::gap::CONTACT_SMOOTHING - 1e-12,
+                    "tooth {k}: {g} {f}"
+                ),
                 Some(_) => {}
                 // Out of mesh: a positive radial clearance instead of nothing.
                 None => assert!(g > 0.0, "tooth {k}: {g}"),

@@ -366,6 +366,22 @@ pub fn add_harmonic_sums(acc: &mut [f64; 4], n: usize, sums: [f64; 4], phi: f64,
     acc[3] += nf * tangential;
 }
 
+/// ∂/∂φ of [`add_harmonic_sums`]: accumulates (∂w/∂φ, ∂v/∂φ, ∂u/∂φ, ∂²w/∂φ²), so that
+/// [`mid_surface`] of the sums is the slope of the displacement (n = 0 adds nothing).
+pub fn add_harmonic_slope(acc: &mut [f64; 4], n: usize, sums: [f64; 4], phi: f64, radius: f64) {
+    if n == 0 {
+        return;
+    }
+    let [cu, su, cdu, sdu] = sums;
+    let nf = n as f64;
+    let (sn, cn) = (nf * phi).sin_cos();
+    let radial = cu * cn + su * sn;
+    acc[0] += nf * (su * cn - cu * sn);
+    acc[1] -= radial;
+    acc[2] += -radius * (sdu * cn - cdu * sn) / nf;
+    acc[3] -= nf * nf * radial;
+}
+
 /// The mid-surface displacement from accumulated (w, v, u, ∂w/∂φ): the rotation is
 /// γ = (v − ∂w/∂φ)/R.
 pub fn mid_surface(acc: [f64; 4], radius: f64) -> MidSurface {

@@ -25,6 +25,19 @@ pub struct MidSurface {
 pub trait DisplacementField {
     /// The displacement at (φ, z).
     fn at(&self, phi: f64, z: f64) -> MidSurface;
+
+    /// ∂/∂φ of the displacement at (φ, z); by central differences unless a field
+    /// knows it in closed form.
+    fn slope(&self, phi: f64, z: f64) -> MidSurface {
+        let h = 1e-6;
+        let (a, b) = (self.at(phi + h, z), self.at(phi - h, z));
+        MidSurface {
+            w: (a.w - b.w) / (2.0 * h),
+            v: (a.v - b.v) / (2.0 * h),
+            u: (a.u - b.u) / (2.0 * h),
+            rotation: (a.rotation - b.rotation) / (2.0 * h),
+        }
+    }
 }
 
 /// The plane ring mode: the mid-surface takes the cam-imposed shape w = w_0 f(φ) at

@@ -134,6 +134,12 @@ impl MeshSetup<'_> {
 
     /// The gap of one flank of a posed tooth, or `None` if it is out of mesh.
     pub fn flank_gap(&self, pose: &ToothPose, flank: Flank) -> Option<f64> {
+        self.flank_gap_smoothed(pose, flank, 0.0)
+    }
+
+    /// [`Self::flank_gap`] with the switch between the flank points (a) and the tip
+    /// corner (b) rounded by [`smooth_min`] of width `width` (m; 0 for the exact min).
+    pub fn flank_gap_smoothed(&self, pose: &ToothPose, flank: Flank, width: f64) -> Option<f64> {
         let s = flank.side();
         let fs = &self.geometry.flexspline;
         let cs = &self.geometry.circular;
@@ -148,48 +154,113 @@ impl MeshSetup<'_> {
         let fs_point_gap = |r: f64| -> f64 {
             let theta0 = pose.center_angle + s * (fs_theta - inv_at(fs.base_radius, r));
             let (rho, th) = polar(pose.place(r, theta0));
-            if rho < cs_in || rho > cs_out {
+            if rho > cs_out || (rho < cs_in && width == 0.0) {
                 return f64::INFINITY;
             }
-            let flank_angle = space + s * (cs_theta - inv_at(cs.base_radius, rho));
-            cs.base_radius * s * wrap(flank_angle - th)
+            let flank_angle =
+                space + s * (cs_theta - inv_at(cs.base_radius, rho.max(cs.base_radius)));
+            let g = cs.base_radius * s * wrap(flank_angle - th);
+            if width > 0.0 {
+                // Continuous form: a point can escape along the flank normal or
+                // radially inside the tip circle, whichever is shorter.
+                smooth_max(g, cs_in - rho, width)
+            } else {
+                g
+            }
         };
         let n = self.samples.max(2);
         let radius = |i: usize| fs_in + (fs_out - fs_in) * i as f64 / (n - 1) as f64;
-        let (mut best_i, mut best) = (0, f64::INFINITY);
+        let sampled: Vec<f64> = (0..n).map(|i| fs_point_gap(radius(i))).collect();
+        let mut best = sampled.iter().copied().fold(f64::INFINITY, f64::min);
+        // Refine every local minimum of the samples between its neighbours (clamped at
+        // the ends of the flank): refining only the best sample made the gap jump by
+        // the sampling error of the other minimum when the two traded places, and
+        // refining only inside made it jump when the best sample reached an end. A
+        // neighbour outside the circular spline's annulus (infinite gap) is first moved
+        // onto the annulus' edge by bisection, so that the search keeps the finite part
+        // of the bracket.
         for i in 0..n {
-            let g = fs_point_gap(radius(i));
-            if g < best {
-                best = g;
-                best_i = i;
+            let here = sampled[i];
+            let left = if i > 0 { sampled[i - 1] } else { f64::INFINITY };
+            let right = if i + 1 < n {
+                sampled[i + 1]
+            } else {
+                f64::INFINITY
+            };
+            if !(here.is_finite() && here <= left && here <= right) {
+                continue;
             }
-        }
-        if best.is_finite() && best_i > 0 && best_i + 1 < n {
-            best = best.min(golden_min(
-                &fs_point_gap,
-                radius(best_i - 1),
-                radius(best_i + 1),
-            ));
+            let before = best;
+            let mid = radius(i);
+            let edge = |far: f64| -> f64 {
+                if fs_point_gap(far).is_finite() {
+                    return far;
+                }
+                let (mut inside, mut outside) = (mid, far);
+                for _ in 0..40 {
+                    let m = 0.5 * (inside + outside);
+                    if fs_point_gap(m).is_finite() {
+                        inside = m;
+                    } else {
+                        outside = m;
+                    }
+                }
+                inside
+            };
+            let lo = edge(radius(i.saturating_sub(1)));
+            let hi = edge(radius((i + 1).min(n - 1)));
+            // (Not rounded between local minima: which samples are local minima
+            // changes discretely, so a rounding would switch on and off.)
+            best = golden_min(&fs_point_gap, lo, hi).min(here).min(before);
         }
 
         // (b) The circular spline's tip corner against the flexspline flank.
         let corner_angle = space + s * (cs_theta - inv_at(cs.base_radius, cs_in));
         let corner = [cs_in * corner_angle.cos(), cs_in * corner_angle.sin()];
         let (rho, th) = polar(pose.unplace(corner));
-        if rho >= fs_in && rho <= fs_out {
+        if rho >= fs_in && (rho <= fs_out || width > 0.0) {
             let flank_angle = pose.center_angle + s * (fs_theta - inv_at(fs.base_radius, rho));
-            best = best.min(fs.base_radius * s * wrap(th - flank_angle));
+            let mut corner_gap = fs.base_radius * s * wrap(th - flank_angle);
+            if width > 0.0 {
+                // Continuous form: beyond the flexspline's tip circle the corner is
+                // radially clear of the flank by ρ − r_a.
+                corner_gap = smooth_max(corner_gap, rho - fs_out, width);
+            }
+            best = if best.is_finite() {
+                smooth_min(best, corner_gap, width)
+            } else {
+                corner_gap
+            };
         }
         best.is_finite().then_some(best)
     }
 
     /// A gap that is continuous through the edges of the mesh, for the loaded
-    /// analysis: where the flexspline's tip corner on this side lies inside the circular
-    /// spline's tip circle the teeth are radially clear and the gap is that radial
-    /// clearance g_r = r_a,CS − ρ_corner > 0; otherwise the teeth can escape either
-    /// along the flank normal or radially, so the penetration is the smaller of the two
-    /// and the gap is max(g_flank, g_r).
+    /// analysis: the teeth can escape either along the flank normal or radially, so the
+    /// penetration is the smaller of the two and the gap is max(g_flank, g_r) with the
+    /// radial clearance g_r = r_a,CS − ρ_corner of the flexspline's tip corner on this
+    /// side. Where the corner is inside the tip circle (g_r ≥ 0) the flank gap is
+    /// replaced by the corner's distance to the involute continued inside, so that a
+    /// corner facing a tooth space keeps its flank clearance and one under a tooth's tip
+    /// land gets g_r. (This used to return g_r as soon as g_r ≥ 0, which made the gap
+    /// jump from a positive flank clearance to ≈ 0 as the corner crossed the tip
+    /// circle — a jump that the hat-weighted mean gap of a loaded node sees, and which
+    /// made the loaded solve cycle.)
+    ///
+    /// The two switches of this gap — flank points against tip corner inside the flank
+    /// gap, and flank gap against radial clearance — are rounded over a band of
+    /// [`CONTACT_SMOOTHING`] (see [`Self::contact_gap_smoothed`]), so that the gap is
+    /// C¹ and its linearisation does not jump from one round of the loaded solve to the
+    /// next.
     pub fn contact_gap(&self, pose: &ToothPose, flank: Flank) -> f64 {
+        self.contact_gap_smoothed(pose, flank, CONTACT_SMOOTHING)
+    }
+
+    /// [`Self::contact_gap`] with the max/min switches rounded by [`smooth_max`] /
+    /// [`smooth_min`] of width `width` (m); `width = 0` gives the exact, kinked gap.
+    /// The rounded gap equals the exact one wherever the two branches differ by more
+    /// than `width`, and exceeds it (max) or falls below it (min) by at most `width`/4.
+    pub fn contact_gap_smoothed(&self, pose: &ToothPose, flank: Flank, width: f64) -> f64 {
         let s = flank.side();
         let fs = &self.geometry.flexspline;
         let cs = &self.geometry.circular;
@@ -197,15 +268,41 @@ impl MeshSetup<'_> {
         let theta0 = pose.center_angle
             + s * (fs.half_angle_at_pitch() + crate::geometry::involute::inv(fs.rack.alpha)
                 - inv_at(fs.base_radius, tip));
-        let (rho, _) = polar(pose.place(tip, theta0));
+        let (rho, th) = polar(pose.place(tip, theta0));
         let radial = cs.tip_radius - rho;
-        if radial >= 0.0 {
-            return radial;
+        // Normal distance of the flexspline's tip corner to the circular-spline flank's
+        // involute, continued inside the tip circle: where the corner is radially clear
+        // but faces a tooth space it is this far from the circular spline's tip corner
+        // (and the flank gap proper, which needs the corner beyond the tip circle, is
+        // out of mesh). It takes over from the flank gap continuously as the corner
+        // crosses the tip circle.
+        let tip_gap = {
+            let pitch_b = cs.angular_pitch();
+            let space = (pose.deformed_angle() / pitch_b).round() * pitch_b;
+            let cs_theta = cs.half_angle_at_pitch() + crate::geometry::involute::inv(cs.rack.alpha);
+            let flank_angle =
+                space + s * (cs_theta - inv_at(cs.base_radius, rho.max(cs.base_radius)));
+            cs.base_radius * s * wrap(flank_angle - th)
+        };
+        if width > 0.0 {
+            // Radially clear by more than ten rounding widths: out of mesh; the
+            // radial clearance (this hides the jump of the nearest tooth space half
+            // a pitch away, and no contact is possible there).
+            if radial >= 10.0 * width {
+                return radial;
+            }
+            // The continuous flank gap already lets every point escape radially.
+            return match self.flank_gap_smoothed(pose, flank, width) {
+                Some(g) => smooth_max(g, radial, width),
+                None => radial,
+            };
         }
-        match self.flank_gap(pose, flank) {
-            Some(g) => g.max(radial),
-            None => radial,
-        }
+        let flank_gap = match self.flank_gap_smoothed(pose, flank, width) {
+            Some(g) if radial >= 0.0 => g.min(tip_gap),
+            Some(g) => g,
+            None => tip_gap,
+        };
+        flank_gap.max(radial)
     }
 
     /// Gaps of every tooth at the given axial stations.
@@ -240,13 +337,40 @@ impl MeshSetup<'_> {
     }
 }
 
+/// Rounding band of the max/min switches in [`MeshSetup::contact_gap`], m.
+///
+/// 1 µm: small against the tooth overlaps it decides (0.1–0.2 mm at the papers'
+/// interference) and against the teeth's own compliance under load (line loads of
+/// 10⁴–10⁵ N/m over c′ ≈ 1.4·10¹⁰ N/m² give 1–7 µm), but wide against the finite-
+/// difference steps of the linearisation (0.1 µm), so the Jacobian is resolved.
+pub const CONTACT_SMOOTHING: f64 = 1e-6;
+
+/// max(a, b) rounded over |a − b| < `width` by a parabola (C¹; exact outside the band,
+/// at most `width`/4 above max(a, b) inside it). `width = 0` is the plain max.
+pub fn smooth_max(a: f64, b: f64, width: f64) -> f64 {
+    let d = a - b;
+    if d.abs() >= width {
+        a.max(b)
+    } else {
+        0.5 * (a + b) + d * d / (4.0 * width) + width / 4.0
+    }
+}
+
+/// min(a, b) rounded like [`smooth_max`].
+pub fn smooth_min(a: f64, b: f64, width: f64) -> f64 {
+    -smooth_max(-a, -b, width)
+}
+
 /// Golden-section search for the minimum of `f` on [a, b].
 fn golden_min(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    if a == b {
+        return f(a);
+    }
     let g = (5f64.sqrt() - 1.0) / 2.0;
     let mut c = b - g * (b - a);
     let mut d = a + g * (b - a);
     let (mut fc, mut fd) = (f(c), f(d));
-    for _ in 0..40 {
+    for _ in 0..28 {
         if fc < fd {
             b = d;
             d = c;
