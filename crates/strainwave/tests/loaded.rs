@@ -2,14 +2,15 @@
 //! flexspline and the outer ring, load monotonicity, solver agreement and the typed
 //! non-convergence error.
 //!
-//! Resolution is reduced so the suite stays fast, and the circular spline's shift is
-//! raised to X_b = 4.34, where paper-1 has almost no interference: with the preset's
-//! 0.21 mm the linearisation still fails to converge at some generator angles (see
-//! docs/loaded.md).
+//! The circular spline's shift is raised to X_b = 4.34, where paper-1 has almost no
+//! interference, so a solve takes a fraction of a second; with the preset's 0.21 mm of
+//! interference some 800 flank nodes are in contact and a solve takes seconds — those
+//! checks are `#[ignore]`d here and run with `--ignored` (docs/loaded.md).
 
 use strainwave::analysis::loaded::{LoadedModel, LoadedState};
 use strainwave::analysis::summary::Summary;
 use strainwave::drive::Drive;
+use strainwave::efficiency;
 use strainwave::presets;
 use strainwave::Error;
 
@@ -28,24 +29,19 @@ fn solve(model: &LoadedModel, psi_deg: f64, torque: f64) -> LoadedState {
     model.solve(psi_deg.to_radians(), torque, None).unwrap()
 }
 
-/// Mean cam torque over one period of the ball pattern relative to the cam.
-fn mean_driving_torque(model: &LoadedModel, torque: f64, steps: usize) -> f64 {
-    let d = &model.drive;
-    let balls = d.bearing.ball_count as f64;
-    // The cage's turn per generator turn, read off two neighbouring states.
-    let probe = model.solve(0.0, torque, None).unwrap();
-    let one = model.solve(1e-3, torque, Some(&probe)).unwrap();
-    let cage_per_psi = ((one.cage_angle - probe.cage_angle) / 1e-3).abs();
-    let period = std::f64::consts::TAU / balls / cage_per_psi;
-    let mut prev = Some(probe);
+/// Mean cam torque over the lattice of generator positions of
+/// [`strainwave::efficiency::lattice`] (ball and tooth phases both covered), each
+/// position warm-started from the previous one.
+fn mean_driving_torque(model: &LoadedModel, torque: f64, positions: usize) -> f64 {
+    let psis = efficiency::lattice(positions, efficiency::periods(model));
+    let mut prev: Option<LoadedState> = None;
     let mut sum = 0.0;
-    for i in 0..steps {
-        let psi = period * i as f64 / steps as f64;
-        let st = model.solve(psi, torque, prev.as_ref()).unwrap();
+    for psi in &psis {
+        let st = model.solve(*psi, torque, prev.as_ref()).unwrap();
         sum += st.driving_torque;
         prev = Some(st);
     }
-    sum / steps as f64
+    sum / psis.len() as f64
 }
 
 /// paper-1 at the default resolution (X_b = 4.34).
@@ -54,28 +50,23 @@ fn default_resolution() -> Drive {
     presets::find("paper-1").unwrap().load(&sets).unwrap().drive
 }
 
-#[test]
-fn virtual_work_holds_on_average_and_converges_with_refinement() {
-    let torque = 800.0;
-    let err = |d: &Drive, steps: usize| {
-        let model = LoadedModel::new(d).unwrap();
-        let u = strainwave::kinematics::gear_ratio(d).abs();
-        mean_driving_torque(&model, torque, steps) * u / torque - 1.0
-    };
-    let coarse = err(&drive(&[]), 24);
-    let fine = err(&default_resolution(), 24);
-    assert!(fine.abs() < 0.02, "default resolution: {fine:+.4}");
-    assert!(
-        fine.abs() < coarse.abs(),
-        "no convergence: {coarse:+.4} → {fine:+.4}"
-    );
+/// Relative virtual-work error of the mean cam torque.
+fn virtual_work_error(d: &Drive, torque: f64, positions: usize) -> f64 {
+    let model = LoadedModel::new(d).unwrap();
+    let u = strainwave::kinematics::gear_ratio(d).abs();
+    mean_driving_torque(&model, torque, positions) * u / torque - 1.0
 }
 
 #[test]
-fn local_energy_balance_holds_at_one_angle() {
-    // M_d = M_c (dθ_out/dψ) + dE/dψ: the cam's work goes into the output and the
-    // stored energy (central differences over ±0.01°).
-    let model = LoadedModel::new(&default_resolution()).unwrap();
+fn virtual_work_holds_on_average_over_the_generator_angle() {
+    let err = virtual_work_error(&default_resolution(), 800.0, 12);
+    assert!(err.abs() < 0.02, "default resolution: {err:+.4}");
+}
+
+/// Local energy balance M_d = M_c (dθ_out/dψ) + dE/dψ at ψ = 1.5° (central differences
+/// over ±0.01°): the relative error.
+fn local_energy_error(d: &Drive) -> f64 {
+    let model = LoadedModel::new(d).unwrap();
     let zg = model.drive.gears.teeth_flexspline as f64;
     let (p0, h, torque) = (1.5f64.to_radians(), 0.01f64.to_radians(), 800.0);
     let mid = model.solve(p0, torque, None).unwrap();
@@ -83,13 +74,30 @@ fn local_energy_balance_holds_at_one_angle() {
     let b = model.solve(p0 + h, torque, Some(&mid)).unwrap();
     let de = (b.energy - a.energy) / (2.0 * h);
     let dth = (b.windup - a.windup) / (2.0 * h);
-    let rhs = torque * (2.0 / zg - dth) + de;
-    let rel = mid.driving_torque / rhs - 1.0;
-    assert!(
-        rel.abs() < 0.005,
-        "M_d {} against {rhs}: {rel:+.4}",
-        mid.driving_torque
-    );
+    mid.driving_torque / (torque * (2.0 / zg - dth) + de) - 1.0
+}
+
+#[test]
+fn local_energy_balance_holds_and_converges_with_refinement() {
+    // The cam's work goes into the output and the stored energy; the balance is a
+    // property of the discrete model that improves as harmonics and hats are refined.
+    let coarse = local_energy_error(&drive(&[]));
+    let fine = local_energy_error(&default_resolution());
+    assert!(fine.abs() < 0.005, "default resolution: {fine:+.5}");
+    assert!(fine.abs() < coarse.abs(), "{coarse:+.5} → {fine:+.5}");
+}
+
+/// The paper presets with their own interference at the default resolution: slow
+/// (seconds per solve), so behind `cargo test --release -- --ignored`; the numbers
+/// are in docs/loaded.md.
+#[test]
+#[ignore]
+fn virtual_work_holds_on_the_paper_presets() {
+    for name in ["paper-1", "paper-2"] {
+        let d = presets::find(name).unwrap().load(&[]).unwrap().drive;
+        let err = virtual_work_error(&d, 800.0, 24);
+        assert!(err.abs() < 0.02, "{name}: {err:+.4}");
+    }
 }
 
 #[test]

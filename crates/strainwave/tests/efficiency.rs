@@ -1,0 +1,71 @@
+//! Efficiency (issue 5): energy bookkeeping, the lossless limit, and the losses'
+//! proportionality to k and f_tr, on paper-1 at reduced resolution with X_b = 4.34
+//! (almost no interference: fast solves; see docs/loaded.md).
+
+use strainwave::analysis::loaded::LoadedModel;
+use strainwave::efficiency::{self, Efficiency};
+use strainwave::presets;
+
+fn evaluate(extra: &[&str]) -> Efficiency {
+    let sets: Vec<String> = [
+        "numerics.harmonics=64",
+        "numerics.bore_hats=64",
+        "numerics.generator_positions=6",
+        "gears.shift_circular=4.34",
+    ]
+    .iter()
+    .chain(extra)
+    .map(|s| s.to_string())
+    .collect();
+    let d = presets::find("paper-1").unwrap().load(&sets).unwrap().drive;
+    let model = LoadedModel::new(&d).unwrap();
+    efficiency::evaluate(&model, 800.0, None, |_, _| {})
+        .unwrap()
+        .0
+}
+
+#[test]
+fn input_power_is_output_power_plus_both_losses() {
+    // P_in = M_in ω_h with M_in = M_d0 + L_bearing + L_mesh; P_out = M_c ω_out.
+    // They balance to the virtual-work accuracy of the mean cam torque M_d0.
+    let e = evaluate(&[]);
+    let balance = e.virtual_work_torque + e.bearing_loss + e.mesh_loss;
+    let rel = e.input_torque() / balance - 1.0;
+    assert!(
+        rel.abs() < 0.02,
+        "input {} against {balance}: {rel:+.4}",
+        e.input_torque()
+    );
+    assert!(e.bearing_loss > 0.0 && e.mesh_loss > 0.0);
+    assert!(e.eta_generator > 0.0 && e.eta_generator < 1.0);
+    assert!(e.eta_mesh > 0.0 && e.eta_mesh < 1.0);
+}
+
+#[test]
+fn no_friction_and_no_rolling_resistance_give_efficiency_one() {
+    let e = evaluate(&[
+        "bearing.rolling_resistance_k=0.0",
+        "mesh.friction_coefficient=0.0",
+    ]);
+    assert_eq!(e.bearing_loss, 0.0);
+    assert_eq!(e.mesh_loss, 0.0);
+    assert_eq!(e.eta_total(), 1.0);
+    // The power balance itself: output over input within discretisation.
+    let eta = e.virtual_work_torque / e.input_torque();
+    assert!((eta - 1.0).abs() < 0.02, "{eta}");
+}
+
+#[test]
+fn losses_are_proportional_to_k_and_to_the_friction_coefficient() {
+    // Neither k nor f_tr enters the force analysis, so the loads stay and the losses
+    // scale exactly.
+    let a = evaluate(&[]);
+    let b = evaluate(&[
+        "bearing.rolling_resistance_k=1.66e-9",
+        "mesh.friction_coefficient=0.14",
+    ]);
+    assert!((b.bearing_loss / a.bearing_loss - 2.0).abs() < 1e-9);
+    assert!((b.mesh_loss / a.mesh_loss - 2.0).abs() < 1e-9);
+    assert_eq!(a.driving_torque, b.driving_torque);
+    assert!(b.eta_generator < a.eta_generator && b.eta_mesh < a.eta_mesh);
+}
