@@ -1,27 +1,11 @@
 //! The loaded drive (MODEL.md §3–5): the output torque flows from the circular spline
 //! through the teeth and the flexspline shell into the bearing and the cam.
 //!
-//! **Status: work in progress (issue 4), not used by any command yet.** Measured with
-//! `examples/loaded.rs` and `examples/virtual_work.rs` on paper-1:
-//! - with the paper's 0.21 mm interference (X_b = 3.95) the first linearisation gives
-//!   a tooth preload of about 1.6·10⁵ N per mesh zone: the overlap on the major axis
-//!   must be taken by the balls, because the short calibrated cup cannot tilt its front
-//!   face away. Whether the paper's interference is such an overlap, and whether c′ of
-//!   ISO 6336 fits a thin-rim flexspline, is open;
-//! - with X_b = 4.34 (interference near zero) the solve converges at every generator
-//!   angle tried (4–7 rounds, 0.5 s each) since the gap is continuous through the
-//!   edges of the mesh ([`MeshSetup::contact_gap`]); but virtual work does not hold:
-//!   the cam torque from the ball forces, averaged over one ball period, is 9.52 N·m
-//!   against M_c/|U| = 8.16 N·m at 800 N·m (45 angles; +17 %) and 1.67 against
-//!   2.04 N·m at 200 N·m (24 angles; −18 %); at ψ = 0 and 0.6° a warm-started sweep
-//!   lands on a different state (7.4 N·m) than from 1.2° on (9.2–10.3 N·m, with the
-//!   tooth period). The local energy balance M_d = M_c (2/Z_g − dθ/dψ) + dE/dψ at
-//!   ψ = 1.5° (central differences over ±0.01°, `examples/virtual_work.rs`) gives
-//!   6.56 N·m on the left against 3.97 + 2.98 = 6.95 N·m on the right: the model is not
-//!   yet conservative to better than 6 %. Suspects: the ball forces are radial, so the
-//!   tangential force each ball passes from the tilted cam normal to the outer ring
-//!   (a torque ≈ M_d on the flexspline) is missing; and the tooth-force directions are
-//!   frozen at the last linearisation.
+//! Status and measurements: docs/loaded.md. In short: the solve converges on the
+//! presets; virtual work (the mean cam torque against M_c/|U|) holds to 0.5–1 % with
+//! little interference and to 3 % on paper-2 with its own; from some starts the
+//! iteration can settle on a different contact state (0.1–0.4 % in M_d at the paper's
+//! interference), because the tooth contact is not convex.
 //!
 //! Unknowns, all on Courant hats and weighed by Bubnov–Galerkin: the ball forces, the
 //! outer-ring/bore pressure (as in [`super::generator`]) and, for every flexspline
@@ -40,6 +24,11 @@
 //! k_m = c′ ∫N_m. After each solve the gaps are evaluated exactly in the new pose; the
 //! linearisation is renewed there until the exact and linear gaps of the loaded nodes
 //! agree to 1 nm, and flanks that the new pose brings into overlap join the problem.
+//! The gradient is the hat-weighted mean of pointwise gradients (the Jacobian of the
+//! Galerkin gap — with the gradient at the hat's peak alone the model lost 6 % of
+//! the energy balance); the gap is C¹ ([`crate::mesh::gap::CONTACT_SMOOTHING`]). If the
+//! rounds cycle (a contact point crossing a rounded switch), the force directions are
+//! frozen and the iteration goes on as a chord method.
 //!
 //! **Flexspline response to a tooth force.** Harmonic n of a point generalised force
 //! (F_r, F_t, M) at φ₀ has the generalised loads
@@ -116,7 +105,8 @@ pub struct LoadedModel {
     /// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
     /// factor ((1, 0) for k = 0).
     hat_trig: Vec<Vec<(f64, f64)>>,
-    /// Most linearisation rounds before [`Error::NoConvergence`] (default 30).
+    /// Most linearisation rounds before [`Error::NoConvergence`] (default 60: the
+    /// chord rounds after a cycle converge linearly).
     pub max_rounds: usize,
     /// Rounding width of the contact gap's max/min switches, m
     /// ([`crate::mesh::gap::CONTACT_SMOOTHING`] by default).
@@ -333,7 +323,7 @@ impl LoadedModel {
             torsion,
             layer: drive.mesh.tooth_pair_stiffness_n_per_mm_um * 1e9,
             races: (outer - generator.ball_diameter, outer),
-            max_rounds: 30,
+            max_rounds: 60,
             contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
             hat_trig,
             generator,

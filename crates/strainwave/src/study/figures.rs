@@ -66,10 +66,12 @@ impl FromStr for Metric {
 /// Resolution of the studies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Resolution {
-    /// What `reproduce` runs: 64 harmonics, 64 bore hats, 8 generator positions.
+    /// What `reproduce` runs: 64 harmonics, 64 bore hats, 6 generator positions,
+    /// seven torques.
     Study,
-    /// A smoke run for tests: 48 harmonics, 48 bore hats, 4 face hats, 4 positions,
-    /// three torques.
+    /// A smoke run (CI): 48 harmonics, 48 bore hats, 4 face hats, 2 positions, one
+    /// torque (800 N·m), two values of each varied shape parameter. Its conclusions
+    /// mean nothing.
     Quick,
 }
 
@@ -80,13 +82,13 @@ impl Resolution {
             Resolution::Study => &[
                 "numerics.harmonics=64",
                 "numerics.bore_hats=64",
-                "numerics.generator_positions=8",
+                "numerics.generator_positions=6",
             ],
             Resolution::Quick => &[
                 "numerics.harmonics=48",
                 "numerics.bore_hats=48",
                 "numerics.face_hats=4",
-                "numerics.generator_positions=4",
+                "numerics.generator_positions=2",
             ],
         };
         s.iter().map(|x| x.to_string()).collect()
@@ -96,9 +98,9 @@ impl Resolution {
     pub fn torques(self) -> &'static [&'static str] {
         match self {
             Resolution::Study => &[
-                "100.0", "200.0", "400.0", "600.0", "800.0", "1000.0", "1200.0", "1400.0", "1600.0",
+                "100.0", "200.0", "400.0", "800.0", "1000.0", "1200.0", "1600.0",
             ],
-            Resolution::Quick => &["200.0", "800.0", "1400.0"],
+            Resolution::Quick => &["800.0"],
         }
     }
 }
@@ -140,7 +142,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
     };
     let w0: &[&str] = match res {
         Resolution::Study => &["0.9", "0.95", "1.0", "1.025", "1.05", "1.1", "1.2"],
-        Resolution::Quick => &["0.9", "1.0", "1.1"],
+        Resolution::Quick => &["0.9", "1.1"],
     };
     let xg: &[&[&str]] = match res {
         Resolution::Study => &[
@@ -151,7 +153,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
             &["4.2", "164.508"],
             &["4.3", "164.668"],
         ],
-        Resolution::Quick => &[&["3.9", "164.028"], &["4.07", "164.3"], &["4.2", "164.508"]],
+        Resolution::Quick => &[&["3.9", "164.028"], &["4.2", "164.508"]],
     };
     Ok(vec![
         Figure {

@@ -174,12 +174,14 @@ impl Study {
             }
         }
         let mut d = drive::load(base, &sets)?.drive;
-        let unloaded = Unloaded::solve(&d, 0.0)?;
+        let mut unloaded = Unloaded::solve(&d, 0.0)?;
         if let Some(target) = self.hold_interference {
             let x = d.gears.shift_circular;
             d.gears.shift_circular =
                 unloaded.calibrate_circular_shift(&d, target, x - 1.5, x + 1.5)?;
             d.validate()?;
+            // The unloaded state keeps the geometry it was solved with.
+            unloaded = Unloaded::solve(&d, 0.0)?;
         }
         let inter = unloaded.interference(&d)?.value;
         Ok((d, inter))
