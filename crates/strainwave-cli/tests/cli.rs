@@ -229,3 +229,168 @@ fn deform_json_has_the_documented_keys_and_plots_are_written() {
         .failure()
         .stderr(predicate::str::contains("--step-deg"));
 }
+
+/// Fast loaded-drive overrides: reduced resolution, interference removed.
+const FAST: [&str; 8] = [
+    "--set",
+    "numerics.harmonics=48",
+    "--set",
+    "numerics.bore_hats=48",
+    "--set",
+    "gears.shift_circular=4.34",
+    "--set",
+    "numerics.generator_positions=2",
+];
+
+#[test]
+fn analyze_json_has_the_issue_keys_and_writes_the_plots() {
+    let dir = std::env::temp_dir().join(format!("sw-analyze-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    let mut args = vec![
+        "analyze",
+        "--preset",
+        "paper-1",
+        "--torque",
+        "400",
+        "--angle-deg",
+        "1",
+        "--json",
+        "--plot",
+        d,
+    ];
+    args.extend(FAST);
+    let v = json(&args);
+    for k in [
+        "driving_torque_nm",
+        "driving_torque_virtual_work_nm",
+        "windup_deg",
+        "bore_contact",
+        "contact_zone_deg",
+    ] {
+        assert!(!v[k].is_null(), "{k} missing");
+    }
+    assert!((v["driving_torque_virtual_work_nm"].as_f64().unwrap() - 400.0 / 98.0).abs() < 1e-9);
+    let ball = &v["balls"][0];
+    assert!(
+        ball["angle_deg"].is_number()
+            && ball["load_n"].is_number()
+            && ball["deflection_um"].is_number()
+    );
+    let tooth = &v["teeth"][0];
+    for k in ["index", "angle_deg", "flank", "samples"] {
+        assert!(!tooth[k].is_null(), "teeth[0].{k} missing");
+    }
+    assert!(
+        tooth["samples"][0]["z_mm"].is_number() && tooth["samples"][0]["load_n_per_mm"].is_number()
+    );
+    for k in ["method", "iterations", "residual"] {
+        assert!(!v["solver"][k].is_null(), "solver.{k} missing");
+    }
+    let overrides = v["drive"]["overrides"].as_array().unwrap();
+    assert!(
+        overrides.iter().any(|o| o == "load.output_torque_nm=400.0"),
+        "{overrides:?}"
+    );
+    for f in [
+        "ball-loads.svg",
+        "tooth-load-map.svg",
+        "deformed.svg",
+        "bore-pressure.svg",
+    ] {
+        assert!(dir.join(f).is_file(), "{f} not written");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn efficiency_json_has_the_issue_keys() {
+    let mut args = vec!["efficiency", "--preset", "paper-1", "--json"];
+    args.extend(FAST);
+    let v = json(&args);
+    for k in [
+        "eta_generator",
+        "eta_mesh",
+        "eta_total",
+        "loss_bearing_nm",
+        "loss_mesh_nm",
+    ] {
+        let x = v[k].as_f64().unwrap_or(f64::NAN);
+        assert!(x.is_finite() && x >= 0.0, "{k} = {x}");
+    }
+    assert_eq!(v["eta_generator_ripple"].as_array().map(Vec::len), Some(2));
+    let (h, m, t) = (
+        v["eta_generator"].as_f64().unwrap(),
+        v["eta_mesh"].as_f64().unwrap(),
+        v["eta_total"].as_f64().unwrap(),
+    );
+    assert!((h * m - t).abs() < 1e-12);
+}
+
+#[test]
+fn sweep_writes_tidy_csv_named_by_dotted_keys() {
+    let dir = std::env::temp_dir().join(format!("sw-sweep-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    let mut args = vec![
+        "sweep",
+        "--preset",
+        "paper-1",
+        "--vary",
+        "load.output_torque_nm=300,600",
+        "--out",
+        d,
+        "--threads",
+        "2",
+    ];
+    args.extend(FAST);
+    sw().args(&args).assert().success();
+    let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap();
+    assert!(
+        header.starts_with("load.output_torque_nm,shift_circular,interference_mm,eta_generator"),
+        "{header}"
+    );
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 2);
+    assert!(
+        rows[0].starts_with("300")
+            && rows[1].starts_with("600")
+            && rows.iter().all(|r| r.ends_with(",ok"))
+    );
+    assert!(dir.join("sweep.svg").is_file());
+    // One thread gives the same rows.
+    let mut one = args.clone();
+    let n = one.len();
+    one[n - FAST.len() - 1] = "1";
+    sw().args(&one).assert().success();
+    assert_eq!(std::fs::read_to_string(dir.join("sweep.csv")).unwrap(), csv);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_sweep_and_load_arguments_are_named() {
+    sw().args([
+        "sweep",
+        "--preset",
+        "paper-1",
+        "--vary",
+        "gears.shift_circular=3:1:1",
+    ])
+    .assert()
+    .failure()
+    .stderr(predicate::str::contains("--vary"));
+    sw().args([
+        "sweep",
+        "--preset",
+        "paper-1",
+        "--vary",
+        "gears.no_such_key=1,2",
+    ])
+    .assert()
+    .failure()
+    .stderr(predicate::str::contains("no_such_key"));
+    sw().args(["analyze", "--preset", "paper-1", "--torque", "-5"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("--torque"));
+}

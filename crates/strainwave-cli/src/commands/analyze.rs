@@ -61,7 +61,7 @@ pub struct Args {
     #[command(flatten)]
     pub drive: DriveArgs,
     /// Output torque M_c, N·m (overrides `load.output_torque_nm`).
-    #[arg(long, value_name = "N·m")]
+    #[arg(long, value_name = "N·m", allow_negative_numbers = true)]
     pub torque: Option<f64>,
     /// Generator angle ψ, degrees.
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]

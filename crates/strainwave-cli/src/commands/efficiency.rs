@@ -15,7 +15,7 @@ pub struct Args {
     #[command(flatten)]
     pub drive: DriveArgs,
     /// Output torque M_c, N·m (overrides `load.output_torque_nm`).
-    #[arg(long, value_name = "N·m")]
+    #[arg(long, value_name = "N·m", allow_negative_numbers = true)]
     pub torque: Option<f64>,
     #[command(flatten)]
     pub load: LoadArgs,
