@@ -132,7 +132,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
             "cage_angle_deg": deg(st.cage_angle),
             "driving_torque_nm": st.driving_torque,
             "driving_torque_virtual_work_nm": sm.virtual_work_torque,
-            "driving_torque_error": sm.virtual_work_error(st.driving_torque),
+            "driving_torque_error": (sm.virtual_work_torque > 0.0).then(|| sm.virtual_work_error(st.driving_torque)),
             "driving_torque_note": "virtual work holds for the mean over the generator angle; at one angle M_d ripples with the teeth and balls",
             "windup_deg": deg(st.windup),
             "rim_windup_deg": deg(st.rim_windup),
@@ -166,12 +166,19 @@ pub fn run(a: &Args) -> miette::Result<String> {
         a.angle_deg
     );
     outln!(out);
+    let relative = if sm.virtual_work_torque > 0.0 {
+        format!(
+            "{:+.2} % at this angle; ",
+            100.0 * sm.virtual_work_error(st.driving_torque)
+        )
+    } else {
+        String::new()
+    };
     outln!(
         out,
-        "driving torque M_d = {:.4} N·m; virtual work M_c/|U| = {:.4} N·m ({:+.2} % at this angle; the balance holds for the mean over ψ)",
+        "driving torque M_d = {:.4} N·m; virtual work M_c/|U| = {:.4} N·m ({relative}the balance holds for the mean over ψ)",
         st.driving_torque,
         sm.virtual_work_torque,
-        100.0 * sm.virtual_work_error(st.driving_torque)
     );
     outln!(
         out,
