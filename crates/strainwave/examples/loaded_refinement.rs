@@ -14,11 +14,16 @@ fn row(sets: &[&str]) -> Result<String, strainwave::Error> {
     let mid = model.solve(p0, torque, None)?;
     let a = model.solve(p0 - h, torque, Some(&mid))?;
     let b = model.solve(p0 + h, torque, Some(&mid))?;
-    let balance = torque * (2.0 / zg - (b.windup - a.windup) / (2.0 * h)) + (b.energy - a.energy) / (2.0 * h);
+    let balance =
+        torque * (2.0 / zg - (b.windup - a.windup) / (2.0 * h)) + (b.energy - a.energy) / (2.0 * h);
     let pmax = mid.ball_loads.iter().fold(0.0f64, |m, &p| m.max(p));
     Ok(format!(
         "| {} | {:.4} | {:.5} | {:.1} | {:+.2} % |",
-        if sets.is_empty() { "defaults".to_string() } else { sets.join(", ") },
+        if sets.is_empty() {
+            "defaults".to_string()
+        } else {
+            sets.join(", ")
+        },
         mid.driving_torque,
         mid.windup.to_degrees() * 60.0,
         pmax,

@@ -384,3 +384,163 @@ fn c8(figs: &[FigureRows]) -> Conclusion {
         held: Some(ok),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! The criteria themselves, on synthetic results: each must say "held" for data
+    //! shaped like the paper's finding and "not held" for data that contradict it.
+    use super::super::figures::{paper_figures, Resolution};
+    use super::super::Point;
+    use super::*;
+    use crate::efficiency::Efficiency;
+
+    fn eff(torque: f64, eta_h: f64, eta_m: f64) -> Efficiency {
+        Efficiency {
+            torque,
+            positions: Vec::new(),
+            driving_torque: torque / 98.0,
+            virtual_work_torque: torque / 98.0,
+            bearing_loss: 0.0,
+            mesh_loss: 0.0,
+            eta_generator: eta_h,
+            eta_mesh: eta_m,
+            periods: (0.48, 0.03),
+        }
+    }
+
+    /// Rows of a figure's grid with efficiencies from `f(point values)`.
+    fn rows(fig: &Figure, f: &dyn Fn(&[String]) -> (f64, f64)) -> Vec<Row> {
+        fig.study
+            .points()
+            .into_iter()
+            .map(|p: Point| {
+                let torque = fig
+                    .study
+                    .keys()
+                    .iter()
+                    .position(|k| *k == TORQUE_KEY)
+                    .and_then(|i| p.values[i].parse().ok())
+                    .unwrap_or(800.0);
+                let (h, m) = f(&p.values);
+                Row {
+                    point: p,
+                    shift_circular: 3.95,
+                    interference: 0.191e-3,
+                    result: Ok(eff(torque, h, m)),
+                }
+            })
+            .collect()
+    }
+
+    fn verdicts(f: &dyn Fn(&str, &[String]) -> (f64, f64)) -> Vec<Option<bool>> {
+        let figs = paper_figures(Resolution::Study).unwrap();
+        let all: Vec<Vec<Row>> = figs
+            .iter()
+            .map(|fig| rows(fig, &|v| f(fig.id, v)))
+            .collect();
+        let fr: Vec<FigureRows> = figs
+            .iter()
+            .zip(&all)
+            .map(|(figure, rows)| FigureRows { figure, rows })
+            .collect();
+        evaluate(&fr).into_iter().map(|c| c.held).collect()
+    }
+
+    /// Efficiencies shaped like the paper's findings.
+    fn paper_like(id: &str, v: &[String]) -> (f64, f64) {
+        let num = |i: usize| v[i].trim_matches('"').parse::<f64>().unwrap_or(0.0);
+        match id {
+            // η_H(M): rises fast, peaks at 1200 N·m, dips a little.
+            "fig2" | "fig3" | "fig4" => {
+                let m = num(if id == "fig3" {
+                    0
+                } else if id == "fig4" {
+                    2
+                } else {
+                    1
+                });
+                let h = 0.85 - 0.25 * (-m / 200.0).exp() - 3e-5 * (m - 1200.0).max(0.0);
+                (h, 0.98)
+            }
+            // Falls with w_0.
+            "fig5" => (0.9 - 0.1 * num(0), 0.98),
+            // Falls with U.
+            "fig6" => {
+                let u = match v[0].as_str() {
+                    "ratio-69" => 69.0,
+                    "ratio-99" => 99.0,
+                    _ => 129.0,
+                };
+                (0.95 - u / 1000.0, 0.98)
+            }
+            // η_mesh peaks near 1.0–1.05; more load helps above 1.025, hurts below.
+            "fig7" => {
+                let (m, w) = (num(0), num(1));
+                let peak = if m > 1000.0 { 1.05 } else { 1.025 };
+                (
+                    0.8,
+                    0.99 - (w - peak).powi(2) + 0.001 * (m / 1400.0) * (w - 1.025),
+                )
+            }
+            // Rises with X_g.
+            "fig8" => (0.8, 0.9 + 0.01 * num(1)),
+            _ => (0.8, 0.98),
+        }
+    }
+
+    #[test]
+    fn paper_shaped_results_hold_every_conclusion() {
+        let v = verdicts(&paper_like);
+        assert_eq!(v, vec![Some(true); 8], "{v:?}");
+    }
+
+    #[test]
+    fn contradicting_results_are_not_held() {
+        // Flip each trend: η_H monotone in load, rising with w_0 and U; η_mesh falling
+        // with X_g, its peak at the edge, and a large cam-shape effect.
+        let v = verdicts(&|id, vals| {
+            let (h, m) = paper_like(id, vals);
+            let num = |i: usize| vals[i].trim_matches('"').parse::<f64>().unwrap_or(0.0);
+            match id {
+                "fig2" | "fig3" => (0.5 + 0.0002 * num(if id == "fig3" { 0 } else { 1 }), m),
+                "fig4" => (
+                    if vals[0] == "cos2" { h - 0.1 } else { h },
+                    if vals[0] == "cos2" { 0.9 } else { 0.98 },
+                ),
+                "fig5" => (0.5 + 0.1 * num(0), m),
+                "fig6" => (1.0 - h, m),
+                "fig7" => (h, 0.9 + 0.05 * num(1) - 0.00001 * num(0) * (num(1) - 1.025)),
+                "fig8" => (h, 1.0 - 0.01 * num(1)),
+                _ => (h, m),
+            }
+        });
+        // Conclusion 1 is about virtual work, untouched here.
+        assert_eq!(v[0], Some(true));
+        for (i, x) in v.iter().enumerate().skip(1) {
+            assert_eq!(
+                *x,
+                Some(false),
+                "conclusion {} held for contradicting data",
+                i + 1
+            );
+        }
+    }
+
+    #[test]
+    fn a_failed_point_leaves_its_conclusion_unevaluated() {
+        let figs = paper_figures(Resolution::Study).unwrap();
+        let mut all: Vec<Vec<Row>> = figs
+            .iter()
+            .map(|fig| rows(fig, &|v| paper_like(fig.id, v)))
+            .collect();
+        all[6][0].result = Err("did not converge".into());
+        let fr: Vec<FigureRows> = figs
+            .iter()
+            .zip(&all)
+            .map(|(figure, rows)| FigureRows { figure, rows })
+            .collect();
+        let c = evaluate(&fr);
+        assert_eq!(c[7].held, None, "{}", c[7].evidence);
+        assert_eq!(c[0].held, Some(false), "a failed point fails conclusion 1");
+    }
+}
