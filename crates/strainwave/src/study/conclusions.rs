@@ -432,7 +432,10 @@ mod tests {
             .collect()
     }
 
-    fn verdicts(f: &dyn Fn(&str, &[String]) -> (f64, f64)) -> Vec<Option<bool>> {
+    /// Synthetic (η_H, η_mesh) of a figure's point.
+    type Synthetic<'a> = &'a dyn Fn(&str, &[String]) -> (f64, f64);
+
+    fn verdicts(f: Synthetic) -> Vec<Option<bool>> {
         let figs = paper_figures(Resolution::Study).unwrap();
         let all: Vec<Vec<Row>> = figs
             .iter()
