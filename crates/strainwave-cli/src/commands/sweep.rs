@@ -26,9 +26,9 @@ pub struct Args {
     /// Folder for sweep.csv and sweep.svg (created if needed).
     #[arg(long, value_name = "DIR", default_value = "sweep")]
     pub out: PathBuf,
-    /// What the plot shows.
+    /// What the plot shows (the CSV has all of them).
     #[arg(long, value_name = "eta-generator|eta-mesh|eta-total", default_value = "eta-generator", value_parser = parse_metric)]
-    pub plot: Metric,
+    pub metric: Metric,
     /// Worker threads (default: one per core).
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
@@ -67,7 +67,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
     }
     let rows = studies::run(&[&study], a.threads, "sweep points")?.remove(0);
     ensure_dir(&a.out)?;
-    let paths = studies::write(&a.out, "sweep", &study, &rows, a.plot, "Sweep", None)?;
+    let paths = studies::write(&a.out, "sweep", &study, &rows, a.metric, "Sweep", None)?;
     let failed = rows.iter().filter(|r| r.result.is_err()).count();
     let mut out = String::new();
     outln!(
