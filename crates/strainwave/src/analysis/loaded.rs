@@ -935,6 +935,39 @@ mod tests {
     }
 
     #[test]
+    fn closed_form_slope_of_the_loaded_field_matches_finite_differences() {
+        let d = crate::presets::find("paper-1")
+            .unwrap()
+            .load(&[
+                "numerics.harmonics=48".into(),
+                "numerics.bore_hats=48".into(),
+                "gears.shift_circular=4.34".into(),
+            ])
+            .unwrap()
+            .drive;
+        let model = LoadedModel::new(&d).unwrap();
+        let st = model.solve(0.3f64.to_radians(), 800.0, None).unwrap();
+        let field = model.deformation(&st);
+        let h = 1e-5;
+        for (phi, z) in [(0.1, 0.0), (0.9, 0.012), (2.0, 0.03), (-1.2, 0.021)] {
+            let s = field.slope(phi, z);
+            let (a, b) = (field.at(phi + h, z), field.at(phi - h, z));
+            let fd = [
+                (a.w - b.w) / (2.0 * h),
+                (a.v - b.v) / (2.0 * h),
+                (a.u - b.u) / (2.0 * h),
+                (a.rotation - b.rotation) / (2.0 * h),
+            ];
+            for (x, y) in [s.w, s.v, s.u, s.rotation].iter().zip(fd) {
+                assert!(
+                    (x - y).abs() < 1e-6 * y.abs().max(1e-6),
+                    "φ = {phi}, z = {z}: {x} {y}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn contact_gap_is_the_flank_gap_in_mesh_and_the_radial_clearance_out_of_it() {
         let d = crate::presets::find("paper-1")
             .unwrap()
