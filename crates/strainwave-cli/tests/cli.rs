@@ -394,3 +394,28 @@ fn bad_sweep_and_load_arguments_are_named() {
         .failure()
         .stderr(predicate::str::contains("--torque"));
 }
+
+#[test]
+fn stiffness_windup_grows_with_torque() {
+    let mut args = vec![
+        "stiffness",
+        "--preset",
+        "paper-1",
+        "--max-torque",
+        "800",
+        "--steps",
+        "2",
+        "--json",
+    ];
+    args.extend(FAST);
+    let v = json(&args);
+    let pts = v["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 3);
+    let w: Vec<f64> = pts
+        .iter()
+        .map(|p| p["windup_deg"].as_f64().unwrap())
+        .collect();
+    assert!(w[0].abs() < 1e-9 && w[1] > 0.0 && w[2] > w[1], "{w:?}");
+    assert!(pts[0]["secant_stiffness_nm_per_arcmin"].is_null());
+    assert!(pts[2]["secant_stiffness_nm_per_arcmin"].as_f64().unwrap() > 0.0);
+}
