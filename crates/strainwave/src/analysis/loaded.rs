@@ -537,6 +537,7 @@ impl LoadedModel {
         }
         let mut last_error = f64::INFINITY;
         let mut frozen = false;
+        let mut frozen_rounds = 0usize;
         let mut before_last = f64::INFINITY;
         for round in 1..=self.max_rounds {
             let (field, rim) = self.field(
@@ -661,7 +662,7 @@ impl LoadedModel {
             };
             let warm = previous.as_ref().filter(|p| p.forces.len() == n);
             let sol = problem.solve_from(&g.options, warm)?;
-            forces = sol.forces.clone();
+            let reference = (std::mem::replace(&mut forces, sol.forces.clone()), theta);
             theta = sol.free[2];
             // Exact gaps in the new pose against the linear ones.
             lin_prev = lin.iter().map(|l| Some(*l)).collect();
@@ -701,6 +702,23 @@ impl LoadedModel {
                 // the force directions and gradients (a chord iteration; the gaps are
                 // still exact at each reference).
                 frozen = true;
+            }
+            if frozen {
+                frozen_rounds += 1;
+            }
+            if !converged
+                && frozen_rounds > 3
+                && err > 0.5 * last_error
+                && joined == 0
+                && reference.0.len() == forces.len()
+            {
+                // The chord iteration itself does not contract: relax the next
+                // reference state halfway back. The force directions are frozen, so
+                // the blend of two states is itself a state of the same linear model.
+                for (f, r) in forces.iter_mut().zip(&reference.0) {
+                    *f = 0.5 * (*f + r);
+                }
+                theta = 0.5 * (theta + reference.1);
             }
             for node in fresh {
                 nodes.push(node);
