@@ -215,27 +215,12 @@ pub fn run(a: &Args) -> miette::Result<String> {
         sol.residual
     );
     outln!(out);
-    outln!(
-        out,
-        "{:>9} {:>10} {:>12}",
-        "ball at°",
-        "load, N",
-        "approach, µm"
+    crate::plots::ball_table(
+        &mut out,
+        &st.ball_angles,
+        &st.ball_loads,
+        &sm.ball_deflections,
     );
-    for ((t, p), d) in st
-        .ball_angles
-        .iter()
-        .zip(&st.ball_loads)
-        .zip(&sm.ball_deflections)
-    {
-        outln!(
-            out,
-            "{:>9.2} {:>10.2} {:>12.3}",
-            deg(*t).rem_euclid(360.0),
-            p,
-            d * 1e6
-        );
-    }
     outln!(out);
     outln!(
         out,
@@ -276,20 +261,11 @@ fn plot(
 ) -> miette::Result<Vec<PathBuf>> {
     ensure_dir(dir)?;
     let draw = |e: strainwave_report::PlotError| miette::miette!("{e}");
-    let mut balls: Vec<(f64, f64)> = st
-        .ball_angles
-        .iter()
-        .zip(&st.ball_loads)
-        .map(|(t, p)| (t.to_degrees().rem_euclid(360.0), *p))
-        .collect();
-    balls.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let svg_balls = Plot::new(
-        format!("Ball loads, M_c = {} N·m", st.torque),
-        "angle from the major axis, deg",
-        "ball load, N",
-    )
-    .svg(&[Series::marked("ball load", balls)])
-    .map_err(draw)?;
+    let svg_balls = crate::plots::ball_loads_svg(
+        &format!("Ball loads, M_c = {} N·m", st.torque),
+        &st.ball_angles,
+        &st.ball_loads,
+    )?;
 
     // Tooth load map: one column per loaded flank (working above, opposite below the
     // middle line would hide overlaps, so the flanks are summed per tooth), one row per
@@ -349,19 +325,7 @@ fn plot(
     .equal()
     .svg(&series)
     .map_err(draw)?;
-    let bore: Vec<(f64, f64)> = st
-        .hat_angles
-        .iter()
-        .zip(&sm.bore_pressure)
-        .map(|(t, p)| (t.to_degrees(), p * 1e-3))
-        .collect();
-    let svg_bore = Plot::new(
-        "Outer ring on the flexspline bore",
-        "angle from the major axis, deg",
-        "line pressure, N/mm",
-    )
-    .svg(&[Series::marked("bore pressure", bore)])
-    .map_err(draw)?;
+    let svg_bore = crate::plots::bore_pressure_svg(&st.hat_angles, &sm.bore_pressure)?;
     Ok(vec![
         write_atomic(&dir.join("ball-loads.svg"), svg_balls.as_bytes())?,
         write_atomic(&dir.join("tooth-load-map.svg"), svg_map.as_bytes())?,

@@ -206,27 +206,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
         st.sizing_iterations
     );
     outln!(out);
-    outln!(
-        out,
-        "{:>9} {:>10} {:>12}",
-        "ball at°",
-        "load, N",
-        "approach, µm"
-    );
-    for ((t, p), d) in st
-        .ball_angles
-        .iter()
-        .zip(&st.ball_loads)
-        .zip(&st.ball_approach)
-    {
-        outln!(
-            out,
-            "{:>9.2} {:>10.2} {:>12.3}",
-            t.to_degrees().rem_euclid(360.0),
-            p,
-            d * 1e6
-        );
-    }
+    crate::plots::ball_table(&mut out, &st.ball_angles, &st.ball_loads, &st.ball_approach);
     outln!(out);
     outln!(
         out,
@@ -315,34 +295,12 @@ fn plot(
         .equal()
         .svg(&series)
         .map_err(|e| miette::miette!("{e}"))?;
-    let mut balls: Vec<(f64, f64)> = st
-        .ball_angles
-        .iter()
-        .zip(&st.ball_loads)
-        .map(|(t, p)| (t.to_degrees().rem_euclid(360.0), *p))
-        .collect();
-    balls.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let svg2 = Plot::new(
+    let svg2 = crate::plots::ball_loads_svg(
         "Ball loads around the bearing",
-        "angle from the major axis, deg",
-        "ball load, N",
-    )
-    .svg(&[Series::marked("ball load", balls)])
-    .map_err(|e| miette::miette!("{e}"))?;
-    let pressure = u.model.bore_pressure(st);
-    let bore: Vec<(f64, f64)> = st
-        .hat_angles
-        .iter()
-        .zip(&pressure)
-        .map(|(t, p)| (t.to_degrees(), p * 1e-3))
-        .collect();
-    let svg3 = Plot::new(
-        "Outer ring on the flexspline bore",
-        "angle from the major axis, deg",
-        "line pressure, N/mm",
-    )
-    .svg(&[Series::marked("bore pressure", bore)])
-    .map_err(|e| miette::miette!("{e}"))?;
+        &st.ball_angles,
+        &st.ball_loads,
+    )?;
+    let svg3 = crate::plots::bore_pressure_svg(&st.hat_angles, &u.model.bore_pressure(st))?;
     let _ = angles;
     Ok(vec![
         write_atomic(&dir.join("deformed.svg"), svg1.as_bytes())?,
