@@ -79,6 +79,23 @@ pub enum Error {
         changes: usize,
     },
 
+    /// The loaded drive's repeated linearisation of the tooth gaps did not settle.
+    #[error(
+        "the tooth-contact linearisation did not converge in {rounds} rounds at generator \
+         angle {psi_deg:.4}° under {torque_nm} N·m (exact and linearised tooth gaps still \
+         differ by {gap_error_um:.4} µm; the limit is 0.001 µm)"
+    )]
+    LinearisationNoConvergence {
+        /// Rounds done.
+        rounds: usize,
+        /// Generator angle, degrees.
+        psi_deg: f64,
+        /// Output torque, N·m.
+        torque_nm: f64,
+        /// Largest difference of exact and linearised gaps in the last round, µm.
+        gap_error_um: f64,
+    },
+
     /// The drive has no tooth engagement at all, so no interference is defined.
     #[error("no flexspline tooth engages the circular spline: {detail}")]
     NoEngagement {

@@ -199,14 +199,15 @@ fn non_convergence_is_a_typed_error() {
     let mut model = LoadedModel::new(&drive(&[])).unwrap();
     model.max_rounds = 1;
     match model.solve(0.0, 800.0, None) {
-        Err(Error::NoConvergence {
-            iterations,
-            residual,
-            ..
+        Err(Error::LinearisationNoConvergence {
+            rounds,
+            gap_error_um,
+            psi_deg,
+            torque_nm,
         }) => {
-            assert_eq!(iterations, 1);
-            assert!(residual > 0.0 && residual.is_finite());
+            assert_eq!((rounds, psi_deg, torque_nm), (1, 0.0, 800.0));
+            assert!(gap_error_um > 0.0 && gap_error_um.is_finite());
         }
-        other => panic!("expected NoConvergence, got {other:?}"),
+        other => panic!("expected LinearisationNoConvergence, got {other:?}"),
     }
 }

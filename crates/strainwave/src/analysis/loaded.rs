@@ -105,7 +105,7 @@ pub struct LoadedModel {
     /// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
     /// factor ((1, 0) for k = 0).
     hat_trig: Vec<Vec<(f64, f64)>>,
-    /// Most linearisation rounds before [`Error::NoConvergence`] (default 60: the
+    /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default 60: the
     /// chord rounds after a cycle converge linearly).
     pub max_rounds: usize,
     /// Rounding width of the contact gap's max/min switches, m
@@ -764,11 +764,11 @@ impl LoadedModel {
                 });
             }
         }
-        Err(Error::NoConvergence {
-            method: "tooth-contact linearisation".into(),
-            iterations: self.max_rounds,
-            residual: last_error,
-            changes: 0,
+        Err(Error::LinearisationNoConvergence {
+            rounds: self.max_rounds,
+            psi_deg: psi.to_degrees(),
+            torque_nm: torque,
+            gap_error_um: last_error * 1e6,
         })
     }
 
