@@ -690,11 +690,6 @@ impl LoadedModel {
             // Flanks that the new pose brings into overlap join.
             let fresh = self.flanks_below(&setup, &field, &nodes, 0.0);
             let joined = fresh.len();
-            if std::env::var_os("SW_DEBUG").is_some() {
-                let max_ball = forces[..nb].iter().copied().fold(0.0, f64::max);
-                let teeth: f64 = forces[nb + nh..].iter().sum();
-                eprintln!("round {round}: max ball {max_ball:.0} N, teeth {teeth:.0} N, err {err:.3e}, joined {joined}, nodes {}, theta {theta:.6e}", nodes.len());
-            }
             let converged = err < LINEAR_TOL && joined == 0;
             if !converged && round >= 4 && err > 0.9 * before_last {
                 // Contact points that jump between the flank and the tip corner make
