@@ -539,15 +539,22 @@ impl LoadedModel {
         let mut frozen = false;
         let mut frozen_rounds = 0usize;
         let mut before_last = f64::INFINITY;
+        // The field checked after a solve, when the next round starts from that state.
+        let mut carried: Option<(Cached, f64)> = None;
         for round in 1..=self.max_rounds {
-            let (field, rim) = self.field(
-                &forces[nb..nb + nh],
-                &lin_prev,
-                &forces[nb + nh..],
-                &nodes,
-                theta,
-            );
-            let field = Cached::new(&field);
+            let (field, rim) = match carried.take() {
+                Some(c) => c,
+                None => {
+                    let (f, rim) = self.field(
+                        &forces[nb..nb + nh],
+                        &lin_prev,
+                        &forces[nb + nh..],
+                        &nodes,
+                        theta,
+                    );
+                    (Cached::new(f), rim)
+                }
+            };
             let setup = self.setup(psi, rim);
             // Candidates: current nodes plus every flank whose gap is small.
             if round == 1 || nodes.is_empty() {
@@ -673,7 +680,7 @@ impl LoadedModel {
                 &nodes,
                 theta,
             );
-            let field = Cached::new(&field);
+            let field = Cached::new(field);
             let setup = self.setup(psi, rim);
             let mut err: f64 = 0.0;
             for (a, &node) in nodes.iter().enumerate() {
@@ -701,12 +708,12 @@ impl LoadedModel {
             if frozen {
                 frozen_rounds += 1;
             }
-            if !converged
+            let relax = !converged
                 && frozen_rounds > 3
                 && err > 0.5 * last_error
                 && joined == 0
-                && reference.0.len() == forces.len()
-            {
+                && reference.0.len() == forces.len();
+            if relax {
                 // The chord iteration itself does not contract: relax the next
                 // reference state halfway back. The force directions are frozen, so
                 // the blend of two states is itself a state of the same linear model.
@@ -757,6 +764,10 @@ impl LoadedModel {
                     rounds: round,
                     linearisation_error: err,
                 });
+            }
+            // Unless relaxed, the state just checked is the next round's reference.
+            if !relax {
+                carried = Some((field, rim));
             }
         }
         Err(Error::LinearisationNoConvergence {
@@ -835,14 +846,15 @@ impl LoadedModel {
 
 /// A displacement field that remembers the points it was asked for: within one
 /// linearisation round the same tooth sections are evaluated many times (both flanks,
-/// the finite differences, the quadrature of neighbouring hats).
+/// the finite differences, the quadrature of neighbouring hats), and the field checked
+/// after a solve is the reference of the next round.
 struct Cached<'a> {
-    inner: &'a dyn DisplacementField,
+    inner: LoadedField<'a>,
     memo: std::cell::RefCell<std::collections::HashMap<(u64, u64), MidSurface>>,
 }
 
 impl<'a> Cached<'a> {
-    fn new(inner: &'a dyn DisplacementField) -> Self {
+    fn new(inner: LoadedField<'a>) -> Self {
         Cached {
             inner,
             memo: Default::default(),

@@ -100,6 +100,24 @@ mod tests {
     }
 
     #[test]
+    fn profile_angle_is_the_involute_angle_between_the_tip_circles() {
+        // paper-1: r_b = m z cos α / 2, tips 164.3 and 163.8 mm (preset choices).
+        let d = crate::presets::find("paper-1")
+            .unwrap()
+            .load(&[
+                "numerics.harmonics=32".into(),
+                "numerics.bore_hats=32".into(),
+            ])
+            .unwrap()
+            .drive;
+        let model = LoadedModel::new(&d).unwrap();
+        let rb = 0.8e-3 * 196.0 * 20f64.to_radians().cos() / 2.0;
+        let r = 0.25 * (164.3e-3 + 163.8e-3);
+        assert!((profile_angle(&model) - (rb / r).acos()).abs() < 1e-12);
+        assert!((profile_angle(&model).to_degrees() - 26.08).abs() < 0.01);
+    }
+
+    #[test]
     fn efficiency_is_one_without_friction_work() {
         assert_eq!(mesh_efficiency(2.0, 0.0), 1.0);
         assert!((mesh_efficiency(0.97, 0.03) - 0.97).abs() < 1e-15);
