@@ -184,7 +184,7 @@ mod tests {
             load1: vec![q; 6],
         };
         let exact = q * 0.030 * (w0 * ((2.0 * p1).cos() - (2.0 * p0).cos())).abs() / cos_a;
-        let got = sliding_work(&NODES, cos_a, &[path.clone()], &wave, &wave);
+        let got = sliding_work(&NODES, cos_a, std::slice::from_ref(&path), &wave, &wave);
         assert!((got / exact - 1.0).abs() < 1e-12, "{got} {exact}");
         // Small turns: ΔS^w ≈ 2 w0 sin 2φ Δφ.
         let small = q * 0.030 * 2.0 * w0 * (2.0 * p0).sin() * 0.002 / cos_a;
