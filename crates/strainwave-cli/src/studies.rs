@@ -1,7 +1,8 @@
-//! Running a study: the points in parallel (rayon) with a progress bar, then a tidy
-//! CSV (one row per point, a column per varied key named by its dotted key, then the
-//! outputs) and an SVG plot. Each point depends only on its own inputs, so the rows
-//! are the same whatever the thread count; they are written in grid order.
+//! Running a study: its load curves in parallel (rayon) with a progress bar, then a
+//! tidy CSV (one row per point, a column per varied key named by its dotted key, then
+//! the outputs) and an SVG plot. Each load curve depends only on its own inputs (its
+//! torques are solved in order, warm-started one from the next), so the rows are the
+//! same whatever the thread count; they are written in grid order.
 
 use std::path::{Path, PathBuf};
 
@@ -30,35 +31,42 @@ pub const OUTPUT_COLUMNS: &[&str] = &[
     "status",
 ];
 
-/// Runs every point of every study on `threads` threads (0: rayon's default), all
-/// points in one pool so that long studies do not leave cores idle; rows come back in
+/// Runs every load curve of every study on `threads` threads (0: rayon's default), all
+/// curves in one pool so that long studies do not leave cores idle; rows come back in
 /// each study's grid order.
 pub fn run(studies: &[&Study], threads: usize, label: &str) -> miette::Result<Vec<Vec<Row>>> {
-    let jobs: Vec<(usize, Point)> = studies
+    let points: Vec<Vec<Point>> = studies.iter().map(|s| s.points()).collect();
+    let jobs: Vec<(usize, Vec<usize>)> = studies
         .iter()
         .enumerate()
-        .flat_map(|(i, s)| s.points().into_iter().map(move |p| (i, p)))
+        .flat_map(|(i, s)| s.curves().into_iter().map(move |c| (i, c)))
         .collect();
-    let bar = crate::commands::efficiency::progress(jobs.len() as u64, label);
+    let total: usize = points.iter().map(Vec::len).sum();
+    let bar = crate::commands::efficiency::progress(total as u64, label);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| miette::miette!("cannot start the worker threads: {e}"))?;
-    let rows: Vec<(usize, Row)> = pool.install(|| {
-        jobs.par_iter()
-            .map(|(i, p)| {
-                let r = studies[*i].evaluate(p);
-                bar.inc(1);
-                (*i, r)
+    let done: Vec<(usize, Vec<usize>, Vec<Row>)> = pool.install(|| {
+        jobs.into_par_iter()
+            .map(|(i, curve)| {
+                let pts: Vec<Point> = curve.iter().map(|&j| points[i][j].clone()).collect();
+                let rows = studies[i].evaluate_curve(&pts, |_| bar.inc(1));
+                (i, curve, rows)
             })
             .collect()
     });
     bar.finish_and_clear();
-    let mut out = vec![Vec::new(); studies.len()];
-    for (i, r) in rows {
-        out[i].push(r);
+    let mut out: Vec<Vec<Option<Row>>> = points.iter().map(|p| vec![None; p.len()]).collect();
+    for (i, curve, rows) in done {
+        for (j, r) in curve.into_iter().zip(rows) {
+            out[i][j] = Some(r);
+        }
     }
-    Ok(out)
+    Ok(out
+        .into_iter()
+        .map(|rows| rows.into_iter().flatten().collect())
+        .collect())
 }
 
 /// The output values of a row, as CSV fields (empty where the point failed).

@@ -69,3 +69,46 @@ fn losses_are_proportional_to_k_and_to_the_friction_coefficient() {
     assert_eq!(a.driving_torque, b.driving_torque);
     assert!(b.eta_generator < a.eta_generator && b.eta_mesh < a.eta_mesh);
 }
+
+#[test]
+fn a_warm_started_load_curve_agrees_with_cold_points() {
+    // Without the interference wedge the contact problem has one solution: solving a
+    // load curve in ascending torque, each torque warm-started from the last, must give
+    // what each torque gives on its own (the study's continuation is only a speed-up
+    // there), and the rows come back in the grid's order.
+    use strainwave::study::{Study, Vary};
+    let study = Study {
+        base: presets::find("paper-1").unwrap().text.to_string(),
+        fixed: [
+            "numerics.harmonics=48",
+            "numerics.bore_hats=48",
+            "numerics.generator_positions=2",
+            "gears.shift_circular=4.34",
+        ]
+        .map(String::from)
+        .to_vec(),
+        vary: vec![Vary::parse("load.output_torque_nm=800,400").unwrap()],
+        hold_interference: None,
+    };
+    assert_eq!(study.curves(), [vec![0, 1]]);
+    let points = study.points();
+    let mut order = Vec::new();
+    let curve = study.evaluate_curve(&points, |r| order.push(r.point.values[0].clone()));
+    assert_eq!(order, ["400", "800"], "ascending torque");
+    for (row, point) in curve.iter().zip(&points) {
+        assert_eq!(&row.point, point);
+        let warm = row.result.as_ref().unwrap();
+        let cold = study.evaluate(point).result.unwrap();
+        for (a, b) in [
+            (warm.eta_generator, cold.eta_generator),
+            (warm.eta_mesh, cold.eta_mesh),
+            (warm.driving_torque / 8.0, cold.driving_torque / 8.0),
+        ] {
+            assert!(
+                (a - b).abs() < 1e-5,
+                "{}: warm {a} cold {b}",
+                point.values[0]
+            );
+        }
+    }
+}

@@ -2,9 +2,14 @@
 //! circular-spline shift re-chosen at each point for a fixed interference, and the
 //! efficiency at every point of the grid (the paper's figures 2–8 are such studies).
 //!
-//! The library evaluates one point at a time and holds no threads; callers run the
-//! points in any order or in parallel — each point depends on its own inputs only, so
-//! the results do not depend on the order.
+//! The library evaluates one load curve at a time and holds no threads. A load curve
+//! is the set of grid points that differ only in the output torque: its drive, the
+//! interference calibration and the elastic model are built once, and the torques are
+//! solved in ascending order, each warm-started from the previous one (the loading
+//! path; with the wedged teeth of the paper's interference the contact problem can
+//! have more than one solution, and the continuation picks the one the load leads
+//! to). Callers run the curves in any order or in parallel: a curve depends on its
+//! own inputs only, so the results do not depend on the order or the thread count.
 
 pub mod conclusions;
 pub mod figures;
@@ -162,8 +167,8 @@ impl Study {
         out
     }
 
-    /// The validated drive of a point (with the interference held if asked).
-    pub fn drive(&self, point: &Point) -> Result<(Drive, f64)> {
+    /// The base drive text and the overrides of a point.
+    fn overrides(&self, point: &Point) -> Result<(&str, Vec<String>)> {
         let mut sets = self.fixed.clone();
         let mut base = self.base.as_str();
         for (key, x) in self.keys().into_iter().zip(&point.values) {
@@ -173,6 +178,12 @@ impl Study {
                 sets.push(format!("{key}={x}"));
             }
         }
+        Ok((base, sets))
+    }
+
+    /// The validated drive of a point (with the interference held if asked).
+    pub fn drive(&self, point: &Point) -> Result<(Drive, f64)> {
+        let (base, sets) = self.overrides(point)?;
         let mut d = drive::load(base, &sets)?.drive;
         let mut unloaded = Unloaded::solve(&d, 0.0)?;
         if let Some(target) = self.hold_interference {
@@ -187,32 +198,92 @@ impl Study {
         Ok((d, inter))
     }
 
-    /// Evaluates one point: the drive, its interference and the efficiencies. A point
-    /// that cannot be evaluated (bad drive, no convergence) carries the error text.
-    pub fn evaluate(&self, point: &Point) -> Row {
-        match self.drive(point) {
-            Err(e) => Row {
-                point: point.clone(),
-                shift_circular: f64::NAN,
-                interference: f64::NAN,
-                result: Err(e.to_string()),
-            },
-            Ok((d, interference)) => {
-                let result = LoadedModel::new(&d)
-                    .and_then(|m| {
-                        let t = d.load.output_torque_nm;
-                        efficiency::evaluate(&m, t, None, |_, _| {})
-                    })
-                    .map(|(e, _)| e)
-                    .map_err(|e| e.to_string());
-                Row {
-                    point: point.clone(),
-                    shift_circular: d.gears.shift_circular,
-                    interference,
-                    result,
-                }
+    /// The grid's load curves: indices into [`Self::points`] of the points that differ
+    /// only in the output torque, each curve in grid order. Without a varied torque
+    /// every point is its own curve.
+    pub fn curves(&self) -> Vec<Vec<usize>> {
+        let torque = self.keys().iter().position(|k| *k == TORQUE_KEY);
+        let mut curves: Vec<(Vec<String>, Vec<usize>)> = Vec::new();
+        for (i, p) in self.points().into_iter().enumerate() {
+            let mut rest = p.values;
+            if let Some(t) = torque {
+                rest.remove(t);
+            }
+            match curves.iter_mut().find(|(k, _)| *k == rest) {
+                Some((_, idx)) if torque.is_some() => idx.push(i),
+                _ => curves.push((rest, vec![i])),
             }
         }
+        curves.into_iter().map(|(_, idx)| idx).collect()
+    }
+
+    /// Evaluates one point on its own (a load curve of one point).
+    pub fn evaluate(&self, point: &Point) -> Row {
+        self.evaluate_curve(std::slice::from_ref(point), |_| {})
+            .pop()
+            .expect("one row per point")
+    }
+
+    /// Evaluates a load curve — points that differ only in the output torque, as
+    /// grouped by [`Self::curves`] — and returns its rows in the given order. The
+    /// drive, the interference calibration and the elastic model come from the first
+    /// point and serve every torque; the torques are solved in ascending order, each
+    /// warm-started from the previous solved torque. A point that cannot be evaluated
+    /// (bad drive, no convergence) carries the error text; the next torque then starts
+    /// from the last solved one. `done` is called after each point.
+    pub fn evaluate_curve(&self, points: &[Point], mut done: impl FnMut(&Row)) -> Vec<Row> {
+        let failed = |point: &Point, why: String| Row {
+            point: point.clone(),
+            shift_circular: f64::NAN,
+            interference: f64::NAN,
+            result: Err(why),
+        };
+        let Some(first) = points.first() else {
+            return Vec::new();
+        };
+        let built = self
+            .drive(first)
+            .and_then(|(d, inter)| Ok((LoadedModel::new(&d)?, inter)));
+        let (model, interference) = match built {
+            Ok(b) => b,
+            Err(e) => {
+                let rows: Vec<Row> = points.iter().map(|p| failed(p, e.to_string())).collect();
+                rows.iter().for_each(&mut done);
+                return rows;
+            }
+        };
+        // Each point's own torque (its drive text with the curve's calibration).
+        let torque = |p: &Point| -> Result<f64> {
+            let (base, sets) = self.overrides(p)?;
+            Ok(drive::load(base, &sets)?.drive.load.output_torque_nm)
+        };
+        let torques: Vec<Result<f64>> = points.iter().map(torque).collect();
+        let mut order: Vec<usize> = (0..points.len()).collect();
+        let key = |i: &usize| torques[*i].as_ref().map_or(f64::INFINITY, |t| *t);
+        order.sort_by(|a, b| key(a).total_cmp(&key(b)));
+        let mut rows: Vec<Option<Row>> = vec![None; points.len()];
+        let mut start = None;
+        for i in order {
+            let result = match &torques[i] {
+                Err(e) => Err(e.to_string()),
+                Ok(t) => match efficiency::evaluate(&model, *t, start.as_ref(), |_, _| {}) {
+                    Ok((eff, state)) => {
+                        start = Some(state);
+                        Ok(eff)
+                    }
+                    Err(e) => Err(e.to_string()),
+                },
+            };
+            let row = Row {
+                point: points[i].clone(),
+                shift_circular: model.drive.gears.shift_circular,
+                interference,
+                result,
+            };
+            done(&row);
+            rows[i] = Some(row);
+        }
+        rows.into_iter().flatten().collect()
     }
 }
 
@@ -253,5 +324,30 @@ mod tests {
         assert_eq!(s.keys(), ["a", "b", "c"]);
         let p: Vec<String> = s.points().iter().map(|p| p.values.join("")).collect();
         assert_eq!(p, ["1xu", "1yv", "2xu", "2yv"]);
+    }
+
+    #[test]
+    fn load_curves_group_the_points_that_differ_only_in_torque() {
+        let study = |vary: Vec<Vary>| Study {
+            base: String::new(),
+            fixed: vec![],
+            vary,
+            hold_interference: None,
+        };
+        // Torque varied second: curves are the runs of the first key.
+        let s = study(vec![
+            Vary::parse("a=1,2").unwrap(),
+            Vary::parse("load.output_torque_nm=100,800,400").unwrap(),
+        ]);
+        assert_eq!(s.curves(), [vec![0, 1, 2], vec![3, 4, 5]]);
+        // Torque varied first: the same curves, interleaved in grid order.
+        let s = study(vec![
+            Vary::parse("load.output_torque_nm=100,800").unwrap(),
+            Vary::parse("a=1,2,3").unwrap(),
+        ]);
+        assert_eq!(s.curves(), [vec![0, 3], vec![1, 4], vec![2, 5]]);
+        // No torque: every point alone, even if two points repeat.
+        let s = study(vec![Vary::parse("a=1,1,2").unwrap()]);
+        assert_eq!(s.curves(), [vec![0], vec![1], vec![2]]);
     }
 }
