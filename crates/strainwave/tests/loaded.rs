@@ -88,8 +88,23 @@ fn local_energy_balance_holds_and_converges_with_refinement() {
 }
 
 /// The paper presets with their own interference at the default resolution: slow
-/// (seconds per solve), so behind `cargo test --release -- --ignored`; the numbers
-/// are in docs/loaded.md.
+/// (seconds per solve), so behind `cargo test --release -- --ignored`.
+#[test]
+#[ignore]
+fn paper_presets_solve_at_the_nominal_load() {
+    // At ψ = 0 and 800 N·m paper-1's chord rounds contract by ≈ 0.9 a round and
+    // stopped after 60 rounds 5 nm short of the 1 nm limit; with the Anderson mixing
+    // they converge in 11.
+    for name in ["paper-1", "paper-2"] {
+        let d = presets::find(name).unwrap().load(&[]).unwrap().drive;
+        let model = LoadedModel::new(&d).unwrap();
+        let st = model.solve(0.0, 800.0, None).unwrap();
+        assert!(st.rounds <= 30, "{name}: {} rounds", st.rounds);
+    }
+}
+
+/// The paper presets' virtual work (slow; `--ignored`): the numbers are in
+/// docs/loaded.md.
 #[test]
 #[ignore]
 fn virtual_work_holds_on_the_paper_presets() {

@@ -28,7 +28,9 @@
 //! Galerkin gap — with the gradient at the hat's peak alone the model lost 6 % of
 //! the energy balance); the gap is C¹ ([`crate::mesh::gap::CONTACT_SMOOTHING`]). If the
 //! rounds cycle (a contact point crossing a rounded switch), the force directions are
-//! frozen and the iteration goes on as a chord method.
+//! frozen and the iteration goes on as a chord method, accelerated by Anderson mixing
+//! of the reference states ([`super::anderson`]; at the papers' interference the plain
+//! chord contracts by only ≈ 0.9 a round).
 //!
 //! **Flexspline response to a tooth force.** Harmonic n of a point generalised force
 //! (F_r, F_t, M) at φ₀ has the generalised loads
@@ -54,6 +56,7 @@ use std::f64::consts::{PI, TAU};
 
 use faer::Mat;
 
+use super::anderson::Anderson;
 use super::complementarity::{Law, Problem, Solution};
 use super::generator::{hat_factor, GeneratorModel};
 use crate::drive::Drive;
@@ -74,6 +77,8 @@ const CANDIDATE_GAP: f64 = 0.02e-3;
 const FAR_GAP: f64 = 10e-6;
 /// Linearisation tolerance on the gaps of loaded nodes (m).
 const LINEAR_TOL: f64 = 1e-9;
+/// Past rounds mixed by the Anderson acceleration of the chord rounds.
+const ANDERSON_DEPTH: usize = 6;
 
 /// Everything that does not depend on the load or the generator angle.
 #[derive(Debug, Clone)]
@@ -105,8 +110,8 @@ pub struct LoadedModel {
     /// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
     /// factor ((1, 0) for k = 0).
     hat_trig: Vec<Vec<(f64, f64)>>,
-    /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default 60: the
-    /// chord rounds after a cycle converge linearly).
+    /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default 60;
+    /// with the Anderson-accelerated chord rounds a solve takes 5–15).
     pub max_rounds: usize,
     /// Rounding width of the contact gap's max/min switches, m
     /// ([`crate::mesh::gap::CONTACT_SMOOTHING`] by default).
@@ -537,8 +542,8 @@ impl LoadedModel {
         }
         let mut last_error = f64::INFINITY;
         let mut frozen = false;
-        let mut frozen_rounds = 0usize;
         let mut before_last = f64::INFINITY;
+        let mut anderson = Anderson::new(ANDERSON_DEPTH);
         // The field checked after a solve, when the next round starts from that state.
         let mut carried: Option<(Cached, f64)> = None;
         for round in 1..=self.max_rounds {
@@ -705,22 +710,31 @@ impl LoadedModel {
                 // still exact at each reference).
                 frozen = true;
             }
-            if frozen {
-                frozen_rounds += 1;
-            }
-            let relax = !converged
-                && frozen_rounds > 3
-                && err > 0.5 * last_error
-                && joined == 0
-                && reference.0.len() == forces.len();
-            if relax {
-                // The chord iteration itself does not contract: relax the next
-                // reference state halfway back. The force directions are frozen, so
-                // the blend of two states is itself a state of the same linear model.
-                for (f, r) in forces.iter_mut().zip(&reference.0) {
-                    *f = 0.5 * (*f + r);
+            // In the chord rounds the map reference → solved state is a fixed-point
+            // iteration of one linear model; it contracts linearly, at the papers'
+            // interference by only ≈ 0.9 a round. Anderson acceleration mixes the
+            // next reference from the last few (analysis::anderson). The history
+            // restarts whenever the set of nodes changes.
+            let accelerate =
+                frozen && !converged && joined == 0 && reference.0.len() == forces.len();
+            let mut mixed = false;
+            if accelerate {
+                let force_scale = forces.iter().fold(1.0f64, |m, f| m.max(f.abs()));
+                let mut scale = vec![force_scale; forces.len()];
+                scale.push(theta.abs().max(reference.1.abs()).max(1e-9));
+                let mut x = reference.0.clone();
+                x.push(reference.1);
+                let mut gx = forces.clone();
+                gx.push(theta);
+                let next = anderson.next(x, gx, &scale);
+                if anderson.len() >= 2 {
+                    let n = forces.len();
+                    theta = next[n];
+                    forces.copy_from_slice(&next[..n]);
+                    mixed = true;
                 }
-                theta = 0.5 * (theta + reference.1);
+            } else {
+                anderson.reset();
             }
             for node in fresh {
                 nodes.push(node);
@@ -765,8 +779,8 @@ impl LoadedModel {
                     linearisation_error: err,
                 });
             }
-            // Unless relaxed, the state just checked is the next round's reference.
-            if !relax {
+            // Unless mixed, the state just checked is the next round's reference.
+            if !mixed {
                 carried = Some((field, rim));
             }
         }
