@@ -224,6 +224,57 @@ fn hat_quadrature(nodes: &[f64], m: usize) -> Vec<(f64, f64)> {
     out
 }
 
+/// Finite-difference steps (displacement m, rotation rad) of the gap's linearisation.
+const GAP_STEPS: (f64, f64) = (1e-7, 1e-6);
+
+/// Central differences of a section's gap `gap` (a function of the tooth pose) about
+/// the section displacement `d` of a tooth centred at `center` on the mid radius `r`:
+/// ∂g/∂w, ∂g/∂v (steps 0.1 µm), ∂g/∂γ and ∂g/∂θ for a windup θ (steps 1 µrad). A windup
+/// δθ turns the tooth by δθ and moves it along the wave by δθ: its section
+/// displacement is d + δθ ∂d/∂φ, with `slope` = ∂d/∂φ.
+fn pose_gradient(
+    center: f64,
+    r: f64,
+    d: MidSurface,
+    slope: MidSurface,
+    (hw, hg): (f64, f64),
+    gap: &dyn Fn(&ToothPose) -> f64,
+) -> [f64; 4] {
+    let at = |dd: MidSurface| gap(&ToothPose::new(center, r, &dd));
+    let diff = |plus: MidSurface, minus: MidSurface, h: f64| (at(plus) - at(minus)) / (2.0 * h);
+    let dw = diff(
+        MidSurface { w: d.w + hw, ..d },
+        MidSurface { w: d.w - hw, ..d },
+        hw,
+    );
+    let dv = diff(
+        MidSurface { v: d.v + hw, ..d },
+        MidSurface { v: d.v - hw, ..d },
+        hw,
+    );
+    let dg = diff(
+        MidSurface {
+            rotation: d.rotation + hg,
+            ..d
+        },
+        MidSurface {
+            rotation: d.rotation - hg,
+            ..d
+        },
+        hg,
+    );
+    let shifted = |t: f64| {
+        let dd = MidSurface {
+            w: d.w + t * slope.w,
+            v: d.v + t * slope.v,
+            u: d.u + t * slope.u,
+            rotation: d.rotation + t * slope.rotation,
+        };
+        gap(&ToothPose::new(center + t, r, &dd))
+    };
+    [dw, dv, dg, (shifted(hg) - shifted(-hg)) / (2.0 * hg)]
+}
+
 /// Gauss–Legendre points on [−1, 1].
 const GX: [f64; 3] = [-0.774_596_669_241_483_4, 0.0, 0.774_596_669_241_483_4];
 const GW: [f64; 3] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
@@ -408,6 +459,11 @@ impl LoadedModel {
     /// gap at each quadrature point), so that ḡ + ∇ḡ·(ū − ū_ref) is the first-order
     /// change of ḡ for a section displacement uniform over the hat — the Jacobian of
     /// the Galerkin gap, which makes the forces derivable from the strain energy.
+    ///
+    /// The pointwise gap is searched once, at the state; the differences evaluate it
+    /// with the minimising flank point and the branches found there frozen
+    /// ([`crate::mesh::gap::GapProbe`]): by the envelope theorem that is the gap's
+    /// derivative, and it spares eight searches per quadrature point.
     fn linearise(
         &self,
         setup: &MeshSetup,
@@ -416,52 +472,18 @@ impl LoadedModel {
     ) -> Option<Linear> {
         let (center, from_major) = setup.tooth_angles(node.tooth);
         let r = self.geometry.mid_radius;
-        let (hw, hg) = (1e-7, 1e-6);
         let mut sum = [0.0; 5];
         for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
             let d = field.at(from_major, z);
-            let at =
-                |dd: MidSurface| self.gap_of(setup, &ToothPose::new(center, r, &dd), node.flank);
-            let diff =
-                |plus: MidSurface, minus: MidSurface, h: f64| (at(plus) - at(minus)) / (2.0 * h);
-            let dw = diff(
-                MidSurface { w: d.w + hw, ..d },
-                MidSurface { w: d.w - hw, ..d },
-                hw,
+            let probe = setup.contact_gap_probe(
+                &ToothPose::new(center, r, &d),
+                node.flank,
+                self.contact_smoothing,
             );
-            let dv = diff(
-                MidSurface { v: d.v + hw, ..d },
-                MidSurface { v: d.v - hw, ..d },
-                hw,
-            );
-            let dg = diff(
-                MidSurface {
-                    rotation: d.rotation + hg,
-                    ..d
-                },
-                MidSurface {
-                    rotation: d.rotation - hg,
-                    ..d
-                },
-                hg,
-            );
-            // A windup δθ turns the tooth by δθ and moves it along the wave by δθ: its
-            // section displacement is d + δθ ∂d/∂φ.
             let slope = field.slope(from_major, z);
-            let shifted = |t: f64| {
-                let dd = MidSurface {
-                    w: d.w + t * slope.w,
-                    v: d.v + t * slope.v,
-                    u: d.u + t * slope.u,
-                    rotation: d.rotation + t * slope.rotation,
-                };
-                self.gap_of(setup, &ToothPose::new(center + t, r, &dd), node.flank)
-            };
-            let (gp, gm) = (shifted(hg), shifted(-hg));
-            for (acc, x) in sum
-                .iter_mut()
-                .zip([at(d), dw, dv, dg, (gp - gm) / (2.0 * hg)])
-            {
+            let [dw, dv, dg, windup] =
+                pose_gradient(center, r, d, slope, GAP_STEPS, &|pose| probe.eval(pose));
+            for (acc, x) in sum.iter_mut().zip([probe.value(), dw, dv, dg, windup]) {
                 *acc += k * x;
             }
         }
@@ -1034,5 +1056,105 @@ mod tests {
         // No jump between neighbouring teeth larger than the flank gap's own change
         // per tooth near the edge of the mesh (a few tenths of a millimetre).
         assert!(largest_step < 0.5e-3, "{largest_step}");
+    }
+
+    /// The frozen-probe gradient against central differences of the full search, at
+    /// every tooth, both flanks and three axial stations of `field`. Returns the number
+    /// of sections in mesh (gap below ten rounding widths) and the number where the
+    /// searched gap is not differentiable on the scale of the linearisation's steps.
+    ///
+    /// The searched gap is not continuous everywhere: at a few sections it jumps by a
+    /// fraction of a micrometre within ± one step (≈ 0.3 µm seen, from the discrete
+    /// choices of the search: which samples are local minima, which bracket wins). A
+    /// central difference straddling such a jump is no derivative, and disagrees with
+    /// the one at a tenth of the step; there the reference is the full search's
+    /// difference at a tenth of the step.
+    fn probe_matches_search(
+        setup: &MeshSetup,
+        field: &dyn DisplacementField,
+        b: f64,
+    ) -> (usize, usize) {
+        let r = setup.geometry.mid_radius;
+        let width = crate::mesh::gap::CONTACT_SMOOTHING;
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-4 * y.abs() || (x - y).abs() <= 1e-9;
+        let (mut in_mesh, mut jumps) = (0, 0);
+        for k in 0..setup.geometry.flexspline.z as usize {
+            let (center, from_major) = setup.tooth_angles(k);
+            for z in [0.0, 0.37 * b, b] {
+                let d = field.at(from_major, z);
+                let slope = field.slope(from_major, z);
+                for flank in Flank::BOTH {
+                    let pose = ToothPose::new(center, r, &d);
+                    let probe = setup.contact_gap_probe(&pose, flank, width);
+                    let full = setup.contact_gap_smoothed(&pose, flank, width);
+                    assert_eq!(probe.value().to_bits(), full.to_bits(), "tooth {k}");
+                    assert_eq!(probe.eval(&pose).to_bits(), full.to_bits(), "tooth {k}");
+                    if full < 10.0 * width {
+                        in_mesh += 1;
+                    }
+                    let frozen = pose_gradient(center, r, d, slope, GAP_STEPS, &|p| probe.eval(p));
+                    let search = |(hw, hg): (f64, f64)| {
+                        pose_gradient(center, r, d, slope, (hw, hg), &|p| {
+                            setup.contact_gap_smoothed(p, flank, width)
+                        })
+                    };
+                    let mut searched = search(GAP_STEPS);
+                    if frozen.iter().zip(searched).any(|(&x, y)| !close(x, y)) {
+                        let finer = search((GAP_STEPS.0 / 10.0, GAP_STEPS.1 / 10.0));
+                        if searched.iter().zip(finer).any(|(&x, y)| !close(x, y)) {
+                            jumps += 1;
+                            searched = finer;
+                        }
+                    }
+                    for (i, (x, y)) in frozen.iter().zip(searched).enumerate() {
+                        assert!(
+                            close(*x, y),
+                            "tooth {k}, z = {z}, {flank:?}, component {i}: \
+                             frozen {x:e}, searched {y:e}, gap {full:e}"
+                        );
+                    }
+                }
+            }
+        }
+        (in_mesh, jumps)
+    }
+
+    #[test]
+    fn frozen_gap_probe_gives_the_searched_gradient() {
+        let d = crate::presets::find("paper-1")
+            .unwrap()
+            .load(&["numerics.harmonics=64".into()])
+            .unwrap()
+            .drive;
+        let b = d.flexspline.face_width_mm * 1e-3;
+        let geometry = DriveGeometry::new(&d);
+        let ring = crate::mesh::interference::ring_field(&d, &geometry).unwrap();
+        for (psi, windup) in [(0.0, 0.0), (0.3, 2e-4), (-1.1, -1e-4)] {
+            let setup = MeshSetup {
+                geometry: &geometry,
+                flexspline_turn: kinematics::flexspline_turn(&d, psi),
+                windup,
+                psi,
+                samples: d.numerics.flank_samples.max(2) as usize,
+            };
+            let (in_mesh, jumps) = probe_matches_search(&setup, &ring, b);
+            assert!(in_mesh > 20, "ψ = {psi}: {in_mesh} sections in mesh");
+            assert!(
+                jumps * 20 < in_mesh,
+                "ψ = {psi}: {jumps} jumps, {in_mesh} in mesh"
+            );
+        }
+        // And on a loaded field, where the loaded flanks sit at the rounding band.
+        let model = LoadedModel::new(&d).unwrap();
+        let psi = 1.5f64.to_radians();
+        let st = model.solve(psi, 800.0, None).unwrap();
+        let field = model.deformation(&st);
+        let setup = model.setup(psi, st.rim_windup);
+        let (in_mesh, jumps) = probe_matches_search(&setup, &field, b);
+        assert!(in_mesh > 20, "loaded: {in_mesh} sections in mesh");
+        assert!(
+            jumps * 20 < in_mesh,
+            "loaded: {jumps} jumps, {in_mesh} in mesh"
+        );
     }
 }

@@ -140,38 +140,24 @@ impl MeshSetup<'_> {
     /// [`Self::flank_gap`] with the switch between the flank points (a) and the tip
     /// corner (b) rounded by [`smooth_min`] of width `width` (m; 0 for the exact min).
     pub fn flank_gap_smoothed(&self, pose: &ToothPose, flank: Flank, width: f64) -> Option<f64> {
-        let s = flank.side();
-        let fs = &self.geometry.flexspline;
-        let cs = &self.geometry.circular;
-        let pitch_b = cs.angular_pitch();
-        let space = (pose.deformed_angle() / pitch_b).round() * pitch_b;
-        let (cs_in, cs_out) = cs.flank_range();
-        let (fs_in, fs_out) = fs.flank_range();
-        let cs_theta = cs.half_angle_at_pitch() + crate::geometry::involute::inv(cs.rack.alpha);
-        let fs_theta = fs.half_angle_at_pitch() + crate::geometry::involute::inv(fs.rack.alpha);
+        let frame = FlankFrame::new(self.geometry, pose, flank, width);
+        self.flank_search(&frame, pose).value
+    }
 
+    /// The search behind [`Self::flank_gap_smoothed`]: its value and where it was found.
+    fn flank_search(&self, frame: &FlankFrame, pose: &ToothPose) -> FlankFit {
+        let (fs_in, fs_out) = (frame.fs_in, frame.fs_out);
         // (a) A flexspline flank point at radius r against the circular-spline flank.
-        let fs_point_gap = |r: f64| -> f64 {
-            let theta0 = pose.center_angle + s * (fs_theta - inv_at(fs.base_radius, r));
-            let (rho, th) = polar(pose.place(r, theta0));
-            if rho > cs_out || (rho < cs_in && width == 0.0) {
-                return f64::INFINITY;
-            }
-            let flank_angle =
-                space + s * (cs_theta - inv_at(cs.base_radius, rho.max(cs.base_radius)));
-            let g = cs.base_radius * s * wrap(flank_angle - th);
-            if width > 0.0 {
-                // Continuous form: a point can escape along the flank normal or
-                // radially inside the tip circle, whichever is shorter.
-                smooth_max(g, cs_in - rho, width)
-            } else {
-                g
-            }
-        };
+        let fs_point_gap = |r: f64| -> f64 { frame.point_gap(pose, r, true) };
         let n = self.samples.max(2);
         let radius = |i: usize| fs_in + (fs_out - fs_in) * i as f64 / (n - 1) as f64;
         let sampled: Vec<f64> = (0..n).map(|i| fs_point_gap(radius(i))).collect();
         let mut best = sampled.iter().copied().fold(f64::INFINITY, f64::min);
+        // The flank radius of `best` (the hard min below keeps a single arg-min).
+        let mut best_r = sampled
+            .iter()
+            .position(|&g| g == best)
+            .map_or(fs_in, radius);
         // Refine every local minimum of the samples between its neighbours (clamped at
         // the ends of the flank): refining only the best sample made the gap jump by
         // the sampling error of the other minimum when the two traded places, and
@@ -211,28 +197,36 @@ impl MeshSetup<'_> {
             let hi = edge(radius((i + 1).min(n - 1)));
             // (Not rounded between local minima: which samples are local minima
             // changes discretely, so a rounding would switch on and off.)
-            best = golden_min(&fs_point_gap, lo, hi).min(here).min(before);
+            let (refined, at) = golden_argmin(&fs_point_gap, lo, hi);
+            best = refined.min(here).min(before);
+            if best == refined {
+                best_r = at;
+            } else if best == here && here < before {
+                best_r = mid;
+            }
         }
+        let point = best
+            .is_finite()
+            .then(|| (best_r, frame.point_gap_with(pose, best_r, true, None).1));
 
         // (b) The circular spline's tip corner against the flexspline flank.
-        let corner_angle = space + s * (cs_theta - inv_at(cs.base_radius, cs_in));
-        let corner = [cs_in * corner_angle.cos(), cs_in * corner_angle.sin()];
-        let (rho, th) = polar(pose.unplace(corner));
-        if rho >= fs_in && (rho <= fs_out || width > 0.0) {
-            let flank_angle = pose.center_angle + s * (fs_theta - inv_at(fs.base_radius, rho));
-            let mut corner_gap = fs.base_radius * s * wrap(th - flank_angle);
-            if width > 0.0 {
-                // Continuous form: beyond the flexspline's tip circle the corner is
-                // radially clear of the flank by ρ − r_a.
-                corner_gap = smooth_max(corner_gap, rho - fs_out, width);
-            }
+        let corner = frame.corner_gap(pose);
+        let mut join = Piece::A;
+        if let Some((corner_gap, _)) = corner {
             best = if best.is_finite() {
-                smooth_min(best, corner_gap, width)
+                let (g, piece) = rounded_min(best, corner_gap, frame.width, None);
+                join = piece;
+                g
             } else {
                 corner_gap
             };
         }
-        best.is_finite().then_some(best)
+        FlankFit {
+            value: best.is_finite().then_some(best),
+            point,
+            corner: corner.map(|(_, piece)| piece),
+            join,
+        }
     }
 
     /// A gap that is continuous through the edges of the mesh, for the loaded
@@ -261,48 +255,37 @@ impl MeshSetup<'_> {
     /// The rounded gap equals the exact one wherever the two branches differ by more
     /// than `width`, and exceeds it (max) or falls below it (min) by at most `width`/4.
     pub fn contact_gap_smoothed(&self, pose: &ToothPose, flank: Flank, width: f64) -> f64 {
-        let s = flank.side();
-        let fs = &self.geometry.flexspline;
-        let cs = &self.geometry.circular;
-        let tip = fs.tip_radius;
-        let theta0 = pose.center_angle
-            + s * (fs.half_angle_at_pitch() + crate::geometry::involute::inv(fs.rack.alpha)
-                - inv_at(fs.base_radius, tip));
-        let (rho, th) = polar(pose.place(tip, theta0));
-        let radial = cs.tip_radius - rho;
-        // Normal distance of the flexspline's tip corner to the circular-spline flank's
-        // involute, continued inside the tip circle: where the corner is radially clear
-        // but faces a tooth space it is this far from the circular spline's tip corner
-        // (and the flank gap proper, which needs the corner beyond the tip circle, is
-        // out of mesh). It takes over from the flank gap continuously as the corner
-        // crosses the tip circle.
-        let tip_gap = {
-            let pitch_b = cs.angular_pitch();
-            let space = (pose.deformed_angle() / pitch_b).round() * pitch_b;
-            let cs_theta = cs.half_angle_at_pitch() + crate::geometry::involute::inv(cs.rack.alpha);
-            let flank_angle =
-                space + s * (cs_theta - inv_at(cs.base_radius, rho.max(cs.base_radius)));
-            cs.base_radius * s * wrap(flank_angle - th)
-        };
-        if width > 0.0 {
-            // Radially clear by more than ten rounding widths: out of mesh; the
-            // radial clearance (this hides the jump of the nearest tooth space half
-            // a pitch away, and no contact is possible there).
-            if radial >= 10.0 * width {
-                return radial;
-            }
-            // The continuous flank gap already lets every point escape radially.
-            return match self.flank_gap_smoothed(pose, flank, width) {
-                Some(g) => smooth_max(g, radial, width),
-                None => radial,
+        self.contact_gap_probe(pose, flank, width).value()
+    }
+
+    /// [`Self::contact_gap_smoothed`] at `pose`, with the structure of the result
+    /// frozen for evaluating it at nearby poses without a search: see [`GapProbe`].
+    pub fn contact_gap_probe(&self, pose: &ToothPose, flank: Flank, width: f64) -> GapProbe<'_> {
+        let frame = FlankFrame::new(self.geometry, pose, flank, width);
+        let (radial, tip_gap) = frame.tip_corner(pose);
+        let radially_clear = radial >= 0.0;
+        // Radially clear by more than ten rounding widths: out of mesh; the radial
+        // clearance (this hides the jump of the nearest tooth space half a pitch away,
+        // and no contact is possible there).
+        let (shape, value) = if width > 0.0 && radial >= 10.0 * width {
+            (Shape::Radial, radial)
+        } else {
+            let fit = self.flank_search(&frame, pose);
+            let (value, outer) = frame.combine(radial, tip_gap, fit.value, radially_clear, None);
+            let shape = Shape::Flank {
+                point: fit.point,
+                corner: fit.corner,
+                join: fit.join,
+                outer,
+                radially_clear,
             };
-        }
-        let flank_gap = match self.flank_gap_smoothed(pose, flank, width) {
-            Some(g) if radial >= 0.0 => g.min(tip_gap),
-            Some(g) => g,
-            None => tip_gap,
+            (shape, value)
         };
-        flank_gap.max(radial)
+        GapProbe {
+            frame,
+            shape,
+            value,
+        }
     }
 
     /// Gaps of every tooth at the given axial stations.
@@ -337,6 +320,260 @@ impl MeshSetup<'_> {
     }
 }
 
+/// A contact gap evaluated once with the full search of
+/// [`MeshSetup::contact_gap_smoothed`], with the structure of its result frozen so that
+/// it can be re-evaluated at nearby poses in closed form.
+///
+/// The gap is g(p) = min over the flexspline flank radius r of d(r, p) (branch (a)),
+/// combined with the tip-corner distance c(p) (branch (b)) and the radial clearance
+/// g_r(p) by the C¹ roundings [`smooth_min`] / [`smooth_max`]. By the envelope theorem,
+/// at an interior minimiser r* (∂d/∂r = 0) or at a fixed end of the flank
+/// (r* = r_f or r_a, which do not move with the pose), dg/dp = ∂d/∂p (r*, p): the
+/// minimiser's own shift with the pose changes the minimum only at second order. So
+/// [`GapProbe::eval`] evaluates d at the frozen r* (no search), with the base pose's
+/// branches — which of (a) and (b) enter, the out-of-mesh cut-off, the nearest tooth
+/// space of the circular spline — and the same roundings; central differences of it
+/// about the base pose give the gradient of the searched gap to rounding, at a few
+/// closed-form evaluations instead of a search each.
+///
+/// Away from the base pose the frozen value is an upper bound of branch (a) that
+/// follows the base's branches even where the search would switch (the annulus
+/// cut-off is not applied): the continuation a derivative means, not a gap.
+#[derive(Debug, Clone, Copy)]
+pub struct GapProbe<'a> {
+    frame: FlankFrame<'a>,
+    shape: Shape,
+    value: f64,
+}
+
+impl GapProbe<'_> {
+    /// The gap at the base pose: [`MeshSetup::contact_gap_smoothed`] exactly.
+    pub fn value(&self) -> f64 {
+        self.value
+    }
+
+    /// The gap at `pose` with the base pose's frozen minimiser and branches (see
+    /// [`GapProbe`]); equal to [`GapProbe::value`] at the base pose.
+    pub fn eval(&self, pose: &ToothPose) -> f64 {
+        let frame = &self.frame;
+        let (radial, tip_gap) = frame.tip_corner(pose);
+        match self.shape {
+            Shape::Radial => radial,
+            Shape::Flank {
+                point,
+                corner,
+                join,
+                outer,
+                radially_clear,
+            } => {
+                let a = point.map(|(r, piece)| frame.point_gap_with(pose, r, false, Some(piece)).0);
+                let b = corner.map(|piece| frame.corner_gap_with(pose, Some(piece)).1);
+                let flank = match (a, b) {
+                    (Some(a), Some(b)) => Some(rounded_min(a, b, frame.width, Some(join)).0),
+                    (a, None) => a,
+                    (None, b) => b,
+                };
+                frame
+                    .combine(radial, tip_gap, flank, radially_clear, Some(outer))
+                    .0
+            }
+        }
+    }
+}
+
+/// Which branches make up a contact gap (see [`GapProbe`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Shape {
+    /// Radially clear by more than ten rounding widths: the radial clearance alone.
+    Radial,
+    /// The flank gap against the radial clearance.
+    Flank {
+        /// Flank radius r* of the flexspline point with the smallest gap (branch (a)),
+        /// if any point lies in the circular spline's annulus, m, and the piece of its
+        /// rounded max of normal and radial escape.
+        point: Option<(f64, Piece)>,
+        /// The piece of the circular spline's tip corner's rounded gap (branch (b)),
+        /// if the corner faces the flank.
+        corner: Option<Piece>,
+        /// The piece of the rounded min of (a) and (b), where both enter.
+        join: Piece,
+        /// The piece of the rounded max of the flank gap and the radial clearance.
+        outer: Piece,
+        /// Whether the flexspline's tip corner is inside the circular spline's tip
+        /// circle (g_r ≥ 0; decides the exact gap's hard switches at `width = 0`).
+        radially_clear: bool,
+    },
+}
+
+/// What the flank search found (see [`MeshSetup::flank_gap_smoothed`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct FlankFit {
+    /// The flank gap, `None` out of mesh.
+    value: Option<f64>,
+    /// Arg-min radius of branch (a), if it is finite, m, with its rounding's piece.
+    point: Option<(f64, Piece)>,
+    /// The piece of branch (b)'s rounding, if (b) entered.
+    corner: Option<Piece>,
+    /// The piece of the rounded min of (a) and (b).
+    join: Piece,
+}
+
+/// The closed-form pieces of the gap of one flank pair, with the quantities that do
+/// not depend on the pose (and the nearest circular-spline tooth space, frozen at the
+/// pose the frame was made for).
+#[derive(Debug, Clone, Copy)]
+struct FlankFrame<'a> {
+    geometry: &'a DriveGeometry,
+    /// Side s = ±1.
+    s: f64,
+    /// Rounding width, m.
+    width: f64,
+    /// Angle of the circular spline's tooth space the tooth faces, rad.
+    space: f64,
+    /// Circular spline's flank range (tip, form radius), m.
+    cs_in: f64,
+    cs_out: f64,
+    /// Flexspline's flank range (form, tip radius), m.
+    fs_in: f64,
+    fs_out: f64,
+    /// Half tooth angles at the pitch circle plus inv α, rad.
+    cs_theta: f64,
+    fs_theta: f64,
+}
+
+impl<'a> FlankFrame<'a> {
+    fn new(geometry: &'a DriveGeometry, pose: &ToothPose, flank: Flank, width: f64) -> Self {
+        let fs = &geometry.flexspline;
+        let cs = &geometry.circular;
+        let pitch_b = cs.angular_pitch();
+        let (cs_in, cs_out) = cs.flank_range();
+        let (fs_in, fs_out) = fs.flank_range();
+        FlankFrame {
+            geometry,
+            s: flank.side(),
+            width,
+            space: (pose.deformed_angle() / pitch_b).round() * pitch_b,
+            cs_in,
+            cs_out,
+            fs_in,
+            fs_out,
+            cs_theta: cs.half_angle_at_pitch() + crate::geometry::involute::inv(cs.rack.alpha),
+            fs_theta: fs.half_angle_at_pitch() + crate::geometry::involute::inv(fs.rack.alpha),
+        }
+    }
+
+    /// Branch (a): the flexspline flank point at radius `r` against the circular-spline
+    /// flank. With `cut`, infinite for a point outside the circular spline's annulus
+    /// (beyond its form radius, or inside its tip circle for the exact gap).
+    fn point_gap(&self, pose: &ToothPose, r: f64, cut: bool) -> f64 {
+        self.point_gap_with(pose, r, cut, None).0
+    }
+
+    /// [`Self::point_gap`] with the piece of its rounding (see [`rounded_max`]).
+    fn point_gap_with(
+        &self,
+        pose: &ToothPose,
+        r: f64,
+        cut: bool,
+        frozen: Option<Piece>,
+    ) -> (f64, Piece) {
+        let (fs, cs, s, width) = (
+            &self.geometry.flexspline,
+            &self.geometry.circular,
+            self.s,
+            self.width,
+        );
+        let theta0 = pose.center_angle + s * (self.fs_theta - inv_at(fs.base_radius, r));
+        let (rho, th) = polar(pose.place(r, theta0));
+        if cut && (rho > self.cs_out || (rho < self.cs_in && width == 0.0)) {
+            return (f64::INFINITY, Piece::A);
+        }
+        let flank_angle =
+            self.space + s * (self.cs_theta - inv_at(cs.base_radius, rho.max(cs.base_radius)));
+        let g = cs.base_radius * s * wrap(flank_angle - th);
+        if width > 0.0 {
+            // Continuous form: a point can escape along the flank normal or
+            // radially inside the tip circle, whichever is shorter.
+            rounded_max(g, self.cs_in - rho, width, frozen)
+        } else {
+            (g, Piece::A)
+        }
+    }
+
+    /// Branch (b): the circular spline's tip corner against the flexspline flank, in
+    /// the tooth's own (undeformed) frame, if the corner faces the flank, with the
+    /// piece of its rounding.
+    fn corner_gap(&self, pose: &ToothPose) -> Option<(f64, Piece)> {
+        let (rho, gap, piece) = self.corner_gap_with(pose, None);
+        (rho >= self.fs_in && (rho <= self.fs_out || self.width > 0.0)).then_some((gap, piece))
+    }
+
+    /// [`Self::corner_gap`] whether or not the corner faces the flank, with the
+    /// corner's radius in the tooth's frame, and its rounding's piece `frozen` if given.
+    fn corner_gap_with(&self, pose: &ToothPose, frozen: Option<Piece>) -> (f64, f64, Piece) {
+        let (fs, cs, s) = (&self.geometry.flexspline, &self.geometry.circular, self.s);
+        let corner_angle = self.space + s * (self.cs_theta - inv_at(cs.base_radius, self.cs_in));
+        let corner = [
+            self.cs_in * corner_angle.cos(),
+            self.cs_in * corner_angle.sin(),
+        ];
+        let (rho, th) = polar(pose.unplace(corner));
+        let flank_angle = pose.center_angle + s * (self.fs_theta - inv_at(fs.base_radius, rho));
+        let corner_gap = fs.base_radius * s * wrap(th - flank_angle);
+        if self.width > 0.0 {
+            // Continuous form: beyond the flexspline's tip circle the corner is
+            // radially clear of the flank by ρ − r_a.
+            let (g, piece) = rounded_max(corner_gap, rho - self.fs_out, self.width, frozen);
+            (rho, g, piece)
+        } else {
+            (rho, corner_gap, Piece::A)
+        }
+    }
+
+    /// The flexspline's tip corner: its radial clearance g_r = r_a,CS − ρ and its
+    /// normal distance to the circular-spline flank's involute continued inside the
+    /// tip circle. Where the corner is radially clear but faces a tooth space it is
+    /// this far from the circular spline's tip corner (and the flank gap proper, which
+    /// needs the corner beyond the tip circle, is out of mesh). It takes over from the
+    /// flank gap continuously as the corner crosses the tip circle.
+    fn tip_corner(&self, pose: &ToothPose) -> (f64, f64) {
+        let (fs, cs, s) = (&self.geometry.flexspline, &self.geometry.circular, self.s);
+        let tip = fs.tip_radius;
+        let theta0 = pose.center_angle + s * (self.fs_theta - inv_at(fs.base_radius, tip));
+        let (rho, th) = polar(pose.place(tip, theta0));
+        let radial = cs.tip_radius - rho;
+        let flank_angle =
+            self.space + s * (self.cs_theta - inv_at(cs.base_radius, rho.max(cs.base_radius)));
+        (radial, cs.base_radius * s * wrap(flank_angle - th))
+    }
+
+    /// The contact gap from the flank gap (`None` out of mesh) and the tip corner's
+    /// radial clearance and involute distance (see [`MeshSetup::contact_gap`]), with
+    /// the piece of the rounded max (`frozen` if given).
+    fn combine(
+        &self,
+        radial: f64,
+        tip_gap: f64,
+        flank: Option<f64>,
+        radially_clear: bool,
+        frozen: Option<Piece>,
+    ) -> (f64, Piece) {
+        if self.width > 0.0 {
+            // The continuous flank gap already lets every point escape radially.
+            return match flank {
+                Some(g) => rounded_max(g, radial, self.width, frozen),
+                None => (radial, Piece::B),
+            };
+        }
+        let flank_gap = match flank {
+            Some(g) if radially_clear => g.min(tip_gap),
+            Some(g) => g,
+            None => tip_gap,
+        };
+        (flank_gap.max(radial), Piece::A)
+    }
+}
+
 /// Rounding band of the max/min switches in [`MeshSetup::contact_gap`], m.
 ///
 /// 1 µm: small against the tooth overlaps it decides (0.1–0.2 mm at the papers'
@@ -356,15 +593,56 @@ pub fn smooth_max(a: f64, b: f64, width: f64) -> f64 {
     }
 }
 
+/// Which piece of a rounded max (or min) gives its value: the first argument, the
+/// second, or the parabola inside the band.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Piece {
+    A,
+    B,
+    Band,
+}
+
+/// [`smooth_max`] with the piece that gives it; with `frozen`, that piece's formula
+/// whatever a and b are. The pieces meet with equal values and slopes at the band's
+/// edges, so a piece frozen at a point has that point's value and gradient there, but
+/// none of the jumps of the second derivative that the rounding has at the edges (a
+/// central difference across such a jump is off by O(step / width)).
+fn rounded_max(a: f64, b: f64, width: f64, frozen: Option<Piece>) -> (f64, Piece) {
+    let d = a - b;
+    let piece = frozen.unwrap_or(if d.abs() >= width {
+        if a.max(b) == a {
+            Piece::A
+        } else {
+            Piece::B
+        }
+    } else {
+        Piece::Band
+    });
+    let value = match (frozen, piece) {
+        (None, Piece::A | Piece::B) => a.max(b),
+        (Some(_), Piece::A) => a,
+        (Some(_), Piece::B) => b,
+        (_, Piece::Band) => 0.5 * (a + b) + d * d / (4.0 * width) + width / 4.0,
+    };
+    (value, piece)
+}
+
+/// [`smooth_min`] with the piece that gives it, like [`rounded_max`].
+fn rounded_min(a: f64, b: f64, width: f64, frozen: Option<Piece>) -> (f64, Piece) {
+    let (value, piece) = rounded_max(-a, -b, width, frozen);
+    (-value, piece)
+}
+
 /// min(a, b) rounded like [`smooth_max`].
 pub fn smooth_min(a: f64, b: f64, width: f64) -> f64 {
     -smooth_max(-a, -b, width)
 }
 
-/// Golden-section search for the minimum of `f` on [a, b].
-fn golden_min(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+/// Golden-section search for the minimum of `f` on [a, b]: the smallest value found
+/// and where.
+fn golden_argmin(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
     if a == b {
-        return f(a);
+        return (f(a), a);
     }
     let g = (5f64.sqrt() - 1.0) / 2.0;
     let mut c = b - g * (b - a);
@@ -385,5 +663,9 @@ fn golden_min(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
             fd = f(d);
         }
     }
-    fc.min(fd)
+    if fc.min(fd) == fc {
+        (fc, c)
+    } else {
+        (fd, d)
+    }
 }
