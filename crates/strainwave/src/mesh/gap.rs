@@ -158,6 +158,8 @@ impl MeshSetup<'_> {
             .iter()
             .position(|&g| g == best)
             .map_or(fs_in, radius);
+        // The golden-section search's final bracket around `best_r`, if it came from one.
+        let mut best_bracket = None;
         // Refine every local minimum of the samples between its neighbours (clamped at
         // the ends of the flank): refining only the best sample made the gap jump by
         // the sampling error of the other minimum when the two traded places, and
@@ -197,12 +199,14 @@ impl MeshSetup<'_> {
             let hi = edge(radius((i + 1).min(n - 1)));
             // (Not rounded between local minima: which samples are local minima
             // changes discretely, so a rounding would switch on and off.)
-            let (refined, at) = golden_argmin(&fs_point_gap, lo, hi);
+            let (refined, at, bracket) = golden_argmin(&fs_point_gap, lo, hi);
             best = refined.min(here).min(before);
             if best == refined {
                 best_r = at;
+                best_bracket = Some(bracket);
             } else if best == here && here < before {
                 best_r = mid;
+                best_bracket = None;
             }
         }
         let point = best
@@ -224,6 +228,7 @@ impl MeshSetup<'_> {
         FlankFit {
             value: best.is_finite().then_some(best),
             point,
+            bracket: best_bracket,
             corner: corner.map(|(_, piece)| piece),
             join,
         }
@@ -255,12 +260,22 @@ impl MeshSetup<'_> {
     /// The rounded gap equals the exact one wherever the two branches differ by more
     /// than `width`, and exceeds it (max) or falls below it (min) by at most `width`/4.
     pub fn contact_gap_smoothed(&self, pose: &ToothPose, flank: Flank, width: f64) -> f64 {
-        self.contact_gap_probe(pose, flank, width).value()
+        self.probe(pose, flank, width, false).value()
     }
 
     /// [`Self::contact_gap_smoothed`] at `pose`, with the structure of the result
     /// frozen for evaluating it at nearby poses without a search: see [`GapProbe`].
     pub fn contact_gap_probe(&self, pose: &ToothPose, flank: Flank, width: f64) -> GapProbe<'_> {
+        self.probe(pose, flank, width, true)
+    }
+
+    /// [`Self::contact_gap_probe`]; with `polish`, the minimiser r* of branch (a) is
+    /// refined beyond the search's tolerance by a second golden-section search inside
+    /// the first one's last bracket. (Where r* sits in a rounding band the gap at a
+    /// fixed r has a large ∂²d/∂r∂p, ≈ 1/width, and the frozen gradient's error
+    /// ∂²d/∂r∂p·δr from the search's δr ≈ 10⁻¹⁰ m was ~10⁻⁴ of the gradient — enough to
+    /// break the mirror symmetry of the two flanks' loads at zero torque.)
+    fn probe(&self, pose: &ToothPose, flank: Flank, width: f64, polish: bool) -> GapProbe<'_> {
         let frame = FlankFrame::new(self.geometry, pose, flank, width);
         let (radial, tip_gap) = frame.tip_corner(pose);
         let radially_clear = radial >= 0.0;
@@ -270,7 +285,14 @@ impl MeshSetup<'_> {
         let (shape, value) = if width > 0.0 && radial >= 10.0 * width {
             (Shape::Radial, radial)
         } else {
-            let fit = self.flank_search(&frame, pose);
+            let mut fit = self.flank_search(&frame, pose);
+            if let (true, Some((r, _)), Some([a, b])) = (polish, fit.point, fit.bracket) {
+                let f = |r: f64| frame.point_gap(pose, r, true);
+                let (better, at, _) = golden_argmin(&f, a, b);
+                if better <= f(r) {
+                    fit.point = Some((at, frame.point_gap_with(pose, at, true, None).1));
+                }
+            }
             let (value, outer) = frame.combine(radial, tip_gap, fit.value, radially_clear, None);
             let shape = Shape::Flank {
                 point: fit.point,
@@ -281,11 +303,18 @@ impl MeshSetup<'_> {
             };
             (shape, value)
         };
-        GapProbe {
+        let mut probe = GapProbe {
             frame,
             shape,
             value,
+            offset: 0.0,
+        };
+        // The frozen gap at the base differs from the searched one where r* was
+        // polished (by ½ ∂²d/∂r² δr², ≲ 10⁻¹⁴ m); shift it onto the searched value.
+        if polish {
+            probe.offset = value - probe.eval(pose);
         }
+        probe
     }
 
     /// Gaps of every tooth at the given axial stations.
@@ -344,6 +373,8 @@ pub struct GapProbe<'a> {
     frame: FlankFrame<'a>,
     shape: Shape,
     value: f64,
+    /// Searched minus frozen gap at the base pose, m.
+    offset: f64,
 }
 
 impl GapProbe<'_> {
@@ -357,27 +388,29 @@ impl GapProbe<'_> {
     pub fn eval(&self, pose: &ToothPose) -> f64 {
         let frame = &self.frame;
         let (radial, tip_gap) = frame.tip_corner(pose);
-        match self.shape {
-            Shape::Radial => radial,
-            Shape::Flank {
-                point,
-                corner,
-                join,
-                outer,
-                radially_clear,
-            } => {
-                let a = point.map(|(r, piece)| frame.point_gap_with(pose, r, false, Some(piece)).0);
-                let b = corner.map(|piece| frame.corner_gap_with(pose, Some(piece)).1);
-                let flank = match (a, b) {
-                    (Some(a), Some(b)) => Some(rounded_min(a, b, frame.width, Some(join)).0),
-                    (a, None) => a,
-                    (None, b) => b,
-                };
-                frame
-                    .combine(radial, tip_gap, flank, radially_clear, Some(outer))
-                    .0
+        self.offset
+            + match self.shape {
+                Shape::Radial => radial,
+                Shape::Flank {
+                    point,
+                    corner,
+                    join,
+                    outer,
+                    radially_clear,
+                } => {
+                    let a =
+                        point.map(|(r, piece)| frame.point_gap_with(pose, r, false, Some(piece)).0);
+                    let b = corner.map(|piece| frame.corner_gap_with(pose, Some(piece)).1);
+                    let flank = match (a, b) {
+                        (Some(a), Some(b)) => Some(rounded_min(a, b, frame.width, Some(join)).0),
+                        (a, None) => a,
+                        (None, b) => b,
+                    };
+                    frame
+                        .combine(radial, tip_gap, flank, radially_clear, Some(outer))
+                        .0
+                }
             }
-        }
     }
 }
 
@@ -412,6 +445,8 @@ struct FlankFit {
     value: Option<f64>,
     /// Arg-min radius of branch (a), if it is finite, m, with its rounding's piece.
     point: Option<(f64, Piece)>,
+    /// The last bracket of the golden-section search that found `point`, if one did.
+    bracket: Option<[f64; 2]>,
     /// The piece of branch (b)'s rounding, if (b) entered.
     corner: Option<Piece>,
     /// The piece of the rounded min of (a) and (b).
@@ -638,11 +673,11 @@ pub fn smooth_min(a: f64, b: f64, width: f64) -> f64 {
     -smooth_max(-a, -b, width)
 }
 
-/// Golden-section search for the minimum of `f` on [a, b]: the smallest value found
-/// and where.
-fn golden_argmin(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
+/// Golden-section search for the minimum of `f` on [a, b]: the smallest value found,
+/// where, and the final bracket.
+fn golden_argmin(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64, [f64; 2]) {
     if a == b {
-        return (f(a), a);
+        return (f(a), a, [a, b]);
     }
     let g = (5f64.sqrt() - 1.0) / 2.0;
     let mut c = b - g * (b - a);
@@ -664,8 +699,8 @@ fn golden_argmin(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
         }
     }
     if fc.min(fd) == fc {
-        (fc, c)
+        (fc, c, [a, b])
     } else {
-        (fd, d)
+        (fd, d, [a, b])
     }
 }
