@@ -361,13 +361,17 @@ impl MeshSetup<'_> {
 /// minimiser's own shift with the pose changes the minimum only at second order. So
 /// [`GapProbe::eval`] evaluates d at the frozen r* (no search), with the base pose's
 /// branches — which of (a) and (b) enter, the out-of-mesh cut-off, the nearest tooth
-/// space of the circular spline — and the same roundings; central differences of it
-/// about the base pose give the gradient of the searched gap to rounding, at a few
-/// closed-form evaluations instead of a search each.
+/// space of the circular spline, and which piece of each rounding (the plain max/min
+/// or the parabola; see [`smooth_max`]) gives the value. The pieces meet with equal
+/// values and slopes, so the frozen gap has the searched gap's value and gradient at
+/// the base pose; freezing them keeps the kinks of the roundings' second derivatives
+/// out of the differences (r* of a minimum inside a rounding band sits at the band's
+/// edge). Central differences of it about the base pose thus give the gradient of the
+/// searched gap, at a few closed-form evaluations instead of a search each.
 ///
-/// Away from the base pose the frozen value is an upper bound of branch (a) that
-/// follows the base's branches even where the search would switch (the annulus
-/// cut-off is not applied): the continuation a derivative means, not a gap.
+/// Away from the base pose the frozen value follows the base's branches even where
+/// the search would switch (the annulus cut-off is not applied): the continuation a
+/// derivative means, not a gap.
 #[derive(Debug, Clone, Copy)]
 pub struct GapProbe<'a> {
     frame: FlankFrame<'a>,
