@@ -288,6 +288,27 @@ impl Problem {
         })
     }
 
+    /// Keeps every free unknown determined: a free unknown that no active node is
+    /// coupled to (the windup when no tooth node is active, say) would make the Newton
+    /// system singular, so the coupled node with the smallest gap in `gaps` is made
+    /// active. If it is not loaded at the solution it leaves the set again with zero
+    /// force and zero gap, which fixes the free unknown at first contact (where it is
+    /// otherwise arbitrary, e.g. the windup of an unloaded drive without tooth contact).
+    fn couple_free_unknowns(&self, active: &mut [bool], gaps: &[f64]) {
+        for k in 0..self.coupling.ncols() {
+            let coupled = |i: &usize| self.coupling[(*i, k)] != 0.0;
+            if (0..self.len()).filter(coupled).any(|i| active[i]) {
+                continue;
+            }
+            if let Some(i) = (0..self.len())
+                .filter(coupled)
+                .min_by(|&a, &b| gaps[a].total_cmp(&gaps[b]))
+            {
+                active[i] = true;
+            }
+        }
+    }
+
     fn gap_scale(&self) -> f64 {
         let g = self.gap0.iter().fold(0.0f64, |a, b| a.max(b.abs()));
         if g > 0.0 {
@@ -354,6 +375,7 @@ impl Problem {
                 active[i] = true;
             }
         }
+        self.couple_free_unknowns(&mut active, &self.gap0);
         for i in 0..n {
             if active[i] && y[i] == 0.0 {
                 if let Law::Hertz { .. } = self.laws[i] {
@@ -428,6 +450,7 @@ impl Problem {
                     }
                 }
             }
+            self.couple_free_unknowns(&mut active, &s);
             seen.push(previous.clone());
             for i in 0..n {
                 if !active[i] {
@@ -503,6 +526,44 @@ mod tests {
             assert!((total - 0.05).abs() < 1e-12, "{method:?}: {total}");
             for (f, g) in s.forces.iter().zip(&pr.gap0) {
                 assert!((f - (1e3 * (t - g)).max(0.0)).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn a_load_on_a_free_unknown_with_no_closed_node_is_carried() {
+        // Four pressed springs that do not feel the punch (no coupling) and five open
+        // springs under it: the active set starts from the closed nodes only, which
+        // leaves the punch's displacement undetermined — the Newton system was
+        // singular ("did not converge in 0 iterations"). The punch must close the gap
+        // and carry the load as the springs' closed form says.
+        let (k, p) = (1e3, 0.05);
+        let open: Vec<f64> = (0..5)
+            .map(|i| 1e-5 + 1e-3 * (i as f64 * 0.1).powi(2))
+            .collect();
+        let n = 4 + open.len();
+        let pr = Problem {
+            gap0: [vec![-1e-4; 4], open.clone()].concat(),
+            compliance: Mat::from_fn(n, n, |i, j| if i == j { 1.0 / k } else { 0.0 }),
+            coupling: Mat::from_fn(n, 1, |i, _| if i < 4 { 0.0 } else { -1.0 }),
+            load: vec![-p],
+            laws: vec![Law::Rigid; n],
+        };
+        for method in [Method::ActiveSet, Method::RestoringForces] {
+            let s = pr
+                .solve(&Options {
+                    method,
+                    ..Options::default()
+                })
+                .unwrap();
+            let t = s.free[0];
+            for f in &s.forces[..4] {
+                assert!((f - k * 1e-4).abs() < 1e-12, "{method:?}: pressed {f}");
+            }
+            let total: f64 = open.iter().map(|g| (k * (t - g)).max(0.0)).sum();
+            assert!((total - p).abs() < 1e-12, "{method:?}: {total}");
+            for (f, g) in s.forces[4..].iter().zip(&open) {
+                assert!((f - (k * (t - g)).max(0.0)).abs() < 1e-12, "{method:?}");
             }
         }
     }
