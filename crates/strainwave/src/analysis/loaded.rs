@@ -566,6 +566,7 @@ impl LoadedModel {
         let mut frozen = false;
         let mut before_last = f64::INFINITY;
         let mut anderson = Anderson::new(ANDERSON_DEPTH);
+        let mut assembled: Option<(Vec<ToothNode>, Mat<f64>)> = None;
         // The field checked after a solve, when the next round starts from that state.
         let mut carried: Option<(Cached, f64)> = None;
         for round in 1..=self.max_rounds {
@@ -617,54 +618,63 @@ impl LoadedModel {
             let nt = nodes.len();
             let n = nb + nh + nt;
 
-            // Harmonic loads of each tooth node (unit force along ∇g).
-            let q: Vec<Vec<(f64, f64)>> = lin
-                .iter()
-                .map(|l| {
-                    (0..=harmonics)
-                        .map(|k| harmonic_loads(k, r, l.angle, l.grad))
-                        .collect()
-                })
-                .collect();
-            let mut c = Mat::<f64>::zeros(n, n);
-            for i in 0..nb + nh {
-                for j in 0..nb + nh {
-                    c[(i, j)] = base.compliance[(i, j)];
-                }
-            }
-            for a in 0..nt {
-                let ma = nodes[a].hat;
-                for bb in a..nt {
-                    let mb = nodes[bb].hat;
-                    let mut sum = 0.0;
-                    for (k, (qa, qb)) in q[a].iter().zip(&q[bb]).enumerate() {
-                        sum += (qa.0 * qb.0 + qa.1 * qb.1)
-                            * self.face_influence[k][ma * nz + mb]
-                            * kappa(k, r);
-                    }
-                    sum += self.torsion * lin[a].windup * lin[bb].windup;
-                    c[(nb + nh + a, nb + nh + bb)] = sum;
-                    c[(nb + nh + bb, nb + nh + a)] = sum;
-                }
-                // Tooth node a's weights per harmonic, then one dot product per hat.
-                let wa: Vec<(f64, f64)> = q[a]
-                    .iter()
-                    .enumerate()
-                    .map(|(k, qa)| {
-                        let w = self.band_on_face[k][ma] * kappa(k, r) / band;
-                        (qa.0 * w, qa.1 * w)
-                    })
-                    .collect();
-                for (h, trig) in self.hat_trig.iter().enumerate() {
-                    let sum: f64 = wa
+            // The compliance of the contact nodes depends on the force directions only:
+            // in chord rounds on an unchanged node set it is the last round's.
+            let c = match assembled.take() {
+                Some((on, c)) if frozen && on == nodes => c,
+                _ => {
+                    // Harmonic loads of each tooth node (unit force along ∇g).
+                    let q: Vec<Vec<(f64, f64)>> = lin
                         .iter()
-                        .zip(trig)
-                        .map(|(w, t)| w.0 * t.0 + w.1 * t.1)
-                        .sum();
-                    c[(nb + nh + a, nb + h)] = sum;
-                    c[(nb + h, nb + nh + a)] = sum;
+                        .map(|l| {
+                            (0..=harmonics)
+                                .map(|k| harmonic_loads(k, r, l.angle, l.grad))
+                                .collect()
+                        })
+                        .collect();
+                    let mut c = Mat::<f64>::zeros(n, n);
+                    for i in 0..nb + nh {
+                        for j in 0..nb + nh {
+                            c[(i, j)] = base.compliance[(i, j)];
+                        }
+                    }
+                    for a in 0..nt {
+                        let ma = nodes[a].hat;
+                        for bb in a..nt {
+                            let mb = nodes[bb].hat;
+                            let mut sum = 0.0;
+                            for (k, (qa, qb)) in q[a].iter().zip(&q[bb]).enumerate() {
+                                sum += (qa.0 * qb.0 + qa.1 * qb.1)
+                                    * self.face_influence[k][ma * nz + mb]
+                                    * kappa(k, r);
+                            }
+                            sum += self.torsion * lin[a].windup * lin[bb].windup;
+                            c[(nb + nh + a, nb + nh + bb)] = sum;
+                            c[(nb + nh + bb, nb + nh + a)] = sum;
+                        }
+                        // Tooth node a's weights per harmonic, then one dot product per hat.
+                        let wa: Vec<(f64, f64)> = q[a]
+                            .iter()
+                            .enumerate()
+                            .map(|(k, qa)| {
+                                let w = self.band_on_face[k][ma] * kappa(k, r) / band;
+                                (qa.0 * w, qa.1 * w)
+                            })
+                            .collect();
+                        for (h, trig) in self.hat_trig.iter().enumerate() {
+                            let sum: f64 = wa
+                                .iter()
+                                .zip(trig)
+                                .map(|(w, t)| w.0 * t.0 + w.1 * t.1)
+                                .sum();
+                            c[(nb + nh + a, nb + h)] = sum;
+                            c[(nb + h, nb + nh + a)] = sum;
+                        }
+                    }
+                    c
                 }
-            }
+            };
+            assembled = Some((nodes.clone(), c.clone()));
             let mut coupling = Mat::<f64>::zeros(n, 3);
             for i in 0..nb + nh {
                 coupling[(i, 0)] = base.coupling[(i, 0)];
