@@ -79,6 +79,22 @@ pub enum Error {
         changes: usize,
     },
 
+    /// A contact solver's Newton step met a singular system (an unknown that no contact
+    /// in the active set determines).
+    #[error(
+        "the {method} contact solver met a singular system at Newton step {iteration} \
+         (complementarity residual {residual:.3e}): some unknown is not determined by \
+         the contacts in the active set"
+    )]
+    SingularContactSystem {
+        /// Method name.
+        method: String,
+        /// Newton step at which it happened.
+        iteration: usize,
+        /// Residual before the step (relative).
+        residual: f64,
+    },
+
     /// The loaded drive's repeated linearisation of the tooth gaps did not settle.
     #[error(
         "the tooth-contact linearisation did not converge in {rounds} rounds at generator \

@@ -266,11 +266,10 @@ impl Problem {
             }
             let dx = jac.partial_piv_lu().solve(&rhs);
             if !(0..na + m).all(|r| dx[(r, 0)].is_finite()) {
-                return Err(Error::NoConvergence {
+                return Err(Error::SingularContactSystem {
                     method: "Newton (active nodes)".into(),
-                    iterations: it,
+                    iteration: it,
                     residual: norm,
-                    changes: 0,
                 });
             }
             for (a, &i) in idx.iter().enumerate() {
