@@ -501,6 +501,70 @@ impl LoadedModel {
         })
     }
 
+    /// The compliance matrix of the balls, bore hats and tooth nodes: the generator's
+    /// (balls and hats) bordered by the tooth nodes' rows — node–node through the face
+    /// responses of each harmonic plus the wall's torsion, node–hat through the band
+    /// responses — for unit forces along each node's gap gradient.
+    fn contact_compliance(&self, base: &Mat<f64>, nodes: &[ToothNode], lin: &[Linear]) -> Mat<f64> {
+        let g = &self.generator;
+        let (nb, nh) = (g.balls, g.hats);
+        let nt = nodes.len();
+        let n = nb + nh + nt;
+        let r = self.geometry.mid_radius;
+        let nz = self.face_nodes.len();
+        let harmonics = g.harmonics();
+        let band = g.flexspline.band.1 - g.flexspline.band.0;
+        // Harmonic loads of each tooth node (unit force along ∇g).
+        let q: Vec<Vec<(f64, f64)>> = lin
+            .iter()
+            .map(|l| {
+                (0..=harmonics)
+                    .map(|k| harmonic_loads(k, r, l.angle, l.grad))
+                    .collect()
+            })
+            .collect();
+        let mut c = Mat::<f64>::zeros(n, n);
+        for i in 0..nb + nh {
+            for j in 0..nb + nh {
+                c[(i, j)] = base[(i, j)];
+            }
+        }
+        for a in 0..nt {
+            let ma = nodes[a].hat;
+            for bb in a..nt {
+                let mb = nodes[bb].hat;
+                let mut sum = 0.0;
+                for (k, (qa, qb)) in q[a].iter().zip(&q[bb]).enumerate() {
+                    sum += (qa.0 * qb.0 + qa.1 * qb.1)
+                        * self.face_influence[k][ma * nz + mb]
+                        * kappa(k, r);
+                }
+                sum += self.torsion * lin[a].windup * lin[bb].windup;
+                c[(nb + nh + a, nb + nh + bb)] = sum;
+                c[(nb + nh + bb, nb + nh + a)] = sum;
+            }
+            // Tooth node a's weights per harmonic, then one dot product per hat.
+            let wa: Vec<(f64, f64)> = q[a]
+                .iter()
+                .enumerate()
+                .map(|(k, qa)| {
+                    let w = self.band_on_face[k][ma] * kappa(k, r) / band;
+                    (qa.0 * w, qa.1 * w)
+                })
+                .collect();
+            for (h, trig) in self.hat_trig.iter().enumerate() {
+                let sum: f64 = wa
+                    .iter()
+                    .zip(trig)
+                    .map(|(w, t)| w.0 * t.0 + w.1 * t.1)
+                    .sum();
+                c[(nb + nh + a, nb + h)] = sum;
+                c[(nb + h, nb + nh + a)] = sum;
+            }
+        }
+        c
+    }
+
     /// Solves the loaded drive at generator angle `psi` (rad) under output torque
     /// `torque` (N·m), starting from `start` if given (a neighbouring load or angle).
     pub fn solve(&self, psi: f64, torque: f64, start: Option<&LoadedState>) -> Result<LoadedState> {
@@ -528,11 +592,7 @@ impl LoadedModel {
         let g = &self.generator;
         let base = g.problem(self.cam_amplitude, cage);
         let (nb, nh) = (g.balls, g.hats);
-        let r = self.geometry.mid_radius;
-        let nz = self.face_nodes.len();
-        let harmonics = g.harmonics();
         let hat_angles = g.hat_angles();
-        let band = g.flexspline.band.1 - g.flexspline.band.0;
 
         // Reference state: the previous solution, or the generator alone.
         let mut forces: Vec<f64>;
@@ -622,57 +682,7 @@ impl LoadedModel {
             // in chord rounds on an unchanged node set it is the last round's.
             let c = match assembled.take() {
                 Some((on, c)) if frozen && on == nodes => c,
-                _ => {
-                    // Harmonic loads of each tooth node (unit force along ∇g).
-                    let q: Vec<Vec<(f64, f64)>> = lin
-                        .iter()
-                        .map(|l| {
-                            (0..=harmonics)
-                                .map(|k| harmonic_loads(k, r, l.angle, l.grad))
-                                .collect()
-                        })
-                        .collect();
-                    let mut c = Mat::<f64>::zeros(n, n);
-                    for i in 0..nb + nh {
-                        for j in 0..nb + nh {
-                            c[(i, j)] = base.compliance[(i, j)];
-                        }
-                    }
-                    for a in 0..nt {
-                        let ma = nodes[a].hat;
-                        for bb in a..nt {
-                            let mb = nodes[bb].hat;
-                            let mut sum = 0.0;
-                            for (k, (qa, qb)) in q[a].iter().zip(&q[bb]).enumerate() {
-                                sum += (qa.0 * qb.0 + qa.1 * qb.1)
-                                    * self.face_influence[k][ma * nz + mb]
-                                    * kappa(k, r);
-                            }
-                            sum += self.torsion * lin[a].windup * lin[bb].windup;
-                            c[(nb + nh + a, nb + nh + bb)] = sum;
-                            c[(nb + nh + bb, nb + nh + a)] = sum;
-                        }
-                        // Tooth node a's weights per harmonic, then one dot product per hat.
-                        let wa: Vec<(f64, f64)> = q[a]
-                            .iter()
-                            .enumerate()
-                            .map(|(k, qa)| {
-                                let w = self.band_on_face[k][ma] * kappa(k, r) / band;
-                                (qa.0 * w, qa.1 * w)
-                            })
-                            .collect();
-                        for (h, trig) in self.hat_trig.iter().enumerate() {
-                            let sum: f64 = wa
-                                .iter()
-                                .zip(trig)
-                                .map(|(w, t)| w.0 * t.0 + w.1 * t.1)
-                                .sum();
-                            c[(nb + nh + a, nb + h)] = sum;
-                            c[(nb + h, nb + nh + a)] = sum;
-                        }
-                    }
-                    c
-                }
+                _ => self.contact_compliance(&base.compliance, &nodes, &lin),
             };
             assembled = Some((nodes.clone(), c.clone()));
             let mut coupling = Mat::<f64>::zeros(n, 3);
