@@ -252,7 +252,8 @@ impl Study {
                 return rows;
             }
         };
-        // Each point's own torque (its drive text with the curve's calibration).
+        // Each point's own torque, read from its drive text (the rest of the drive is
+        // the first point's, calibration included).
         let torque = |p: &Point| -> Result<f64> {
             let (base, sets) = self.overrides(p)?;
             Ok(drive::load(base, &sets)?.drive.load.output_torque_nm)
