@@ -1,7 +1,7 @@
 //! Virtual work of the loaded drive: the cam torque from the ball forces, averaged over
 //! generator angles, against M_c/|U|. Run:
 //! `cargo run --release --example virtual_work -p strainwave -- [torque_nm] [steps] [--set k=v ...]`.
-//! Work in progress with `analysis::loaded`: it stops where the solve does not converge.
+//! It stops where a solve does not converge.
 
 use strainwave::analysis::loaded::LoadedModel;
 
@@ -20,26 +20,9 @@ fn main() -> Result<(), strainwave::Error> {
         .drive;
     let model = LoadedModel::new(&d)?;
     let u = strainwave::kinematics::gear_ratio(&d).abs();
-    // One period of the ball pattern relative to the cam.
-    let balls = d.bearing.ball_count as f64;
-    let cage_per_psi = strainwave::kinematics::cage_turn(&d, 1.0, 63.4e-3, 74.5e-3).abs();
-    let period = std::f64::consts::TAU / balls / cage_per_psi;
-    // Local energy balance at ψ = 1.5°: M_d = M_c (2/Z_g − dθ/dψ) + dE/dψ by central
-    // differences.
-    let zg = d.gears.teeth_flexspline as f64;
-    let (p0, h) = (1.5f64.to_radians(), 0.01f64.to_radians());
-    let mid = model.solve(p0, torque, None)?;
-    let a = model.solve(p0 - h, torque, Some(&mid))?;
-    let b = model.solve(p0 + h, torque, Some(&mid))?;
-    let de = (b.energy - a.energy) / (2.0 * h);
-    let dth = (b.windup - a.windup) / (2.0 * h);
-    println!(
-        "energy balance at ψ = 1.5°: M_d = {:.4}, M_c (2/Z_g − dθ/dψ) = {:.4}, dE/dψ = {:.4}, sum = {:.4} N·m",
-        mid.driving_torque,
-        torque * (2.0 / zg - dth),
-        de,
-        torque * (2.0 / zg - dth) + de
-    );
+    // One period of the ball pattern relative to the cam (the local energy balance is
+    // the `energy_balance` example).
+    let period = strainwave::efficiency::periods(&model).0;
     let mut sum = 0.0;
     let mut prev = None;
     for i in 0..steps {

@@ -624,12 +624,7 @@ pub const CONTACT_SMOOTHING: f64 = 1e-6;
 /// max(a, b) rounded over |a − b| < `width` by a parabola (C¹; exact outside the band,
 /// at most `width`/4 above max(a, b) inside it). `width = 0` is the plain max.
 pub fn smooth_max(a: f64, b: f64, width: f64) -> f64 {
-    let d = a - b;
-    if d.abs() >= width {
-        a.max(b)
-    } else {
-        0.5 * (a + b) + d * d / (4.0 * width) + width / 4.0
-    }
+    rounded_max(a, b, width, None).0
 }
 
 /// Which piece of a rounded max (or min) gives its value: the first argument, the
