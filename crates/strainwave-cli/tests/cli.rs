@@ -415,7 +415,12 @@ fn stiffness_windup_grows_with_torque() {
         .iter()
         .map(|p| p["windup_deg"].as_f64().unwrap())
         .collect();
-    assert!(w[0].abs() < 1e-9 && w[1] > 0.0 && w[2] > w[1], "{w:?}");
+    // No torque, no windup: the two flanks are mirror images. The solve settles the
+    // gaps to 1 nm, i.e. the windup to ≈ 1 nm / R ≈ 7·10⁻⁷° — the bound is far inside.
+    assert!(
+        w[0].abs() < 1e-6 * w[1] && w[1] > 0.0 && w[2] > w[1],
+        "{w:?}"
+    );
     assert!(pts[0]["secant_stiffness_nm_per_arcmin"].is_null());
     assert!(pts[2]["secant_stiffness_nm_per_arcmin"].as_f64().unwrap() > 0.0);
 }

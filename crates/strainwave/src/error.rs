@@ -99,7 +99,9 @@ pub enum Error {
     #[error(
         "the tooth-contact linearisation did not converge in {rounds} rounds at generator \
          angle {psi_deg:.4}° under {torque_nm} N·m (exact and linearised tooth gaps still \
-         differ by {gap_error_um:.4} µm; the limit is 0.001 µm)"
+         differ by {gap_error_um:.4} µm, the limit is 0.001 µm; a tooth force's direction \
+         still moved by {direction_change:.1e} of itself in the last round, the limit is \
+         1e-3)"
     )]
     LinearisationNoConvergence {
         /// Rounds done.
@@ -110,6 +112,9 @@ pub enum Error {
         torque_nm: f64,
         /// Largest difference of exact and linearised gaps in the last round, µm.
         gap_error_um: f64,
+        /// Largest relative change of a loaded tooth node's force direction in the
+        /// last round.
+        direction_change: f64,
     },
 
     /// The drive has no tooth engagement at all, so no interference is defined.

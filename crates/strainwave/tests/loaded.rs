@@ -87,6 +87,49 @@ fn local_energy_balance_holds_and_converges_with_refinement() {
     assert!(fine.abs() < coarse.abs(), "{coarse:+.5} → {fine:+.5}");
 }
 
+/// The discrete model is conservative: the stored energy's derivatives are the work
+/// of the loads that are held fixed. With the output torque M_c varied,
+/// dE/dM_c = M_c dθ/dM_c; with the cam amplitude A varied at fixed M_c,
+/// dE/dA = Σ_j P_j f(θ_j) + M_c dθ/dA (the race under ball j sits at A f(θ_j)). Both
+/// need the tooth forces to act along the gradient of the gap they close and the
+/// ball forces along the cam's displacement.
+#[test]
+fn stored_energy_is_conjugate_to_the_torque_and_the_cam() {
+    let model = LoadedModel::new(&drive(&[])).unwrap();
+    let (psi, torque) = (1.5f64.to_radians(), 800.0);
+    let mid = model.solve(psi, torque, None).unwrap();
+    let h = 5.0;
+    let a = model.solve(psi, torque - h, Some(&mid)).unwrap();
+    let b = model.solve(psi, torque + h, Some(&mid)).unwrap();
+    let de = (b.energy - a.energy) / (2.0 * h);
+    let work = torque * (b.windup - a.windup) / (2.0 * h);
+    assert!(
+        (de / work - 1.0).abs() < 1e-4,
+        "torque: {de:.6e} against {work:.6e}"
+    );
+
+    let mut cam = model.clone();
+    let amp = model.cam_amplitude;
+    let ha = 1e-4 * amp;
+    cam.cam_amplitude = amp - ha;
+    let a = cam.solve(psi, torque, Some(&mid)).unwrap();
+    cam.cam_amplitude = amp + ha;
+    let b = cam.solve(psi, torque, Some(&mid)).unwrap();
+    let de = (b.energy - a.energy) / (2.0 * ha);
+    let output = torque * (b.windup - a.windup) / (2.0 * ha);
+    let balls: f64 = mid
+        .ball_angles
+        .iter()
+        .zip(&mid.ball_loads)
+        .map(|(t, p)| p * model.generator.cam.value(*t))
+        .sum();
+    assert!(
+        ((de - output) / balls - 1.0).abs() < 1e-4,
+        "cam: dE/dA − M_c dθ/dA = {:.6e} against Σ P f = {balls:.6e}",
+        de - output
+    );
+}
+
 /// The paper presets with their own interference at the default resolution: slow
 /// (seconds per solve), so behind `cargo test --release -- --ignored`.
 #[test]
@@ -219,10 +262,42 @@ fn non_convergence_is_a_typed_error() {
             gap_error_um,
             psi_deg,
             torque_nm,
+            ..
         }) => {
             assert_eq!((rounds, psi_deg, torque_nm), (1, 0.0, 800.0));
             assert!(gap_error_um > 0.0 && gap_error_um.is_finite());
         }
         other => panic!("expected LinearisationNoConvergence, got {other:?}"),
     }
+}
+
+/// A solved state is a fixed point of the solve: started from itself, the solve
+/// returns it. At 11 face hats paper-1's cold solve at ψ = 3° cycles and goes on as a
+/// chord iteration; a chord state left one node's force 91 % off its gap's gradient,
+/// M_d 4 % low, and the solve started from it found another state.
+#[test]
+fn a_solved_state_is_a_fixed_point() {
+    let d = drive(&[
+        "numerics.face_hats=11",
+        "numerics.bore_hats=192",
+        "numerics.harmonics=128",
+    ]);
+    let model = LoadedModel::new(&d).unwrap();
+    let psi = 3f64.to_radians();
+    let cold = model.solve(psi, 800.0, None).unwrap();
+    let again = model.solve(psi, 800.0, Some(&cold)).unwrap();
+    let rel = again.driving_torque / cold.driving_torque - 1.0;
+    assert!(
+        rel.abs() < 1e-4,
+        "M_d {:.5} from cold, {:.5} restarted ({} and {} rounds)",
+        cold.driving_torque,
+        again.driving_torque,
+        cold.rounds,
+        again.rounds
+    );
+    assert!(
+        again.rounds <= 2,
+        "{} rounds from a solved state",
+        again.rounds
+    );
 }

@@ -3,9 +3,9 @@
 //!
 //! Status and measurements: docs/loaded.md. In short: the solve converges on the
 //! presets; virtual work (the mean cam torque against M_c/|U|) holds to 0.5–1 % with
-//! little interference and to 3 % on paper-2 with its own; from some starts the
-//! iteration can settle on a different contact state (0.1–0.4 % in M_d at the paper's
-//! interference), because the tooth contact is not convex.
+//! little interference, and to 2–3 % with the papers' own, where it is limited by the
+//! face-hat discretisation of the wedged contact; from some starts the iteration can
+//! settle on a different contact state, because the tooth contact is not convex.
 //!
 //! Unknowns, all on Courant hats and weighed by Bubnov–Galerkin: the ball forces, the
 //! outer-ring/bore pressure (as in [`super::generator`]) and, for every flexspline
@@ -30,7 +30,12 @@
 //! rounds cycle (a contact point crossing a rounded switch), the force directions are
 //! frozen and the iteration goes on as a chord method, accelerated by Anderson mixing
 //! of the reference states ([`super::anderson`]; at the papers' interference the plain
-//! chord contracts by only ≈ 0.9 a round).
+//! chord contracts by only ≈ 0.9 a round). A chord state's directions are stale, so it
+//! is polished: fresh gradients again, each blended into its node's last direction
+//! with a weight that halves while the node's gradient keeps flipping. A solve ends
+//! when the gaps agree to 1 nm *and* no loaded node's direction moved by more than
+//! 10⁻³ in the last round — only then do the forces derive from the strain energy
+//! (tests: the stored energy's conjugates and the fixed-point property).
 //!
 //! **Flexspline response to a tooth force.** Harmonic n of a point generalised force
 //! (F_r, F_t, M) at φ₀ has the generalised loads
@@ -79,6 +84,25 @@ const FAR_GAP: f64 = 10e-6;
 const LINEAR_TOL: f64 = 1e-9;
 /// Past rounds mixed by the Anderson acceleration of the chord rounds.
 const ANDERSON_DEPTH: usize = 6;
+/// Largest relative change of a loaded node's force direction from one round to the
+/// next at which the linearisation counts as settled ([`direction_change`]).
+const DIRECTION_TOL: f64 = 1e-3;
+/// Smallest weight of the fresh gradient in the polishing rounds' blend.
+const MIN_DAMPING: f64 = 1.0 / 1024.0;
+
+/// How the force directions of the tooth nodes are updated from round to round.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Phase {
+    /// Fresh gradients at each reference state (Newton-like).
+    Fresh,
+    /// Directions kept (a chord iteration, Anderson-accelerated), after the fresh
+    /// rounds cycled.
+    Chord,
+    /// After the chord rounds have settled the gaps: each node's fresh gradient
+    /// blended into its last direction ([`Linear::blend`]), until directions and
+    /// gradients agree.
+    Polish,
+}
 
 /// Everything that does not depend on the load or the generator angle.
 #[derive(Debug, Clone)]
@@ -110,8 +134,9 @@ pub struct LoadedModel {
     /// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
     /// factor ((1, 0) for k = 0).
     hat_trig: Vec<Vec<(f64, f64)>>,
-    /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default 60;
-    /// with the Anderson-accelerated chord rounds a solve takes 5–15).
+    /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default
+    /// 100; a solve takes 5–25, a few at the papers' interference up to ≈ 60, where the
+    /// force directions settle slowly).
     pub max_rounds: usize,
     /// Rounding width of the contact gap's max/min switches, m
     /// ([`crate::mesh::gap::CONTACT_SMOOTHING`] by default).
@@ -140,6 +165,79 @@ pub(crate) struct Linear {
     pub(crate) windup: f64,
     /// Angle of the node's tooth from the major axis, rad.
     pub(crate) angle: f64,
+    /// Weight of the fresh gradient in the next polishing blend ([`Linear::blend`]).
+    damping: f64,
+    /// Relative change from the last direction to the fresh gradient at the last
+    /// blend (∞ before the first).
+    turn: f64,
+}
+
+impl Linear {
+    /// The direction (∂g/∂w, ∂g/∂v, ∂g/∂γ / h, ∂g/∂θ / R) with its components made
+    /// comparable by `scales` = (h, R), m.
+    fn direction(&self, (h, r): (f64, f64)) -> [f64; 4] {
+        [
+            self.grad[0],
+            self.grad[1],
+            self.grad[2] / h,
+            self.windup / r,
+        ]
+    }
+
+    /// `self` moved towards `fresh` by its damping w: direction and torque arm
+    /// blended, gap and angle `fresh`'s. The damping (from 1) is halved whenever
+    /// the fresh gradient is not at least 10 % closer than the last time, down to
+    /// [`MIN_DAMPING`]: a node whose gradient flips between two branches (a contact
+    /// point that jumps, where the gap has a kink) settles on a blend of the two, a
+    /// direction in the gap's subdifferential, instead of cycling.
+    fn blend(&self, fresh: &Linear, scales: (f64, f64)) -> Linear {
+        let (o, n) = (self.direction(scales), fresh.direction(scales));
+        let turn = norm4(sub4(n, o)) / norm4(o).max(f64::MIN_POSITIVE);
+        let damping = if turn > 0.9 * self.turn {
+            (self.damping / 2.0).max(MIN_DAMPING)
+        } else {
+            self.damping
+        };
+        let mut grad = self.grad;
+        for (g, f) in grad.iter_mut().zip(fresh.grad) {
+            *g += damping * (f - *g);
+        }
+        Linear {
+            grad,
+            windup: self.windup + damping * (fresh.windup - self.windup),
+            damping,
+            turn,
+            ..*fresh
+        }
+    }
+}
+
+fn sub4(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]
+}
+
+fn norm4(v: [f64; 4]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// Largest relative change, over the loaded nodes, of the generalised force direction
+/// (∂g/∂w, ∂g/∂v, ∂g/∂γ / h, ∂g/∂θ / R) from `old` to `new` (nodes without an old
+/// linearisation are skipped); `scales` = (h, R) make the components comparable.
+fn direction_change(
+    old: &[Option<Linear>],
+    new: &[Option<Linear>],
+    forces: &[f64],
+    scales: (f64, f64),
+) -> f64 {
+    old.iter()
+        .zip(new)
+        .zip(forces)
+        .filter(|(_, &f)| f > 0.0)
+        .filter_map(|((o, n), _)| {
+            let (o, n) = (o.as_ref()?.direction(scales), n.as_ref()?.direction(scales));
+            Some(norm4(sub4(n, o)) / norm4(o).max(f64::MIN_POSITIVE))
+        })
+        .fold(0.0, f64::max)
 }
 
 /// The loaded drive at one generator angle.
@@ -379,11 +477,18 @@ impl LoadedModel {
             torsion,
             layer: drive.mesh.tooth_pair_stiffness_n_per_mm_um * 1e9,
             races: (outer - generator.ball_diameter, outer),
-            max_rounds: 60,
+            max_rounds: 100,
             contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
             hat_trig,
             generator,
         })
+    }
+
+    /// The lengths that make a node's direction components comparable in
+    /// [`direction_change`]: the module (lever of a tooth moment) and the mid radius
+    /// (arm of the windup), m.
+    fn scales(&self) -> (f64, f64) {
+        (self.drive.gears.module_mm * 1e-3, self.geometry.mid_radius)
     }
 
     fn setup(&self, psi: f64, rim_windup: f64) -> MeshSetup<'_> {
@@ -498,6 +603,8 @@ impl LoadedModel {
             grad: [dw, dv, dg],
             windup,
             angle: from_major,
+            damping: 1.0,
+            turn: f64::INFINITY,
         })
     }
 
@@ -623,7 +730,8 @@ impl LoadedModel {
             }
         }
         let mut last_error = f64::INFINITY;
-        let mut frozen = false;
+        let mut last_turn = f64::INFINITY;
+        let mut phase = Phase::Fresh;
         let mut before_last = f64::INFINITY;
         let mut anderson = Anderson::new(ANDERSON_DEPTH);
         let mut assembled: Option<(Vec<ToothNode>, Mat<f64>)> = None;
@@ -655,21 +763,28 @@ impl LoadedModel {
             }
             // Fresh gradients where they matter; elsewhere only the exact gap is new
             // (chord rounds, and unloaded nodes well clear of contact, whose
-            // gradients do not enter the forces).
+            // gradients do not enter the forces). Polishing rounds blend.
+            let chord = phase == Phase::Chord;
             let lin: Vec<Option<Linear>> = nodes
                 .iter()
                 .zip(&lin_prev)
                 .enumerate()
-                .map(|(i, (&n, old))| match old {
-                    Some(o) if frozen || (forces[nb + nh + i] <= 0.0 && o.gap > FAR_GAP) => {
+                .map(|(i, (&n, old))| match (old, phase) {
+                    (Some(o), _) if chord || (forces[nb + nh + i] <= 0.0 && o.gap > FAR_GAP) => {
                         Some(Linear {
                             gap: self.node_gap(&setup, &field, n)?,
                             ..*o
                         })
                     }
+                    (Some(o), Phase::Polish) => {
+                        let fresh = self.linearise(&setup, &field, n)?;
+                        Some(o.blend(&fresh, self.scales()))
+                    }
                     _ => self.linearise(&setup, &field, n),
                 })
                 .collect();
+            let turned = direction_change(&lin_prev, &lin, &forces[nb + nh..], self.scales());
+            last_turn = turned;
             // Drop nodes that left the mesh entirely (no gap at their peak).
             let keep: Vec<usize> = (0..nodes.len()).filter(|&i| lin[i].is_some()).collect();
             let nodes_k: Vec<ToothNode> = keep.iter().map(|&i| nodes[i]).collect();
@@ -681,7 +796,7 @@ impl LoadedModel {
             // The compliance of the contact nodes depends on the force directions only:
             // in chord rounds on an unchanged node set it is the last round's.
             let c = match assembled.take() {
-                Some((on, c)) if frozen && on == nodes => c,
+                Some((on, c)) if chord && on == nodes => c,
                 _ => self.contact_compliance(&base.compliance, &nodes, &lin),
             };
             assembled = Some((nodes.clone(), c.clone()));
@@ -744,21 +859,32 @@ impl LoadedModel {
             // Flanks that the new pose brings into overlap join.
             let fresh = self.flanks_below(&setup, &field, &nodes, 0.0);
             let joined = fresh.len();
-            let converged = err < LINEAR_TOL && joined == 0;
-            if !converged && round >= 4 && err > 0.9 * before_last {
+            let settled = err < LINEAR_TOL && joined == 0;
+            // The directions must be the gradients of the state they act in, or the
+            // forces do not derive from the strain energy: a state reached by chord
+            // rounds is polished first (with a stale direction at one node, 91 % off,
+            // a chord state of paper-1 at X_b = 4.34 had M_d 4 % low, and its
+            // neighbours, solved from it, a different state).
+            let converged = settled && !chord && turned < DIRECTION_TOL;
+            if settled && chord {
+                phase = Phase::Polish;
+            }
+            if phase == Phase::Fresh && !converged && round >= 4 && err > 0.9 * before_last {
                 // Contact points that jump between the flank and the tip corner make
                 // the Jacobian jump and the plain iteration cycle: from here on keep
                 // the force directions and gradients (a chord iteration; the gaps are
                 // still exact at each reference).
-                frozen = true;
+                phase = Phase::Chord;
             }
             // In the chord rounds the map reference → solved state is a fixed-point
             // iteration of one linear model; it contracts linearly, at the papers'
             // interference by only ≈ 0.9 a round. Anderson acceleration mixes the
             // next reference from the last few (analysis::anderson). The history
             // restarts whenever the set of nodes changes.
-            let accelerate =
-                frozen && !converged && joined == 0 && reference.0.len() == forces.len();
+            let accelerate = phase == Phase::Chord
+                && !converged
+                && joined == 0
+                && reference.0.len() == forces.len();
             let mut mixed = false;
             if accelerate {
                 let force_scale = forces.iter().fold(1.0f64, |m, f| m.max(f.abs()));
@@ -831,6 +957,7 @@ impl LoadedModel {
             psi_deg: psi.to_degrees(),
             torque_nm: torque,
             gap_error_um: last_error * 1e6,
+            direction_change: last_turn,
         })
     }
 
