@@ -272,8 +272,8 @@ fn non_convergence_is_a_typed_error() {
 }
 
 /// A solved state is a fixed point of the solve: started from itself, the solve
-/// returns it. At 11 face hats paper-1's cold solve at ψ = 3° cycles and goes on as a
-/// chord iteration; a chord state left one node's force 91 % off its gap's gradient,
+/// returns it. With 11 face hats and 192 bore hats, paper-1's cold solve at X_b = 4.34,
+/// ψ = 3° cycles and goes on as a chord iteration; a chord state left one node's force 91 % off its gap's gradient,
 /// M_d 4 % low, and the solve started from it found another state.
 #[test]
 fn a_solved_state_is_a_fixed_point() {
