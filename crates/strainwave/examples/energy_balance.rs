@@ -30,6 +30,8 @@ fn main() -> Result<(), strainwave::Error> {
         let b = model.solve(p + h, torque, Some(&mid))?;
         let balance = torque * (2.0 / zg - (b.windup - a.windup) / (2.0 * h))
             + (b.energy - a.energy) / (2.0 * h);
+        let defect = model.jacobian_defect(&mid, &a, &b, h);
+        println!("        hat-mean Jacobian defect {defect:+.4} N·m");
         println!(
             "{psi:6.3}  {:9.4}  {balance:12.4}  {:+.2} %  {} ({}, {})",
             mid.driving_torque,

@@ -42,6 +42,9 @@ fn main() -> Result<(), strainwave::Error> {
         &["numerics.axial_elements=32"][..],
         &["numerics.face_hats=4"][..],
         &["numerics.face_hats=11"][..],
+        &["numerics.face_hats=8"][..],
+        &["numerics.face_hats=16"][..],
+        &["numerics.face_hats=21"][..],
         &["numerics.flank_samples=48"][..],
     ] {
         println!("{}", row(sets)?);

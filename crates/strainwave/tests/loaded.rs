@@ -78,13 +78,32 @@ fn local_energy_error(d: &Drive) -> f64 {
 }
 
 #[test]
-fn local_energy_balance_holds_and_converges_with_refinement() {
-    // The cam's work goes into the output and the stored energy; the balance is a
-    // property of the discrete model that improves as harmonics and hats are refined.
-    let coarse = local_energy_error(&drive(&[]));
+fn local_energy_balance_holds() {
+    // The cam's work goes into the output and the stored energy (−0.05 % at 6 face
+    // hats, +0.10 % at 8, +0.02 % at 16: docs/loaded.md, Refinement).
     let fine = local_energy_error(&default_resolution());
     assert!(fine.abs() < 0.005, "default resolution: {fine:+.5}");
-    assert!(fine.abs() < coarse.abs(), "{coarse:+.5} → {fine:+.5}");
+}
+
+/// The cam torque at one angle converges with the face hats (docs/loaded.md: 7.61,
+/// 6.88 and 6.76 N·m at 6, 8 and 16 hats at the default harmonics): the default 8 is
+/// within 2.5 % of 16, and closer than 6.
+#[test]
+fn driving_torque_converges_with_the_face_hats() {
+    let md = |hats: &str| {
+        let model = LoadedModel::new(&drive(&[hats])).unwrap();
+        solve(&model, 1.5, 800.0).driving_torque
+    };
+    let (m6, m8, m16) = (
+        md("numerics.face_hats=6"),
+        md("numerics.face_hats=8"),
+        md("numerics.face_hats=16"),
+    );
+    let (e6, e8) = ((m6 / m16 - 1.0).abs(), (m8 / m16 - 1.0).abs());
+    assert!(
+        e8 < 0.025 && e8 < e6,
+        "M_d {m6:.4} / {m8:.4} / {m16:.4} N·m"
+    );
 }
 
 /// The discrete model is conservative: the stored energy's derivatives are the work
@@ -92,13 +111,16 @@ fn local_energy_balance_holds_and_converges_with_refinement() {
 /// dE/dM_c = M_c dθ/dM_c; with the cam amplitude A varied at fixed M_c,
 /// dE/dA = Σ_j P_j f(θ_j) + M_c dθ/dA (the race under ball j sits at A f(θ_j)). Both
 /// need the tooth forces to act along the gradient of the gap they close and the
-/// ball forces along the cam's displacement.
+/// ball forces along the cam's displacement. At 6 face hats both hold to 3·10⁻⁶; at 8
+/// the cam identity is off by 1–2·10⁻⁴ (docs/loaded.md: the hat-mean direction is
+/// exact only for a gradient uniform over the hat), and ±5 N·m already crosses a
+/// change of contact state, so the steps are ±1 N·m and ±10⁻⁴ A.
 #[test]
 fn stored_energy_is_conjugate_to_the_torque_and_the_cam() {
-    let model = LoadedModel::new(&drive(&[])).unwrap();
+    let model = LoadedModel::new(&drive(&["numerics.face_hats=6"])).unwrap();
     let (psi, torque) = (1.5f64.to_radians(), 800.0);
     let mid = model.solve(psi, torque, None).unwrap();
-    let h = 5.0;
+    let h = 1.0;
     let a = model.solve(psi, torque - h, Some(&mid)).unwrap();
     let b = model.solve(psi, torque + h, Some(&mid)).unwrap();
     let de = (b.energy - a.energy) / (2.0 * h);

@@ -1003,6 +1003,71 @@ impl LoadedModel {
         )
     }
 
+    /// Diagnostic (docs/loaded.md): the power that the hat-mean force direction misses,
+    /// Σ_nodes f · [mean_k(∇g_k · u̇_k) − (mean_k ∇g_k) · (mean_k u̇_k)] over the face
+    /// quadrature points k of each loaded node of `mid`, with u̇_k = du_k/dψ of the
+    /// node's tooth section from the neighbouring states `a` (ψ − h) and `b` (ψ + h).
+    /// The applied force does the work f ∇ḡ·dū; the hat-mean gap changes by
+    /// mean(∇g·du): their difference is energy the balance does not see, N·m.
+    #[doc(hidden)]
+    pub fn jacobian_defect(
+        &self,
+        mid: &LoadedState,
+        a: &LoadedState,
+        b: &LoadedState,
+        h: f64,
+    ) -> f64 {
+        let state_field = |s: &LoadedState| {
+            let lin: Vec<Option<Linear>> = s.linear.iter().map(|l| Some(*l)).collect();
+            self.field(&s.hat_forces, &lin, &s.node_forces, &s.nodes, s.windup)
+        };
+        let (fm, rm) = state_field(mid);
+        let (fa, ra) = state_field(a);
+        let (fb, rb) = state_field(b);
+        let (sm, sa, sb) = (
+            self.setup(mid.psi, rm),
+            self.setup(a.psi, ra),
+            self.setup(b.psi, rb),
+        );
+        let r = self.geometry.mid_radius;
+        let mut total = 0.0;
+        for (node, &f) in mid.nodes.iter().zip(&mid.node_forces) {
+            if f <= 0.0 {
+                continue;
+            }
+            let (center, from_major) = sm.tooth_angles(node.tooth);
+            let (mut gbar, mut ubar, mut gu, mut wsum) = ([0.0; 3], [0.0; 3], 0.0, 0.0);
+            for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
+                let d = fm.at(from_major, z);
+                let probe = sm.contact_gap_probe(
+                    &ToothPose::new(center, r, &d),
+                    node.flank,
+                    self.contact_smoothing,
+                );
+                let slope = fm.slope(from_major, z);
+                let [dw, dv, dg, _] =
+                    pose_gradient(center, r, d, slope, GAP_STEPS, &|pose| probe.eval(pose));
+                let da = fa.at(sa.tooth_angles(node.tooth).1, z);
+                let db = fb.at(sb.tooth_angles(node.tooth).1, z);
+                let du = [
+                    (db.w - da.w) / (2.0 * h),
+                    (db.v - da.v) / (2.0 * h),
+                    (db.rotation - da.rotation) / (2.0 * h),
+                ];
+                let grad = [dw, dv, dg];
+                for i in 0..3 {
+                    gbar[i] += k * grad[i];
+                    ubar[i] += k * du[i];
+                    gu += k * grad[i] * du[i];
+                }
+                wsum += k;
+            }
+            let mean_dot: f64 = (0..3).map(|i| gbar[i] * ubar[i]).sum::<f64>() / (wsum * wsum);
+            total += f * (gu / wsum - mean_dot);
+        }
+        total
+    }
+
     /// Line load of a node, N/m.
     pub fn line_load(&self, node: ToothNode, force: f64) -> f64 {
         force / self.face_weights[node.hat]
@@ -1156,7 +1221,9 @@ mod tests {
         let model = LoadedModel::new(&d).unwrap();
         let st = model.solve(0.3f64.to_radians(), 800.0, None).unwrap();
         let field = model.deformation(&st);
-        let h = 1e-5;
+        // Central differences err by h²/6 f‴: at h = 10⁻⁵ that was 2·10⁻⁶ relative for the
+        // load of 8 face hats (it falls 25-fold at this h, so it is the difference's error).
+        let h = 2e-6;
         for (phi, z) in [(0.1, 0.0), (0.9, 0.012), (2.0, 0.03), (-1.2, 0.021)] {
             let s = field.slope(phi, z);
             let (a, b) = (field.at(phi + h, z), field.at(phi - h, z));

@@ -390,7 +390,7 @@ impl Default for Numerics {
             axial_elements: 16,
             shell_harmonics: 16,
             bore_hats: 96,
-            face_hats: 6,
+            face_hats: 8,
             generator_positions: 12,
             solver: Solver::ActiveSet,
             tolerance: 1e-10,

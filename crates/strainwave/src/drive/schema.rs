@@ -85,7 +85,7 @@ pub const KEYS: &[KeyDoc] = &[
     k("numerics.axial_elements", "", "Hermite elements along each axial segment of the shell (default 16)"),
     k("numerics.shell_harmonics", "", "highest harmonic solved as a shell along the axis; above it the semi-momentless theory is out of range and the load is felt locally (default 16)"),
     k("numerics.bore_hats", "", "hat functions of the outer-ring/bore pressure around the circumference (default 96)"),
-    k("numerics.face_hats", "", "hat functions of each tooth's line load along the face width, nodes from the front to the back face (default 6)"),
+    k("numerics.face_hats", "", "hat functions of each tooth's line load along the face width, nodes from the front to the back face (default 8: M_d within 1.5 % of 21 hats at X_b = 4.34, where 6 were 12 % off; docs/loaded.md)"),
     k("numerics.generator_positions", "", "generator positions over one period of the ball pattern for the averages of M_d and the efficiencies (default 12)"),
     k("numerics.solver", "", "contact solver: `active-set` (default) or `restoring-forces` (the paper's)"),
     k("numerics.tolerance", "", "relative tolerance of the contact solver (default 1e-10)"),

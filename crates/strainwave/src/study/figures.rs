@@ -66,8 +66,9 @@ impl FromStr for Metric {
 /// Resolution of the studies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Resolution {
-    /// What `reproduce` runs: 64 harmonics, 64 bore hats, 6 generator positions,
-    /// seven torques.
+    /// What `reproduce` runs: 64 harmonics, 64 bore hats, 6 face hats (the default
+    /// is 8; 6 keep the full run near its former length, at ≈ 10 % in M_d at one
+    /// angle, docs/loaded.md), 6 generator positions, seven torques.
     Study,
     /// A smoke run (CI): 48 harmonics, 48 bore hats, 4 face hats, 2 positions, one
     /// torque (800 N·m), two values of each varied shape parameter. Its conclusions
@@ -82,6 +83,7 @@ impl Resolution {
             Resolution::Study => &[
                 "numerics.harmonics=64",
                 "numerics.bore_hats=64",
+                "numerics.face_hats=6",
                 "numerics.generator_positions=6",
             ],
             Resolution::Quick => &[
