@@ -580,20 +580,11 @@ impl LoadedModel {
         field: &dyn DisplacementField,
         node: ToothNode,
     ) -> Option<Linear> {
-        let (center, from_major) = setup.tooth_angles(node.tooth);
-        let r = self.geometry.mid_radius;
+        let from_major = setup.tooth_angles(node.tooth).1;
         let mut sum = [0.0; 5];
         for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
-            let d = field.at(from_major, z);
-            let probe = setup.contact_gap_probe(
-                &ToothPose::new(center, r, &d),
-                node.flank,
-                self.contact_smoothing,
-            );
-            let slope = field.slope(from_major, z);
-            let [dw, dv, dg, windup] =
-                pose_gradient(center, r, d, slope, GAP_STEPS, &|pose| probe.eval(pose));
-            for (acc, x) in sum.iter_mut().zip([probe.value(), dw, dv, dg, windup]) {
+            let point = self.point_linearisation(setup, field, node, z);
+            for (acc, x) in sum.iter_mut().zip(point) {
                 *acc += k * x;
             }
         }
@@ -606,6 +597,29 @@ impl LoadedModel {
             damping: 1.0,
             turn: f64::INFINITY,
         })
+    }
+
+    /// The gap of a node's tooth section at face station z and its derivatives:
+    /// [g, ∂g/∂w, ∂g/∂v, ∂g/∂γ, ∂g/∂θ] (see [`Self::linearise`]).
+    fn point_linearisation(
+        &self,
+        setup: &MeshSetup,
+        field: &dyn DisplacementField,
+        node: ToothNode,
+        z: f64,
+    ) -> [f64; 5] {
+        let (center, from_major) = setup.tooth_angles(node.tooth);
+        let r = self.geometry.mid_radius;
+        let d = field.at(from_major, z);
+        let probe = setup.contact_gap_probe(
+            &ToothPose::new(center, r, &d),
+            node.flank,
+            self.contact_smoothing,
+        );
+        let slope = field.slope(from_major, z);
+        let [dw, dv, dg, windup] =
+            pose_gradient(center, r, d, slope, GAP_STEPS, &|pose| probe.eval(pose));
+        [probe.value(), dw, dv, dg, windup]
     }
 
     /// The compliance matrix of the balls, bore hats and tooth nodes: the generator's
@@ -1029,24 +1043,14 @@ impl LoadedModel {
             self.setup(a.psi, ra),
             self.setup(b.psi, rb),
         );
-        let r = self.geometry.mid_radius;
         let mut total = 0.0;
-        for (node, &f) in mid.nodes.iter().zip(&mid.node_forces) {
+        for (&node, &f) in mid.nodes.iter().zip(&mid.node_forces) {
             if f <= 0.0 {
                 continue;
             }
-            let (center, from_major) = sm.tooth_angles(node.tooth);
             let (mut gbar, mut ubar, mut gu, mut wsum) = ([0.0; 3], [0.0; 3], 0.0, 0.0);
             for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
-                let d = fm.at(from_major, z);
-                let probe = sm.contact_gap_probe(
-                    &ToothPose::new(center, r, &d),
-                    node.flank,
-                    self.contact_smoothing,
-                );
-                let slope = fm.slope(from_major, z);
-                let [dw, dv, dg, _] =
-                    pose_gradient(center, r, d, slope, GAP_STEPS, &|pose| probe.eval(pose));
+                let [_, dw, dv, dg, _] = self.point_linearisation(&sm, &fm, node, z);
                 let da = fa.at(sa.tooth_angles(node.tooth).1, z);
                 let db = fb.at(sb.tooth_angles(node.tooth).1, z);
                 let du = [
