@@ -159,12 +159,17 @@ fn stored_energy_is_conjugate_to_the_torque_and_the_cam() {
 fn paper_presets_solve_at_the_nominal_load() {
     // At ψ = 0 and 800 N·m paper-1's chord rounds contract by ≈ 0.9 a round and
     // stopped after 60 rounds 5 nm short of the 1 nm limit; with the Anderson mixing
-    // they converge in 11.
+    // they converge in 11. The polishing of the directions after them (and 8 face
+    // hats) adds rounds: 32 for paper-1. The bound keeps half of `max_rounds` in hand.
     for name in ["paper-1", "paper-2"] {
         let d = presets::find(name).unwrap().load(&[]).unwrap().drive;
         let model = LoadedModel::new(&d).unwrap();
         let st = model.solve(0.0, 800.0, None).unwrap();
-        assert!(st.rounds <= 30, "{name}: {} rounds", st.rounds);
+        assert!(
+            st.rounds <= model.max_rounds / 2,
+            "{name}: {} rounds",
+            st.rounds
+        );
     }
 }
 
