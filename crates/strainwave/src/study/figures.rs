@@ -67,8 +67,9 @@ impl FromStr for Metric {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Resolution {
     /// What `reproduce` runs: 64 harmonics, 64 bore hats, 6 face hats (the default
-    /// is 8; 6 keep the full run near its former length, at ≈ 10 % in M_d at one
-    /// angle, docs/loaded.md), 6 generator positions, seven torques.
+    /// is 8; 6 keep the full run shorter, at ≈ 10 % in M_d at one angle but < 1 % in
+    /// the efficiencies at X_b = 4.34, docs/loaded.md), 6 generator positions, seven
+    /// torques.
     Study,
     /// A smoke run (CI): 48 harmonics, 48 bore hats, 4 face hats, 2 positions, one
     /// torque (800 N·m), two values of each varied shape parameter. Its conclusions
