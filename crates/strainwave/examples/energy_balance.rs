@@ -1,7 +1,8 @@
 //! Local energy balance of the loaded drive at given generator angles: the cam torque
 //! M_d from the ball forces against M_c (2/Z_g − dθ/dψ) + dE/dψ (central differences
 //! of the windup and the strain energy from two neighbouring solves, warm-started from
-//! the middle one). Run:
+//! the middle one), and the part of the miss that the hat-mean force directions account
+//! for ([`LoadedModel::jacobian_defect`], docs/loaded.md). Run:
 //! `cargo run --release -p strainwave --example energy_balance -- PRESET TORQUE_NM ψ1,ψ2,... [KEY=VALUE ...]`.
 
 use strainwave::analysis::loaded::LoadedModel;

@@ -484,6 +484,15 @@ impl Problem {
 mod tests {
     use super::*;
 
+    /// `pr` solved by `method` with the default options.
+    fn solved(pr: &Problem, method: Method) -> Solution {
+        pr.solve(&Options {
+            method,
+            ..Options::default()
+        })
+        .unwrap()
+    }
+
     /// A rigid punch on a row of springs (a Winkler foundation): nodes i at x_i with
     /// gap0 = x_i² (a parabolic punch), compliance diag(1/k), pushed by a load P
     /// through one free unknown t (the punch's approach, gap −= t). Closed form: the
@@ -514,12 +523,7 @@ mod tests {
     fn springs_under_a_punch_match_the_closed_form() {
         for method in [Method::ActiveSet, Method::RestoringForces] {
             let pr = winkler(0.05, Law::Rigid);
-            let s = pr
-                .solve(&Options {
-                    method,
-                    ..Options::default()
-                })
-                .unwrap();
+            let s = solved(&pr, method);
             let t = s.free[0];
             let total: f64 = pr.gap0.iter().map(|g| (1e3 * (t - g)).max(0.0)).sum();
             assert!((total - 0.05).abs() < 1e-12, "{method:?}: {total}");
@@ -549,12 +553,7 @@ mod tests {
             laws: vec![Law::Rigid; n],
         };
         for method in [Method::ActiveSet, Method::RestoringForces] {
-            let s = pr
-                .solve(&Options {
-                    method,
-                    ..Options::default()
-                })
-                .unwrap();
+            let s = solved(&pr, method);
             let t = s.free[0];
             for f in &s.forces[..4] {
                 assert!((f - k * 1e-4).abs() < 1e-12, "{method:?}: pressed {f}");
@@ -573,12 +572,7 @@ mod tests {
         let k = 1e9;
         for method in [Method::ActiveSet, Method::RestoringForces] {
             let pr = winkler(10.0, Law::Hertz { k });
-            let s = pr
-                .solve(&Options {
-                    method,
-                    ..Options::default()
-                })
-                .unwrap();
+            let s = solved(&pr, method);
             let t = s.free[0];
             let total: f64 = s.forces.iter().sum();
             assert!((total - 10.0).abs() < 1e-8, "{total}");
