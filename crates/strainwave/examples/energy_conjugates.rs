@@ -1,6 +1,6 @@
 //! Energy conjugates of the loaded solve at one generator angle: for a conservative
 //! model dE/dM_c = M_c dθ/dM_c (output torque varied by ±1 N·m) and
-//! dE/dA = Σ P_j f(θ_j) + M_c dθ/dA (cam amplitude varied by ±10⁻⁴), each from two
+//! dE/dA = Σ P_j f(θ_j) + M_c dθ/dA (cam amplitude varied by ±10⁻⁵), each from two
 //! neighbouring solves started from the middle one (docs/loaded.md). Run:
 //! `cargo run --release -p strainwave --example energy_conjugates -- PRESET TORQUE_NM ψ_DEG [KEY=VALUE ...]`.
 use strainwave::analysis::loaded::LoadedModel;
@@ -32,7 +32,7 @@ fn main() -> Result<(), strainwave::Error> {
     // Cam amplitude: dE/dA + M_c dθ/dA·(sign) = Σ P f(θ_j).
     let mut ma = model.clone();
     let amp = model.cam_amplitude;
-    let ha = amp * 1e-4;
+    let ha = amp * 1e-5;
     ma.cam_amplitude = amp - ha;
     let a = ma.solve(psi, torque, Some(&mid))?;
     ma.cam_amplitude = amp + ha;

@@ -63,18 +63,29 @@ fn virtual_work_holds_on_average_over_the_generator_angle() {
     assert!(err.abs() < 0.02, "default resolution: {err:+.4}");
 }
 
-/// Local energy balance M_d = M_c (dθ_out/dψ) + dE/dψ at ψ = 1.5° (central differences
-/// over ±0.01°): the relative error.
-fn local_energy_error(d: &Drive) -> f64 {
-    let model = LoadedModel::new(d).unwrap();
+/// A solve at ψ and its two neighbours at ψ ± h (warm-started from it), and the right
+/// side of the local energy balance M_d = M_c (2/Z_g − dθ/dψ) + dE/dψ from them.
+fn local_balance(
+    model: &LoadedModel,
+    psi_deg: f64,
+    h_deg: f64,
+) -> (LoadedState, LoadedState, LoadedState, f64) {
     let zg = model.drive.gears.teeth_flexspline as f64;
-    let (p0, h, torque) = (1.5f64.to_radians(), 0.01f64.to_radians(), 800.0);
+    let (p0, h, torque) = (psi_deg.to_radians(), h_deg.to_radians(), 800.0);
     let mid = model.solve(p0, torque, None).unwrap();
     let a = model.solve(p0 - h, torque, Some(&mid)).unwrap();
     let b = model.solve(p0 + h, torque, Some(&mid)).unwrap();
     let de = (b.energy - a.energy) / (2.0 * h);
     let dth = (b.windup - a.windup) / (2.0 * h);
-    mid.driving_torque / (torque * (2.0 / zg - dth) + de) - 1.0
+    (mid, a, b, torque * (2.0 / zg - dth) + de)
+}
+
+/// The local energy balance at ψ = 1.5° (central differences over ±0.01°): the
+/// relative error of M_d.
+fn local_energy_error(d: &Drive) -> f64 {
+    let model = LoadedModel::new(d).unwrap();
+    let (mid, _, _, balance) = local_balance(&model, 1.5, 0.01);
+    mid.driving_torque / balance - 1.0
 }
 
 #[test]
@@ -83,6 +94,93 @@ fn local_energy_balance_holds() {
     // hats, +0.10 % at 8, +0.02 % at 16: docs/loaded.md, Refinement).
     let fine = local_energy_error(&default_resolution());
     assert!(fine.abs() < 0.005, "default resolution: {fine:+.5}");
+}
+
+/// What the local balance misses, M_d − [M_c (2/Z_g − dθ/dψ) + dE/dψ], less the work
+/// that the hat-mean force directions of the tooth nodes miss
+/// (`LoadedModel::jacobian_defect`), relative to M_d (neighbours ±0.002°).
+fn budget_rest(model: &LoadedModel, psi_deg: f64) -> f64 {
+    let h = 0.002;
+    let (mid, a, b, balance) = local_balance(model, psi_deg, h);
+    let defect = model.jacobian_defect(&mid, &a, &b, h.to_radians());
+    (mid.driving_torque - balance - defect) / mid.driving_torque
+}
+
+/// The energy budget closes (docs/loaded.md, "The energy budget"): with the cam's
+/// share of the balls' rolling traction in M_d and the bore hats riding on the
+/// flexspline's material, the local balance misses only the hat-mean Jacobian defect
+/// of the tooth nodes: measured 0.6·10⁻⁴ of M_d. With the hats on the wave (the
+/// default) the bore's own Galerkin defect adds to it (their hat-mean gap is closed,
+/// the pointwise gap is not, and the material flows through it): 7.4·10⁻⁴.
+#[test]
+fn the_energy_budget_closes() {
+    let mut model = LoadedModel::new(&default_resolution()).unwrap();
+    let wave = budget_rest(&model, 1.5);
+    model.material_hats = true;
+    let material = budget_rest(&model, 1.5);
+    assert!(
+        material.abs() < 3e-4 && wave.abs() > 3e-4,
+        "material hats {material:+.2e}, wave hats {wave:+.2e}"
+    );
+}
+
+/// The same at the papers' interference, where the cage's work is up to 1 % of M_d
+/// (slow; `--ignored`): paper-1 at ψ = 0 and 3°, measured 0.5·10⁻⁴ and 1.5·10⁻⁴ with
+/// the hats on the material.
+#[test]
+#[ignore]
+fn the_energy_budget_closes_at_the_wedge() {
+    let d = presets::find("paper-1").unwrap().load(&[]).unwrap().drive;
+    let mut model = LoadedModel::new(&d).unwrap();
+    model.material_hats = true;
+    for psi in [0.0, 3.0] {
+        let rest = budget_rest(&model, psi);
+        assert!(rest.abs() < 5e-4, "ψ = {psi}°: {rest:+.2e}");
+    }
+}
+
+/// The cam's traction torque is −Y R_i/(R_i + R_o), with Y the slope of the balls'
+/// placement energy along the races (`GeneratorModel::cage_slope`): against central
+/// differences of `Problem::placement_energy` with every ball moved on by ±10⁻⁵ rad
+/// at frozen forces.
+#[test]
+fn traction_torque_is_the_slope_of_the_balls_placement_energy() {
+    let model = LoadedModel::new(&drive(&[])).unwrap();
+    let st = solve(&model, 1.5, 800.0);
+    let g = &model.generator;
+    let offset = st.hat_offset();
+    let forces: Vec<f64> = st
+        .ball_loads
+        .iter()
+        .chain(&st.hat_forces)
+        .copied()
+        .collect();
+    let t = [st.solution.free[0], st.solution.free[1]];
+    let energy = |cage: f64| {
+        g.problem_with_hats(model.cam_amplitude, cage, offset)
+            .placement_energy(&forces, &t)
+    };
+    let e = 1e-5;
+    let fd = (energy(st.cage_angle + e) - energy(st.cage_angle - e)) / (2.0 * e);
+    let y = g.cage_slope(
+        model.cam_amplitude,
+        st.cage_angle,
+        offset,
+        (&st.ball_loads, &st.hat_forces),
+        t,
+    );
+    assert!(
+        (y - fd).abs() < 1e-4 * fd.abs() + 1e-9,
+        "Y {y:.6e}, differences {fd:.6e}"
+    );
+    let ro = g.outer_race_radius;
+    let ri = ro - g.ball_diameter;
+    let traction = -y * ri / (ri + ro);
+    assert!(
+        (st.traction_torque - traction).abs() < 1e-12,
+        "{} {traction}",
+        st.traction_torque
+    );
 }
 
 /// The cam torque at one angle converges with the face hats (docs/loaded.md: 7.61,
@@ -113,8 +211,11 @@ fn driving_torque_converges_with_the_face_hats() {
 /// need the tooth forces to act along the gradient of the gap they close and the
 /// ball forces along the cam's displacement. At 6 face hats both hold to 3·10⁻⁶; at 8
 /// the cam identity is off by 1–2·10⁻⁴ (docs/loaded.md: the hat-mean direction is
-/// exact only for a gradient uniform over the hat), and ±5 N·m already crosses a
-/// change of contact state, so the steps are ±1 N·m and ±10⁻⁴ A.
+/// exact only for a gradient uniform over the hat). The steps must not cross a change
+/// of contact state: ±5 N·m already does, and with the bore hats riding on the
+/// material (at ψ = 1.5° a third of a spacing off the wave's symmetric places) ±10⁻⁴ A
+/// does too (the cam identity is then 2.7·10⁻⁴ off, at ±10⁻⁵ A 2·10⁻⁶), so the steps
+/// are ±1 N·m and ±10⁻⁵ A.
 #[test]
 fn stored_energy_is_conjugate_to_the_torque_and_the_cam() {
     let model = LoadedModel::new(&drive(&["numerics.face_hats=6"])).unwrap();
@@ -132,7 +233,7 @@ fn stored_energy_is_conjugate_to_the_torque_and_the_cam() {
 
     let mut cam = model.clone();
     let amp = model.cam_amplitude;
-    let ha = 1e-4 * amp;
+    let ha = 1e-5 * amp;
     cam.cam_amplitude = amp - ha;
     let a = cam.solve(psi, torque, Some(&mid)).unwrap();
     cam.cam_amplitude = amp + ha;

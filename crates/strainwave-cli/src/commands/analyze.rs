@@ -131,6 +131,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
             "angle_deg": a.angle_deg,
             "cage_angle_deg": deg(st.cage_angle),
             "driving_torque_nm": st.driving_torque,
+            "driving_torque_traction_nm": st.traction_torque,
             "driving_torque_virtual_work_nm": sm.virtual_work_torque,
             "driving_torque_error": (sm.virtual_work_torque > 0.0).then(|| sm.virtual_work_error(st.driving_torque)),
             "driving_torque_note": "virtual work holds for the mean over the generator angle; at one angle M_d ripples with the teeth and balls",
@@ -176,8 +177,9 @@ pub fn run(a: &Args) -> miette::Result<String> {
     };
     outln!(
         out,
-        "driving torque M_d = {:.4} N·m; virtual work M_c/|U| = {:.4} N·m ({relative}the balance holds for the mean over ψ)",
+        "driving torque M_d = {:.4} N·m (of which rolling traction {:+.4}); virtual work M_c/|U| = {:.4} N·m ({relative}the balance holds for the mean over ψ)",
         st.driving_torque,
+        st.traction_torque,
         sm.virtual_work_torque,
     );
     outln!(

@@ -344,6 +344,22 @@ impl Problem {
         e
     }
 
+    /// The part of the complementary energy that the geometry sets, at frozen forces f
+    /// and free unknowns t: ½ fᵀ C f + fᵀ (g0 + B t), J (the contact laws' own terms do
+    /// not depend on where the nodes are). Its change with a node's position at frozen
+    /// forces is the generalised force that holds the node there.
+    pub fn placement_energy(&self, forces: &[f64], free: &[f64]) -> f64 {
+        let n = self.len().min(forces.len());
+        let m = self.coupling.ncols().min(free.len());
+        (0..n)
+            .map(|i| {
+                let cf: f64 = (0..n).map(|j| self.compliance[(i, j)] * forces[j]).sum();
+                let bt: f64 = (0..m).map(|k| self.coupling[(i, k)] * free[k]).sum();
+                forces[i] * (0.5 * cf + self.gap0[i] + bt)
+            })
+            .sum()
+    }
+
     /// Solves the problem.
     pub fn solve(&self, options: &Options) -> Result<Solution> {
         self.solve_from(options, None)

@@ -189,6 +189,53 @@ impl GeneratorModel {
         sum
     }
 
+    /// Its slope dK/dΔ = −Σ_n n w_n sin nΔ, with sin(n+1)Δ = 2 cos Δ sin nΔ − sin(n−1)Δ.
+    fn kernel_slope(weights: &[f64], delta: f64) -> f64 {
+        let c1 = delta.cos();
+        let (mut prev, mut cur) = (0.0, delta.sin());
+        let mut sum = 0.0;
+        for (n, w) in weights.iter().enumerate().skip(1) {
+            sum -= n as f64 * w * cur;
+            let next = 2.0 * c1 * cur - prev;
+            prev = cur;
+            cur = next;
+        }
+        sum
+    }
+
+    /// The slope along the races of the balls' complementary energy at frozen forces,
+    /// Y = Σ_j ∂Π*/∂θ_j with Π* = ½ fᵀ C f + fᵀ (g0 + B t) over the balls and hats of
+    /// [`Self::problem_with_hats`] (N·m): the moment about the axis that the balls'
+    /// contacts must receive from outside the normal forces to stay at the cage's
+    /// spacing when every ball moves on by the same angle. The ball–ball terms depend on
+    /// angle differences only and drop out; what is left is the cam, Σ_j P_j (−A f′(θ_j)),
+    /// the ball–hat terms and the ring's translation t.
+    pub fn cage_slope(
+        &self,
+        cam_amplitude: f64,
+        cage: f64,
+        hat_offset: f64,
+        (ball_loads, hat_forces): (&[f64], &[f64]),
+        translation: [f64; 2],
+    ) -> f64 {
+        let cross = self.weighted(&self.ring_compliance, 1);
+        let hats = self.hat_angles_from(hat_offset);
+        self.ball_angles(cage)
+            .iter()
+            .zip(ball_loads)
+            .map(|(&th, &p)| {
+                let cam = -cam_amplitude * self.cam.derivative(th);
+                let ring: f64 = hats
+                    .iter()
+                    .zip(hat_forces)
+                    .map(|(&ph, &f)| -f * Self::kernel_slope(&cross, th - ph))
+                    .sum();
+                let shift = -th.sin() * translation[0] + th.cos() * translation[1];
+                p * (cam + ring + shift)
+            })
+            .sum()
+    }
+
     /// c_n σ_n^p.
     fn weighted(&self, c: &[f64], power: i32) -> Vec<f64> {
         let h = self.hat_half_width();
@@ -207,16 +254,26 @@ impl GeneratorModel {
 
     /// Hat angles (hat 0 on the major axis).
     pub fn hat_angles(&self) -> Vec<f64> {
+        self.hat_angles_from(0.0)
+    }
+
+    /// Hat angles with hat 0 at `offset` from the major axis, rad.
+    pub fn hat_angles_from(&self, offset: f64) -> Vec<f64> {
         (0..self.hats)
-            .map(|k| TAU * k as f64 / self.hats as f64)
+            .map(|k| offset + TAU * k as f64 / self.hats as f64)
             .collect()
     }
 
     /// The contact problem for a cam amplitude and cage angle. Nodes: balls first,
     /// then hats; free unknowns: the outer ring's translation (x, y).
     pub fn problem(&self, cam_amplitude: f64, cage: f64) -> Problem {
+        self.problem_with_hats(cam_amplitude, cage, 0.0)
+    }
+
+    /// [`Self::problem`] with the hats at [`Self::hat_angles_from`]`(offset)`.
+    pub fn problem_with_hats(&self, cam_amplitude: f64, cage: f64, offset: f64) -> Problem {
         let th = self.ball_angles(cage);
-        let ph = self.hat_angles();
+        let ph = self.hat_angles_from(offset);
         let (nb, nh) = (th.len(), ph.len());
         let n = nb + nh;
         let angle = |i: usize| if i < nb { th[i] } else { ph[i - nb] };
@@ -281,10 +338,15 @@ impl GeneratorModel {
 
     /// Flexspline load coefficients (C_n, S_n) per unit π R B from the hat forces.
     pub fn load_coefficients(&self, hat_forces: &[f64]) -> Vec<(f64, f64)> {
+        self.load_coefficients_at(hat_forces, 0.0)
+    }
+
+    /// [`Self::load_coefficients`] with the hats at [`Self::hat_angles_from`]`(offset)`.
+    pub fn load_coefficients_at(&self, hat_forces: &[f64], offset: f64) -> Vec<(f64, f64)> {
         let h = self.hat_half_width();
         let r = self.flexspline.radius;
         let w = self.flexspline.band.1 - self.flexspline.band.0;
-        let ph = self.hat_angles();
+        let ph = self.hat_angles_from(offset);
         (0..=self.harmonics())
             .map(|n| {
                 let s = hat_factor(n, h);

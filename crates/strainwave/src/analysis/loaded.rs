@@ -2,10 +2,12 @@
 //! through the teeth and the flexspline shell into the bearing and the cam.
 //!
 //! Status and measurements: docs/loaded.md. In short: the solve converges on the
-//! presets; virtual work (the mean cam torque against M_c/|U|) holds to 0.5–1 % with
-//! little interference, and to 2–3 % with the papers' own, where it is limited by the
-//! face-hat discretisation of the wedged contact; from some starts the iteration can
-//! settle on a different contact state, because the tooth contact is not convex.
+//! presets; the local energy balance M_d = M_c (2/Z_g − dθ/dψ) + dE/dψ misses by the
+//! work that the hat-mean force directions of the tooth nodes miss (up to 1–2 % of M_d
+//! with the papers' interference, 0.1 % without) and by the bore hats' Galerkin
+//! defect (≤ 0.4 %), and by nothing else to 10⁻⁴ ("The energy budget"); the mean over
+//! the generator angle scatters further with the positions. From some starts the
+//! iteration can settle on a different contact state: the tooth contact is not convex.
 //!
 //! Unknowns, all on Courant hats and weighed by Bubnov–Galerkin: the ball forces, the
 //! outer-ring/bore pressure (as in [`super::generator`]) and, for every flexspline
@@ -53,9 +55,13 @@
 //! The cage turns with the generator angle ψ by [`kinematics::cage_turn`].
 //!
 //! **Driving torque.** When the cam turns by dψ the inner race under ball j moves out by
-//! −A f′(θ_j) dψ, so the cam torque from the ball forces is M_d = −A Σ P_j f′(θ_j); by
-//! virtual work, without friction, it must equal M_c/|U| on average over the generator
-//! angle.
+//! −A f′(θ_j) dψ, so the cam torque from the balls' normal forces is
+//! −A Σ P_j f′(θ_j). The balls keep the cage's spacing and roll without slip, so the
+//! tangential load their normal forces leave unbalanced, Y
+//! ([`GeneratorModel::cage_slope`]), is taken by traction at both races, equal at
+//! each; the cam's share, −Y R_i/(R_i + R_o), is the rest of M_d
+//! ([`LoadedState::traction_torque`]). By virtual work, without friction, M_d must
+//! equal M_c/|U| on average over the generator angle.
 
 use std::f64::consts::{PI, TAU};
 
@@ -131,9 +137,12 @@ pub struct LoadedModel {
     pub layer: f64,
     /// Inner and outer race radii, m.
     races: (f64, f64),
-    /// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
-    /// factor ((1, 0) for k = 0).
-    hat_trig: Vec<Vec<(f64, f64)>>,
+    /// Whether the bore hats ride on the flexspline's material (see
+    /// [`Self::hat_offset`]) instead of staying on the wave (the default). On the
+    /// material the energy budget closes exactly, but the hats' phase is a third
+    /// period that the lattice of generator positions does not average out
+    /// (docs/loaded.md, "The energy budget"); for energy checks.
+    pub material_hats: bool,
     /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default
     /// 100; a solve takes 5–25, a few at the papers' interference up to ≈ 60, where the
     /// force directions settle slowly).
@@ -267,8 +276,16 @@ pub struct LoadedState {
     pub windup: f64,
     /// Rotation of the rim against the circular spline, rad.
     pub rim_windup: f64,
-    /// Cam torque from the ball forces, N·m.
+    /// Cam torque from the ball forces, N·m: the normal forces' −A Σ_j P_j f′(θ_j)
+    /// plus [`Self::traction_torque`].
     pub driving_torque: f64,
+    /// Of [`Self::driving_torque`], the rolling traction on the cam, N·m: the balls are
+    /// held at the cage's spacing and roll without slip, so the tangential force that
+    /// their normal forces leave unbalanced, Y = Σ_j ∂Π*/∂θ_j
+    /// ([`crate::analysis::generator::GeneratorModel::cage_slope`]), is taken by
+    /// traction at both races, equal at each (the ball's moment balance); the cam's
+    /// share is −Y R_i/(R_i + R_o) (docs/loaded.md, "The energy budget").
+    pub traction_torque: f64,
     /// The contact solution of the last linearisation.
     pub solution: Solution,
     /// Linearisation of each node (force directions), for warm starts.
@@ -280,6 +297,14 @@ pub struct LoadedState {
     /// Strain energy stored in the bodies and contacts, J: ½ fᵀ C f plus the Hertz
     /// (2/5 P δ) and tooth-layer (½ f²/k) energies of the loaded nodes.
     pub energy: f64,
+}
+
+impl LoadedState {
+    /// Angle of bore hat 0 from the major axis in this state, rad (0 unless the hats
+    /// ride on the material, [`LoadedModel::material_hats`]).
+    pub fn hat_offset(&self) -> f64 {
+        self.hat_angles.first().copied().unwrap_or(0.0)
+    }
 }
 
 /// Generalised harmonic loads (Q_c, Q_s) of a point generalised force.
@@ -447,24 +472,6 @@ impl LoadedModel {
         );
         let torsion = ((b / 2.0) / h0 + (l - b).max(0.0) / h1) / (TAU * r.powi(3) * gmod);
         let outer = generator.outer_race_radius;
-        let hat_half = TAU / generator.hats as f64;
-        let hat_trig = generator
-            .hat_angles()
-            .iter()
-            .map(|&ph| {
-                (0..=harmonics)
-                    .map(|k| {
-                        if k == 0 {
-                            (1.0, 0.0)
-                        } else {
-                            let (sn, cs) = (k as f64 * ph).sin_cos();
-                            let f = hat_factor(k, hat_half);
-                            (f * cs, f * sn)
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
         Ok(LoadedModel {
             drive: drive.clone(),
             geometry,
@@ -479,7 +486,7 @@ impl LoadedModel {
             races: (outer - generator.ball_diameter, outer),
             max_rounds: 100,
             contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
-            hat_trig,
+            material_hats: false,
             generator,
         })
     }
@@ -489,6 +496,62 @@ impl LoadedModel {
     /// (arm of the windup), m.
     fn scales(&self) -> (f64, f64) {
         (self.drive.gears.module_mm * 1e-3, self.geometry.mid_radius)
+    }
+
+    /// Angle of bore hat 0 from the major axis at generator angle ψ, rad: the
+    /// flexspline's material turns against the wave by φ_FS(ψ) − ψ, and the hats turn
+    /// with it, as the teeth do. The hats are relabelled so that hat 0 stays within
+    /// half a spacing of the major axis (the pattern is the same; warm starts move
+    /// their hat forces onto the new hats, [`Self::move_hats`]).
+    pub fn hat_offset(&self, psi: f64) -> f64 {
+        if self.material_hats {
+            let spacing = TAU / self.generator.hats as f64;
+            let turn = kinematics::flexspline_turn(&self.drive, psi) - psi;
+            turn - spacing * (turn / spacing).round()
+        } else {
+            0.0
+        }
+    }
+
+    /// The hat block (`nb..nb + nh`) of a warm start's vector, moved from the hats at
+    /// offset `from` to those at offset `to`: interpolated linearly between the two
+    /// old hats that bracket each new one, so that the bore pressure stays where it
+    /// was on the wave.
+    fn move_hats(&self, v: &mut [f64], from: f64, to: f64) {
+        let (nb, nh) = (self.generator.balls, self.generator.hats);
+        if v.len() < nb + nh || to == from {
+            return;
+        }
+        let x = (to - from) / (TAU / nh as f64);
+        let (whole, t) = (x.floor(), x - x.floor());
+        let old = v[nb..nb + nh].to_vec();
+        for (h, out) in v[nb..nb + nh].iter_mut().enumerate() {
+            let j = (h as isize + whole as isize).rem_euclid(nh as isize) as usize;
+            *out = (1.0 - t) * old[j] + t * old[(j + 1) % nh];
+        }
+    }
+
+    /// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
+    /// factor ((1, 0) for k = 0), for the hats at `offset`.
+    fn hat_trig(&self, offset: f64) -> Vec<Vec<(f64, f64)>> {
+        let g = &self.generator;
+        let hat_half = TAU / g.hats as f64;
+        g.hat_angles_from(offset)
+            .iter()
+            .map(|&ph| {
+                (0..=g.harmonics())
+                    .map(|k| {
+                        if k == 0 {
+                            (1.0, 0.0)
+                        } else {
+                            let (sn, cs) = (k as f64 * ph).sin_cos();
+                            let f = hat_factor(k, hat_half);
+                            (f * cs, f * sn)
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
     }
 
     fn setup(&self, psi: f64, rim_windup: f64) -> MeshSetup<'_> {
@@ -626,7 +689,13 @@ impl LoadedModel {
     /// (balls and hats) bordered by the tooth nodes' rows — node–node through the face
     /// responses of each harmonic plus the wall's torsion, node–hat through the band
     /// responses — for unit forces along each node's gap gradient.
-    fn contact_compliance(&self, base: &Mat<f64>, nodes: &[ToothNode], lin: &[Linear]) -> Mat<f64> {
+    fn contact_compliance(
+        &self,
+        base: &Mat<f64>,
+        nodes: &[ToothNode],
+        lin: &[Linear],
+        hat_trig: &[Vec<(f64, f64)>],
+    ) -> Mat<f64> {
         let g = &self.generator;
         let (nb, nh) = (g.balls, g.hats);
         let nt = nodes.len();
@@ -673,7 +742,7 @@ impl LoadedModel {
                     (qa.0 * w, qa.1 * w)
                 })
                 .collect();
-            for (h, trig) in self.hat_trig.iter().enumerate() {
+            for (h, trig) in hat_trig.iter().enumerate() {
                 let sum: f64 = wa
                     .iter()
                     .zip(trig)
@@ -711,9 +780,12 @@ impl LoadedModel {
         start: Option<&LoadedState>,
     ) -> Result<LoadedState> {
         let g = &self.generator;
-        let base = g.problem(self.cam_amplitude, cage);
+        let (ri, ro) = self.races;
+        let hat_offset = self.hat_offset(psi);
+        let base = g.problem_with_hats(self.cam_amplitude, cage, hat_offset);
         let (nb, nh) = (g.balls, g.hats);
-        let hat_angles = g.hat_angles();
+        let hat_angles = g.hat_angles_from(hat_offset);
+        let hat_trig = self.hat_trig(hat_offset);
 
         // Reference state: the previous solution, or the generator alone.
         let mut forces: Vec<f64>;
@@ -733,7 +805,12 @@ impl LoadedModel {
                     .collect();
                 theta = s.windup;
                 lin_prev = s.linear.iter().map(|l| Some(*l)).collect();
-                previous = Some(s.solution.clone());
+                let mut sol = s.solution.clone();
+                let from = s.hat_offset();
+                self.move_hats(&mut forces, from, hat_offset);
+                self.move_hats(&mut sol.forces, from, hat_offset);
+                self.move_hats(&mut sol.gaps, from, hat_offset);
+                previous = Some(sol);
             }
             None => {
                 let sol = base.solve(&g.options)?;
@@ -756,7 +833,7 @@ impl LoadedModel {
                 Some(c) => c,
                 None => {
                     let (f, rim) = self.field(
-                        &forces[nb..nb + nh],
+                        (&forces[nb..nb + nh], hat_offset),
                         &lin_prev,
                         &forces[nb + nh..],
                         &nodes,
@@ -811,7 +888,7 @@ impl LoadedModel {
             // in chord rounds on an unchanged node set it is the last round's.
             let c = match assembled.take() {
                 Some((on, c)) if chord && on == nodes => c,
-                _ => self.contact_compliance(&base.compliance, &nodes, &lin),
+                _ => self.contact_compliance(&base.compliance, &nodes, &lin, &hat_trig),
             };
             assembled = Some((nodes.clone(), c.clone()));
             let mut coupling = Mat::<f64>::zeros(n, 3);
@@ -850,7 +927,7 @@ impl LoadedModel {
             // Exact gaps in the new pose against the linear ones.
             lin_prev = lin.iter().map(|l| Some(*l)).collect();
             let (field, rim) = self.field(
-                &forces[nb..nb + nh],
+                (&forces[nb..nb + nh], hat_offset),
                 &lin_prev,
                 &forces[nb + nh..],
                 &nodes,
@@ -929,12 +1006,20 @@ impl LoadedModel {
             if converged {
                 let ball_angles = g.ball_angles(cage);
                 let ball_loads = forces[..nb].to_vec();
-                let driving_torque = -self.cam_amplitude
+                let normal = -self.cam_amplitude
                     * ball_angles
                         .iter()
                         .zip(&ball_loads)
                         .map(|(t, p)| p * g.cam.derivative(*t))
                         .sum::<f64>();
+                let slope = g.cage_slope(
+                    self.cam_amplitude,
+                    cage,
+                    hat_offset,
+                    (&ball_loads, &forces[nb..nb + nh]),
+                    [sol.free[0], sol.free[1]],
+                );
+                let traction_torque = -slope * ri / (ri + ro);
                 let node_angles = nodes
                     .iter()
                     .map(|nd| setup.tooth_angles(nd.tooth).1)
@@ -954,7 +1039,8 @@ impl LoadedModel {
                     node_angles,
                     windup: theta,
                     rim_windup: rim,
-                    driving_torque,
+                    driving_torque: normal + traction_torque,
+                    traction_torque,
                     linear: lin,
                     solution: sol,
                     rounds: round,
@@ -980,14 +1066,16 @@ impl LoadedModel {
     /// windup θ.
     pub(crate) fn field<'a>(
         &'a self,
-        hat_forces: &[f64],
+        (hat_forces, hat_offset): (&[f64], f64),
         lin: &[Option<Linear>],
         node_forces: &[f64],
         nodes: &[ToothNode],
         theta: f64,
     ) -> (LoadedField<'a>, f64) {
         let g = &self.generator;
-        let bore = g.flexspline.field(g.load_coefficients(hat_forces));
+        let bore = g
+            .flexspline
+            .field(g.load_coefficients_at(hat_forces, hat_offset));
         let harmonics = g.harmonics();
         let nz = self.face_nodes.len();
         let r = self.geometry.mid_radius;
@@ -1033,7 +1121,13 @@ impl LoadedModel {
     ) -> f64 {
         let state_field = |s: &LoadedState| {
             let lin: Vec<Option<Linear>> = s.linear.iter().map(|l| Some(*l)).collect();
-            self.field(&s.hat_forces, &lin, &s.node_forces, &s.nodes, s.windup)
+            self.field(
+                (&s.hat_forces, s.hat_offset()),
+                &lin,
+                &s.node_forces,
+                &s.nodes,
+                s.windup,
+            )
         };
         let (fm, rm) = state_field(mid);
         let (fa, ra) = state_field(a);
@@ -1086,7 +1180,7 @@ impl LoadedModel {
     pub fn deformation<'a>(&'a self, state: &LoadedState) -> LoadedField<'a> {
         let lin: Vec<Option<Linear>> = state.linear.iter().map(|l| Some(*l)).collect();
         self.field(
-            &state.hat_forces,
+            (&state.hat_forces, state.hat_offset()),
             &lin,
             &state.node_forces,
             &state.nodes,
