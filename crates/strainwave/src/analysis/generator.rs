@@ -189,7 +189,8 @@ impl GeneratorModel {
         sum
     }
 
-    /// Its slope dK/dΔ = −Σ_n n w_n sin nΔ, with sin(n+1)Δ = 2 cos Δ sin nΔ − sin(n−1)Δ.
+    /// The slope of [`Self::kernel`], dK/dΔ = −Σ_n n w_n sin nΔ, summed with
+    /// sin(n+1)Δ = 2 cos Δ sin nΔ − sin(n−1)Δ.
     fn kernel_slope(weights: &[f64], delta: f64) -> f64 {
         let c1 = delta.cos();
         let (mut prev, mut cur) = (0.0, delta.sin());
@@ -205,9 +206,10 @@ impl GeneratorModel {
 
     /// The slope along the races of the balls' complementary energy at frozen forces,
     /// Y = Σ_j ∂Π*/∂θ_j with Π* = ½ fᵀ C f + fᵀ (g0 + B t) over the balls and hats of
-    /// [`Self::problem_with_hats`] (N·m): the moment about the axis that the balls'
-    /// contacts must receive from outside the normal forces to stay at the cage's
-    /// spacing when every ball moves on by the same angle. The ball–ball terms depend on
+    /// [`Self::problem_with_hats`] ([`Problem::placement_energy`]), N·m: the moment
+    /// about the axis that the balls must receive from something other than their
+    /// normal forces to keep the cage's spacing as every ball moves on by the same angle
+    /// (docs/loaded.md, "The energy budget"). The ball–ball terms depend on
     /// angle differences only and drop out; what is left is the cam, Σ_j P_j (−A f′(θ_j)),
     /// the ball–hat terms and the ring's translation t.
     pub fn cage_slope(

@@ -4,10 +4,11 @@
 //! Status and measurements: docs/loaded.md. In short: the solve converges on the
 //! presets; the local energy balance M_d = M_c (2/Z_g − dθ/dψ) + dE/dψ misses by the
 //! work that the hat-mean force directions of the tooth nodes miss (up to 1–2 % of M_d
-//! with the papers' interference, 0.1 % without) and by the bore hats' Galerkin
-//! defect (≤ 0.4 %), and by nothing else to 10⁻⁴ ("The energy budget"); the mean over
-//! the generator angle scatters further with the positions. From some starts the
-//! iteration can settle on a different contact state: the tooth contact is not convex.
+//! with the papers' interference, 0.1 % without; it falls with the face hats) and by
+//! the bore hats' Galerkin defect (≈ 0.4 % at the wedge), and by nothing else to 10⁻⁴
+//! ("The energy budget"); the mean over the generator angle scatters further with the
+//! positions. From some starts the iteration can settle on a different contact state:
+//! the tooth contact is not convex.
 //!
 //! Unknowns, all on Courant hats and weighed by Bubnov–Galerkin: the ball forces, the
 //! outer-ring/bore pressure (as in [`super::generator`]) and, for every flexspline
@@ -502,7 +503,7 @@ impl LoadedModel {
     /// flexspline's material turns against the wave by φ_FS(ψ) − ψ, and the hats turn
     /// with it, as the teeth do. The hats are relabelled so that hat 0 stays within
     /// half a spacing of the major axis (the pattern is the same; warm starts move
-    /// their hat forces onto the new hats, [`Self::move_hats`]).
+    /// their hat forces onto the new hats).
     pub fn hat_offset(&self, psi: f64) -> f64 {
         if self.material_hats {
             let spacing = TAU / self.generator.hats as f64;
