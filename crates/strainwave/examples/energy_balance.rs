@@ -20,26 +20,21 @@ fn main() -> Result<(), strainwave::Error> {
     let sets: Vec<String> = args.iter().skip(3).cloned().collect();
     let d = strainwave::presets::find(preset)?.load(&sets)?.drive;
     let model = LoadedModel::new(&d)?;
-    let zg = d.gears.teeth_flexspline as f64;
     let h = 0.01f64.to_radians();
     println!("{preset} at {torque} N·m {sets:?}");
     println!("ψ, deg   M_d, N·m   balance, N·m   error   rounds");
     for psi in angles {
-        let p = psi.to_radians();
-        let mid = model.solve(p, torque, None)?;
-        let a = model.solve(p - h, torque, Some(&mid))?;
-        let b = model.solve(p + h, torque, Some(&mid))?;
-        let balance = torque * (2.0 / zg - (b.windup - a.windup) / (2.0 * h))
-            + (b.energy - a.energy) / (2.0 * h);
-        let defect = model.jacobian_defect(&mid, &a, &b, h);
+        let lb = model.local_balance(psi.to_radians(), torque, h)?;
+        let (mid, balance) = (&lb.mid, lb.balance);
+        let defect = model.jacobian_defect(mid, &lb.before, &lb.after, h);
         println!("        hat-mean Jacobian defect {defect:+.4} N·m");
         println!(
             "{psi:6.3}  {:9.4}  {balance:12.4}  {:+.2} %  {} ({}, {})",
             mid.driving_torque,
             100.0 * (mid.driving_torque / balance - 1.0),
             mid.rounds,
-            a.rounds,
-            b.rounds
+            lb.before.rounds,
+            lb.after.rounds
         );
     }
     Ok(())

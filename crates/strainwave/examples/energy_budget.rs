@@ -16,7 +16,7 @@
 //! (`SW_MATERIAL_HATS=1` lets the bore hats ride on the material, which removes the
 //! bore's Galerkin defect from the rest.)
 
-use strainwave::analysis::loaded::{LoadedModel, LoadedState};
+use strainwave::analysis::loaded::{LoadedModel, LoadedState, LocalBalance};
 
 /// The balls' and hats' placement energy at a cage angle, with the state's forces and
 /// ring translation frozen.
@@ -58,7 +58,6 @@ fn main() -> Result<(), strainwave::Error> {
             .filter_map(|a| a.trim().parse().ok())
             .collect(),
     };
-    let zg = d.gears.teeth_flexspline as f64;
     let h = 0.002f64.to_radians();
     let (ri, ro) = (
         model.generator.outer_race_radius - model.generator.ball_diameter,
@@ -74,12 +73,12 @@ fn main() -> Result<(), strainwave::Error> {
     );
     let mut sums = [0.0; 4];
     for &psi in &angles {
-        let p = psi.to_radians();
-        let mid = model.solve(p, torque, None)?;
-        let a = model.solve(p - h, torque, Some(&mid))?;
-        let b = model.solve(p + h, torque, Some(&mid))?;
-        let balance = torque * (2.0 / zg - (b.windup - a.windup) / (2.0 * h))
-            + (b.energy - a.energy) / (2.0 * h);
+        let LocalBalance {
+            mid,
+            before: a,
+            after: b,
+            balance,
+        } = model.local_balance(psi.to_radians(), torque, h)?;
         let miss = mid.driving_torque - balance;
         let e = 1e-5;
         let y = (complementary(&model, &mid, mid.cage_angle + e)

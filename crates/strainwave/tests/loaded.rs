@@ -63,29 +63,14 @@ fn virtual_work_holds_on_average_over_the_generator_angle() {
     assert!(err.abs() < 0.02, "default resolution: {err:+.4}");
 }
 
-/// A solve at ψ and its two neighbours at ψ ± h (warm-started from it), and the right
-/// side of the local energy balance M_d = M_c (2/Z_g − dθ/dψ) + dE/dψ from them.
-fn local_balance(
-    model: &LoadedModel,
-    psi_deg: f64,
-    h_deg: f64,
-) -> (LoadedState, LoadedState, LoadedState, f64) {
-    let zg = model.drive.gears.teeth_flexspline as f64;
-    let (p0, h, torque) = (psi_deg.to_radians(), h_deg.to_radians(), 800.0);
-    let mid = model.solve(p0, torque, None).unwrap();
-    let a = model.solve(p0 - h, torque, Some(&mid)).unwrap();
-    let b = model.solve(p0 + h, torque, Some(&mid)).unwrap();
-    let de = (b.energy - a.energy) / (2.0 * h);
-    let dth = (b.windup - a.windup) / (2.0 * h);
-    (mid, a, b, torque * (2.0 / zg - dth) + de)
-}
-
 /// The local energy balance at ψ = 1.5° (central differences over ±0.01°): the
 /// relative error of M_d.
 fn local_energy_error(d: &Drive) -> f64 {
     let model = LoadedModel::new(d).unwrap();
-    let (mid, _, _, balance) = local_balance(&model, 1.5, 0.01);
-    mid.driving_torque / balance - 1.0
+    let lb = model
+        .local_balance(1.5f64.to_radians(), 800.0, 0.01f64.to_radians())
+        .unwrap();
+    lb.mid.driving_torque / lb.balance - 1.0
 }
 
 #[test]
@@ -100,10 +85,10 @@ fn local_energy_balance_holds() {
 /// that the hat-mean force directions of the tooth nodes miss
 /// (`LoadedModel::jacobian_defect`), relative to M_d (neighbours ±0.002°).
 fn budget_rest(model: &LoadedModel, psi_deg: f64) -> f64 {
-    let h = 0.002;
-    let (mid, a, b, balance) = local_balance(model, psi_deg, h);
-    let defect = model.jacobian_defect(&mid, &a, &b, h.to_radians());
-    (mid.driving_torque - balance - defect) / mid.driving_torque
+    let h = 0.002f64.to_radians();
+    let lb = model.local_balance(psi_deg.to_radians(), 800.0, h).unwrap();
+    let defect = model.jacobian_defect(&lb.mid, &lb.before, &lb.after, h);
+    (lb.mid.driving_torque - lb.balance - defect) / lb.mid.driving_torque
 }
 
 /// The energy budget closes (docs/loaded.md, "The energy budget"): with the cam's

@@ -300,6 +300,20 @@ pub struct LoadedState {
     pub energy: f64,
 }
 
+/// A solve and its two neighbours in the generator angle, with the cam torque that the
+/// energy balance asks for ([`LoadedModel::local_balance`]).
+#[derive(Debug, Clone)]
+pub struct LocalBalance {
+    /// The solve at ψ.
+    pub mid: LoadedState,
+    /// The solve at ψ − h.
+    pub before: LoadedState,
+    /// The solve at ψ + h.
+    pub after: LoadedState,
+    /// M_c (2/Z_g − dθ/dψ) + dE/dψ, N·m.
+    pub balance: f64,
+}
+
 impl LoadedState {
     /// Angle of bore hat 0 from the major axis in this state, rad (0 unless the hats
     /// ride on the material, [`LoadedModel::material_hats`]).
@@ -1104,6 +1118,27 @@ impl LoadedModel {
             },
             rim,
         )
+    }
+
+    /// The local energy balance at generator angle ψ (rad) under output torque
+    /// `torque` (N·m): a cold solve and its neighbours at ψ ∓ h, warm-started from it,
+    /// and from them M_c (2/Z_g − dθ/dψ) + dE/dψ by central differences — what the cam
+    /// torque must be if the cam's work goes into the output and the stored energy
+    /// (docs/loaded.md, "The energy budget").
+    pub fn local_balance(&self, psi: f64, torque: f64, h: f64) -> Result<LocalBalance> {
+        let zg = self.drive.gears.teeth_flexspline as f64;
+        let mid = self.solve(psi, torque, None)?;
+        let before = self.solve(psi - h, torque, Some(&mid))?;
+        let after = self.solve(psi + h, torque, Some(&mid))?;
+        let windup_rate = (after.windup - before.windup) / (2.0 * h);
+        let balance =
+            torque * (2.0 / zg - windup_rate) + (after.energy - before.energy) / (2.0 * h);
+        Ok(LocalBalance {
+            mid,
+            before,
+            after,
+            balance,
+        })
     }
 
     /// Diagnostic (docs/loaded.md): the power that the hat-mean force direction misses,
