@@ -197,10 +197,9 @@ fn driving_torque_converges_with_the_face_hats() {
 /// ball forces along the cam's displacement. At 6 face hats both hold to 3·10⁻⁶; at 8
 /// the cam identity is off by 1–2·10⁻⁴ (docs/loaded.md: the hat-mean direction is
 /// exact only for a gradient uniform over the hat). The steps must not cross a change
-/// of contact state: ±5 N·m already does, and with the bore hats riding on the
-/// material (at ψ = 1.5° a third of a spacing off the wave's symmetric places) ±10⁻⁴ A
-/// does too (the cam identity is then 2.7·10⁻⁴ off, at ±10⁻⁵ A 2·10⁻⁶), so the steps
-/// are ±1 N·m and ±10⁻⁵ A.
+/// of contact state: ±5 N·m already does, and ±10⁻⁴ A does with the bore hats riding
+/// on the material (`LoadedModel::material_hats`: the cam identity is then 2.7·10⁻⁴
+/// off, and 2·10⁻⁶ at ±10⁻⁵ A), so the steps are ±1 N·m and ±10⁻⁵ A.
 #[test]
 fn stored_energy_is_conjugate_to_the_torque_and_the_cam() {
     let model = LoadedModel::new(&drive(&["numerics.face_hats=6"])).unwrap();
