@@ -1155,19 +1155,9 @@ impl LoadedModel {
         b: &LoadedState,
         h: f64,
     ) -> f64 {
-        let state_field = |s: &LoadedState| {
-            let lin: Vec<Option<Linear>> = s.linear.iter().map(|l| Some(*l)).collect();
-            self.field(
-                (&s.hat_forces, s.hat_offset()),
-                &lin,
-                &s.node_forces,
-                &s.nodes,
-                s.windup,
-            )
-        };
-        let (fm, rm) = state_field(mid);
-        let (fa, ra) = state_field(a);
-        let (fb, rb) = state_field(b);
+        let (fm, rm) = self.state_field(mid);
+        let (fa, ra) = self.state_field(a);
+        let (fb, rb) = self.state_field(b);
         let (sm, sa, sb) = (
             self.setup(mid.psi, rm),
             self.setup(a.psi, ra),
@@ -1214,6 +1204,11 @@ impl LoadedModel {
 
     /// The flexspline's displacement field in a solved state.
     pub fn deformation<'a>(&'a self, state: &LoadedState) -> LoadedField<'a> {
+        self.state_field(state).0
+    }
+
+    /// The displacement field and the rim windup of a solved state.
+    fn state_field<'a>(&'a self, state: &LoadedState) -> (LoadedField<'a>, f64) {
         let lin: Vec<Option<Linear>> = state.linear.iter().map(|l| Some(*l)).collect();
         self.field(
             (&state.hat_forces, state.hat_offset()),
@@ -1222,7 +1217,6 @@ impl LoadedModel {
             &state.nodes,
             state.windup,
         )
-        .0
     }
 }
 
