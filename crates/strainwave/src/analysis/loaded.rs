@@ -64,6 +64,7 @@
 //! ([`LoadedState::traction_torque`]). By virtual work, without friction, M_d must
 //! equal M_c/|U| on average over the generator angle.
 
+use std::borrow::Cow;
 use std::f64::consts::{PI, TAU};
 
 use faer::Mat;
@@ -144,6 +145,8 @@ pub struct LoadedModel {
     /// period that the lattice of generator positions does not average out
     /// (docs/loaded.md, "The energy budget"); for energy checks.
     pub material_hats: bool,
+    /// [`hat_trig`] of the hats on the wave (offset 0), built once.
+    wave_hat_trig: Vec<Vec<(f64, f64)>>,
     /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default
     /// 100; a solve takes 5–25, a few at the papers' interference up to ≈ 60, where the
     /// force directions settle slowly).
@@ -320,6 +323,28 @@ impl LoadedState {
     pub fn hat_offset(&self) -> f64 {
         self.hat_angles.first().copied().unwrap_or(0.0)
     }
+}
+
+/// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
+/// factor ((1, 0) for k = 0), for the hats at `offset`.
+fn hat_trig(g: &GeneratorModel, offset: f64) -> Vec<Vec<(f64, f64)>> {
+    let hat_half = TAU / g.hats as f64;
+    g.hat_angles_from(offset)
+        .iter()
+        .map(|&ph| {
+            (0..=g.harmonics())
+                .map(|k| {
+                    if k == 0 {
+                        (1.0, 0.0)
+                    } else {
+                        let (sn, cs) = (k as f64 * ph).sin_cos();
+                        let f = hat_factor(k, hat_half);
+                        (f * cs, f * sn)
+                    }
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// Generalised harmonic loads (Q_c, Q_s) of a point generalised force.
@@ -502,6 +527,7 @@ impl LoadedModel {
             max_rounds: 100,
             contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
             material_hats: false,
+            wave_hat_trig: hat_trig(&generator, 0.0),
             generator,
         })
     }
@@ -546,27 +572,14 @@ impl LoadedModel {
         }
     }
 
-    /// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
-    /// factor ((1, 0) for k = 0), for the hats at `offset`.
-    fn hat_trig(&self, offset: f64) -> Vec<Vec<(f64, f64)>> {
-        let g = &self.generator;
-        let hat_half = TAU / g.hats as f64;
-        g.hat_angles_from(offset)
-            .iter()
-            .map(|&ph| {
-                (0..=g.harmonics())
-                    .map(|k| {
-                        if k == 0 {
-                            (1.0, 0.0)
-                        } else {
-                            let (sn, cs) = (k as f64 * ph).sin_cos();
-                            let f = hat_factor(k, hat_half);
-                            (f * cs, f * sn)
-                        }
-                    })
-                    .collect()
-            })
-            .collect()
+    /// [`hat_trig`] for the hats at `offset`: the model's own table for the hats on
+    /// the wave, a new one only for hats that ride on the material.
+    fn hat_trig_at(&self, offset: f64) -> Cow<'_, [Vec<(f64, f64)>]> {
+        if offset == 0.0 {
+            Cow::Borrowed(&self.wave_hat_trig)
+        } else {
+            Cow::Owned(hat_trig(&self.generator, offset))
+        }
     }
 
     fn setup(&self, psi: f64, rim_windup: f64) -> MeshSetup<'_> {
@@ -800,7 +813,7 @@ impl LoadedModel {
         let base = g.problem_with_hats(self.cam_amplitude, cage, hat_offset);
         let (nb, nh) = (g.balls, g.hats);
         let hat_angles = g.hat_angles_from(hat_offset);
-        let hat_trig = self.hat_trig(hat_offset);
+        let hat_trig = self.hat_trig_at(hat_offset);
 
         // Reference state: the previous solution, or the generator alone.
         let mut forces: Vec<f64>;
