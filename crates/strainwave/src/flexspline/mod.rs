@@ -86,6 +86,8 @@
 //! of a thin tube.
 
 pub mod axisymmetric;
+pub mod band;
 pub mod harmonic;
 pub mod hermite;
 pub mod response;
+pub mod revolution;
