@@ -33,6 +33,8 @@ enum Command {
     Calibrate(commands::calibrate::Args),
     /// The assembled drive with no torque: flexspline displacements, ball loads, bore pressure.
     Deform(commands::deform::Args),
+    /// The flexspline alone under a radial patch load at both major axes (FE check case).
+    ShellResponse(commands::shell_response::Args),
     /// The loaded drive at one generator angle: ball and tooth loads, windup, driving torque.
     Analyze(commands::analyze::Args),
     /// Windup against output torque: the torsional stiffness.
@@ -53,6 +55,7 @@ fn main() -> miette::Result<()> {
         Command::Geometry(a) => commands::geometry::run(&a),
         Command::Calibrate(a) => commands::calibrate::run(&a),
         Command::Deform(a) => commands::deform::run(&a),
+        Command::ShellResponse(a) => commands::shell_response::run(&a),
         Command::Analyze(a) => commands::analyze::run(&a),
         Command::Stiffness(a) => commands::stiffness::run(&a),
         Command::Efficiency(a) => commands::efficiency::run(&a),

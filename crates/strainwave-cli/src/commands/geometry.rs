@@ -68,10 +68,7 @@ fn table_json(t: &GapTable, all: bool) -> Vec<Value> {
 
 /// Name of the flexspline model for output.
 pub fn model_name(drive: &strainwave::drive::Drive) -> &'static str {
-    match drive.flexspline.model {
-        strainwave::drive::FlexsplineModel::Shell => "shell",
-        strainwave::drive::FlexsplineModel::Ring => "ring",
-    }
+    drive.flexspline.model.name()
 }
 
 /// Runs the command.

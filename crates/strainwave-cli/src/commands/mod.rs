@@ -7,5 +7,6 @@ pub mod efficiency;
 pub mod geometry;
 pub mod presets;
 pub mod reproduce;
+pub mod shell_response;
 pub mod stiffness;
 pub mod sweep;

@@ -76,8 +76,10 @@ use crate::drive::Drive;
 use crate::error::{Error, Result};
 use crate::flexspline::hermite::AxialLoad;
 use crate::flexspline::response::{
-    add_harmonic_slope, add_harmonic_sums, mid_surface, FlexsplineField, Response,
+    accumulate, add_harmonic_slope, add_harmonic_sums, mid_surface, FlexsplineField, HarmonicSums,
+    Response,
 };
+use crate::flexspline::revolution::{Amplitudes, Channel};
 use crate::geometry::DriveGeometry;
 use crate::kinematics;
 use crate::mesh::field::{DisplacementField, MidSurface};
@@ -127,12 +129,17 @@ pub struct LoadedModel {
     pub face_nodes: Vec<f64>,
     /// ∫N_m dz of each face hat, m.
     face_weights: Vec<f64>,
-    /// Responses of each harmonic to each unit face hat: [n][m].
-    face_responses: Vec<Vec<Response>>,
-    /// Hat-weighted means of those responses: [n][m * nz + m'].
-    face_influence: Vec<Vec<f64>>,
-    /// Hat-weighted means of the unit band responses: [n][m].
-    band_on_face: Vec<Vec<f64>>,
+    /// Load channels of the flexspline: 1 if it folds the circumferential load into
+    /// the normal one (semi-momentless, ring), 2 if they are independent (revolution).
+    channels: usize,
+    /// Responses of each harmonic to each unit face hat on each channel: [n][c][m].
+    face_responses: Vec<Vec<Vec<Response>>>,
+    /// Hat-weighted means over hat m of the channel-a displacement (W, or V) of those
+    /// responses to the channel-b load on hat m′: [n][a * channels + b][m * nz + m′].
+    face_influence: Vec<Vec<Vec<f64>>>,
+    /// Hat-weighted means of the channel-c displacement of the unit band responses:
+    /// [n][c][m].
+    band_on_face: Vec<Vec<Vec<f64>>>,
     /// Torsional compliance of the wall, rad/(N·m).
     pub torsion: f64,
     /// Tooth-pair stiffness per unit width, N/m².
@@ -347,19 +354,53 @@ fn hat_trig(g: &GeneratorModel, offset: f64) -> Vec<Vec<(f64, f64)>> {
         .collect()
 }
 
-/// Generalised harmonic loads (Q_c, Q_s) of a point generalised force.
-fn harmonic_loads(n: usize, radius: f64, angle: f64, f: [f64; 3]) -> (f64, f64) {
+/// Harmonic loads (Q_c, Q_s) of a point generalised force f = (F_r, F_t, M) at
+/// `angle`, per channel. The work of f on the cosine family (w = W cos nφ, v = V sin nφ,
+/// θ = (v − ∂w/∂φ)/R) and on the sine family gives, on the normal channel,
+/// Q_c = F_r cos nφ₀ + (nM/R) sin nφ₀, Q_s = F_r sin nφ₀ − (nM/R) cos nφ₀, and on the
+/// circumferential one Q_c = (F_t + M/R) sin nφ₀, Q_s = −(F_t + M/R) cos nφ₀. With one
+/// channel they fold into the generalised load Q_w − Q_v/n,
+/// Q_c = F_r cos nφ₀ − (F_t/n) sin nφ₀ + M (n²−1)/(nR) sin nφ₀ (module docs). n = 0:
+/// Q = F_r (the tangential n = 0 part is the torsion).
+fn harmonic_loads(
+    n: usize,
+    radius: f64,
+    angle: f64,
+    f: [f64; 3],
+    channels: usize,
+) -> [(f64, f64); 2] {
     if n == 0 {
-        return (f[0], 0.0);
+        return [(f[0], 0.0), (0.0, 0.0)];
     }
     let nf = n as f64;
     let (s, c) = (nf * angle).sin_cos();
-    let rot = (nf * nf - 1.0) / (nf * radius);
-    (
-        f[0] * c - f[1] / nf * s + f[2] * rot * s,
-        f[0] * s + f[1] / nf * c - f[2] * rot * c,
-    )
+    let normal = (
+        f[0] * c + nf * f[2] / radius * s,
+        f[0] * s - nf * f[2] / radius * c,
+    );
+    let t = f[1] + f[2] / radius;
+    let tangential = (t * s, -t * c);
+    if channels == 1 {
+        [
+            (normal.0 - tangential.0 / nf, normal.1 - tangential.1 / nf),
+            (0.0, 0.0),
+        ]
+    } else {
+        [normal, tangential]
+    }
 }
+
+/// The displacement conjugate to channel c: W (normal) or V (circumferential).
+fn conjugate(a: Amplitudes, c: usize) -> f64 {
+    if c == 0 {
+        a.w
+    } else {
+        a.v
+    }
+}
+
+/// The flexspline's load channels, in the order of [`LoadedModel`]'s tables.
+const CHANNELS: [Channel; 2] = [Channel::Normal, Channel::Circumferential];
 
 /// 1/(πR), or 1/(2πR) for n = 0.
 fn kappa(n: usize, radius: f64) -> f64 {
@@ -476,28 +517,54 @@ impl LoadedModel {
                 .sum::<f64>()
                 / face_weights[m]
         };
+        let channels = if fs.folds_tangential() { 1 } else { 2 };
+        let radius = fs.radius;
         let mut face_responses = Vec::with_capacity(harmonics + 1);
         let mut face_influence = Vec::with_capacity(harmonics + 1);
         let mut band_on_face = Vec::with_capacity(harmonics + 1);
         for n in 0..=harmonics {
-            let resp: Vec<Response> = (0..nz)
-                .map(|m| fs.solve(n, &hat(m)))
+            let resp: Vec<Vec<Response>> = CHANNELS[..channels]
+                .iter()
+                .map(|&c| (0..nz).map(|m| fs.solve_channel(n, &hat(m), c)).collect())
                 .collect::<Result<_>>()?;
-            let mut g = vec![0.0; nz * nz];
-            for m in 0..nz {
-                for (mp, r) in resp.iter().enumerate() {
-                    g[m * nz + mp] = mean(m, &|z| r.at(z, fs.length).0);
+            // The influence as one matrix over (channel, hat), symmetrised
+            // (Maxwell–Betti holds to the quadrature's rounding).
+            let size = channels * nz;
+            let mut x = vec![0.0; size * size];
+            for a in 0..channels {
+                for (b, rb) in resp.iter().enumerate() {
+                    for m in 0..nz {
+                        for (mp, r) in rb.iter().enumerate() {
+                            x[(a * nz + m) * size + b * nz + mp] =
+                                mean(m, &|z| conjugate(r.amplitudes(n, z, fs.length, radius), a));
+                        }
+                    }
                 }
             }
-            // Symmetrise (Maxwell–Betti holds to the quadrature's rounding).
-            for m in 0..nz {
-                for mp in m + 1..nz {
-                    let avg = 0.5 * (g[m * nz + mp] + g[mp * nz + m]);
-                    g[m * nz + mp] = avg;
-                    g[mp * nz + m] = avg;
+            for i in 0..size {
+                for j in i + 1..size {
+                    let avg = 0.5 * (x[i * size + j] + x[j * size + i]);
+                    x[i * size + j] = avg;
+                    x[j * size + i] = avg;
                 }
             }
-            band_on_face.push((0..nz).map(|m| mean(m, &|z| fs.unit(n, z).0)).collect());
+            let g: Vec<Vec<f64>> = (0..channels * channels)
+                .map(|ab| {
+                    let (a, b) = (ab / channels, ab % channels);
+                    (0..nz * nz)
+                        .map(|mm| x[(a * nz + mm / nz) * size + b * nz + mm % nz])
+                        .collect()
+                })
+                .collect();
+            band_on_face.push(
+                (0..channels)
+                    .map(|c| {
+                        (0..nz)
+                            .map(|m| mean(m, &|z| conjugate(fs.amplitudes(n, z), c)))
+                            .collect()
+                    })
+                    .collect(),
+            );
             face_responses.push(resp);
             face_influence.push(g);
         }
@@ -518,6 +585,7 @@ impl LoadedModel {
             cam_amplitude,
             face_nodes,
             face_weights,
+            channels,
             face_responses,
             face_influence,
             band_on_face,
@@ -732,12 +800,13 @@ impl LoadedModel {
         let nz = self.face_nodes.len();
         let harmonics = g.harmonics();
         let band = g.flexspline.band.1 - g.flexspline.band.0;
-        // Harmonic loads of each tooth node (unit force along ∇g).
-        let q: Vec<Vec<(f64, f64)>> = lin
+        // Harmonic loads of each tooth node (unit force along ∇g), per channel.
+        let ch = self.channels;
+        let q: Vec<Vec<[(f64, f64); 2]>> = lin
             .iter()
             .map(|l| {
                 (0..=harmonics)
-                    .map(|k| harmonic_loads(k, r, l.angle, l.grad))
+                    .map(|k| harmonic_loads(k, r, l.angle, l.grad, ch))
                     .collect()
             })
             .collect();
@@ -753,9 +822,14 @@ impl LoadedModel {
                 let mb = nodes[bb].hat;
                 let mut sum = 0.0;
                 for (k, (qa, qb)) in q[a].iter().zip(&q[bb]).enumerate() {
-                    sum += (qa.0 * qb.0 + qa.1 * qb.1)
-                        * self.face_influence[k][ma * nz + mb]
-                        * kappa(k, r);
+                    let g = &self.face_influence[k];
+                    let mut s = 0.0;
+                    for (ca, qa) in qa[..ch].iter().enumerate() {
+                        for (cb, qb) in qb[..ch].iter().enumerate() {
+                            s += (qa.0 * qb.0 + qa.1 * qb.1) * g[ca * ch + cb][ma * nz + mb];
+                        }
+                    }
+                    sum += s * kappa(k, r);
                 }
                 sum += self.torsion * lin[a].windup * lin[bb].windup;
                 c[(nb + nh + a, nb + nh + bb)] = sum;
@@ -766,8 +840,14 @@ impl LoadedModel {
                 .iter()
                 .enumerate()
                 .map(|(k, qa)| {
-                    let w = self.band_on_face[k][ma] * kappa(k, r) / band;
-                    (qa.0 * w, qa.1 * w)
+                    let scale = kappa(k, r) / band;
+                    qa[..ch]
+                        .iter()
+                        .zip(&self.band_on_face[k])
+                        .fold((0.0, 0.0), |acc, (q, bof)| {
+                            let w = bof[ma] * scale;
+                            (acc.0 + q.0 * w, acc.1 + q.1 * w)
+                        })
                 })
                 .collect();
             for (h, trig) in hat_trig.iter().enumerate() {
@@ -1107,7 +1187,8 @@ impl LoadedModel {
         let harmonics = g.harmonics();
         let nz = self.face_nodes.len();
         let r = self.geometry.mid_radius;
-        let mut teeth = vec![vec![(0.0, 0.0); nz]; harmonics + 1];
+        let ch = self.channels;
+        let mut teeth = vec![vec![vec![(0.0, 0.0); nz]; ch]; harmonics + 1];
         let mut torque_teeth = 0.0;
         for ((node, l), &f) in nodes.iter().zip(lin).zip(node_forces) {
             let Some(l) = l else { continue };
@@ -1115,11 +1196,13 @@ impl LoadedModel {
                 continue;
             }
             torque_teeth += f * l.windup;
-            for (k, row) in teeth.iter_mut().enumerate() {
-                let (qc, qs) = harmonic_loads(k, r, l.angle, l.grad);
+            for (k, rows) in teeth.iter_mut().enumerate() {
+                let q = harmonic_loads(k, r, l.angle, l.grad, ch);
                 let kk = kappa(k, r);
-                row[node.hat].0 += f * qc * kk;
-                row[node.hat].1 += f * qs * kk;
+                for (row, (qc, qs)) in rows.iter_mut().zip(q) {
+                    row[node.hat].0 += f * qc * kk;
+                    row[node.hat].1 += f * qs * kk;
+                }
             }
         }
         let rim = theta + self.torsion * torque_teeth;
@@ -1271,32 +1354,30 @@ impl DisplacementField for Cached<'_> {
 pub struct LoadedField<'a> {
     model: &'a LoadedModel,
     bore: FlexsplineField<'a>,
-    /// Tooth load coefficients per harmonic and face hat, already scaled by 1/(πR).
-    teeth: Vec<Vec<(f64, f64)>>,
+    /// Tooth load coefficients per harmonic, channel and face hat, already scaled by
+    /// 1/(πR).
+    teeth: Vec<Vec<Vec<(f64, f64)>>>,
 }
 
 impl LoadedField<'_> {
-    /// The per-harmonic sums [Σ C U, Σ S U, Σ C U′, Σ S U′] of bore and tooth loads
-    /// at z, for each harmonic with a load.
-    fn sums(&self, z: f64) -> impl Iterator<Item = (usize, [f64; 4])> + '_ {
-        let length = self.model.generator.flexspline.length;
-        self.teeth.iter().enumerate().filter_map(move |(n, row)| {
-            let (bc, bs) = self.bore.coefficients()[n];
-            let mut sums = [0.0; 4];
-            if (bc, bs) != (0.0, 0.0) {
-                let (u, du) = self.bore.response.unit(n, z);
-                sums = [bc * u, bs * u, bc * du, bs * du];
+    /// The per-harmonic amplitude sums ([`HarmonicSums`]) of bore and tooth loads at
+    /// z, for each harmonic with a load.
+    fn sums(&self, z: f64) -> impl Iterator<Item = (usize, HarmonicSums)> + '_ {
+        let fs = &self.model.generator.flexspline;
+        self.teeth.iter().enumerate().filter_map(move |(n, rows)| {
+            let bc = self.bore.coefficients()[n];
+            let mut sums = [0.0; 6];
+            if bc != (0.0, 0.0) {
+                accumulate(&mut sums, bc, fs.amplitudes(n, z));
             }
-            for (m, &(c, s)) in row.iter().enumerate() {
-                if (c, s) != (0.0, 0.0) {
-                    let (u, du) = self.model.face_responses[n][m].at(z, length);
-                    sums[0] += c * u;
-                    sums[1] += s * u;
-                    sums[2] += c * du;
-                    sums[3] += s * du;
+            for (row, resp) in rows.iter().zip(&self.model.face_responses[n]) {
+                for (&cs, r) in row.iter().zip(resp) {
+                    if cs != (0.0, 0.0) {
+                        accumulate(&mut sums, cs, r.amplitudes(n, z, fs.length, fs.radius));
+                    }
                 }
             }
-            (sums != [0.0; 4]).then_some((n, sums))
+            (sums != [0.0; 6]).then_some((n, sums))
         })
     }
 }
@@ -1307,7 +1388,7 @@ impl DisplacementField for LoadedField<'_> {
         let r = self.model.geometry.mid_radius;
         let mut acc = [0.0; 4];
         for (n, sums) in self.sums(z) {
-            add_harmonic_sums(&mut acc, n, sums, phi, r);
+            add_harmonic_sums(&mut acc, n, sums, phi);
         }
         mid_surface(acc, r)
     }
@@ -1317,7 +1398,7 @@ impl DisplacementField for LoadedField<'_> {
         let r = self.model.geometry.mid_radius;
         let mut acc = [0.0; 4];
         for (n, sums) in self.sums(z) {
-            add_harmonic_slope(&mut acc, n, sums, phi, r);
+            add_harmonic_slope(&mut acc, n, sums, phi);
         }
         mid_surface(acc, r)
     }

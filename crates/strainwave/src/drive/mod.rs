@@ -102,11 +102,50 @@ pub enum FlexsplineKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum FlexsplineModel {
-    /// Semi-momentless cylindrical shell (default).
+    /// Semi-momentless (Vlasov) cylindrical shell (default; `shell` is its old name).
     #[default]
-    Shell,
+    #[serde(alias = "shell")]
+    SemiMomentless,
+    /// General thin shell of revolution (Sanders–Koiter, Fourier harmonics, elements
+    /// along the meridian; [`crate::flexspline::revolution`]).
+    Revolution,
     /// Plane ring: no variation along the axis.
     Ring,
+}
+
+impl FlexsplineModel {
+    /// The name in a drive file.
+    pub fn name(self) -> &'static str {
+        match self {
+            FlexsplineModel::SemiMomentless => "semi-momentless",
+            FlexsplineModel::Revolution => "revolution",
+            FlexsplineModel::Ring => "ring",
+        }
+    }
+}
+
+/// How a cup's diaphragm end is held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Diaphragm {
+    /// The end section stays round (u_r = v = 0) and may move axially and turn; the
+    /// harmonics n = 0, 1 are clamped there.
+    #[default]
+    RoundSection,
+    /// An annular plate from the wall to a rigid hub, clamped at the hub (only for
+    /// `flexspline.model = "revolution"`).
+    Plate,
+}
+
+/// How the teeth stiffen the rim.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum TeethRule {
+    /// The teeth add E h_t s_m/p_m to the rim's axial membrane stiffness (default).
+    #[default]
+    AxialMembrane,
+    /// A bare rim of thickness h_0 (to compare with a plain-shell FE model).
+    None,
 }
 
 /// The flexspline (MODEL.md §2 "Flexspline"). The axial coordinate z runs from the
@@ -120,8 +159,16 @@ pub struct Flexspline {
     pub face_width_mm: f64,
     /// `cup` or `pipe`.
     pub kind: FlexsplineKind,
-    /// `shell` or `ring`.
+    /// `semi-momentless`, `revolution` or `ring`.
     pub model: FlexsplineModel,
+    /// How a cup's diaphragm end is held.
+    pub diaphragm: Diaphragm,
+    /// Thickness of a `plate` diaphragm, mm.
+    pub diaphragm_thickness_mm: f64,
+    /// Diameter of the rigid hub that clamps a `plate` diaphragm, mm.
+    pub hub_diameter_mm: f64,
+    /// How the teeth stiffen the rim.
+    pub teeth_rule: TeethRule,
     /// Thickness of the smooth wall between rim and diaphragm h_1, mm.
     pub wall_thickness_mm: f64,
     /// Length from the open end to the diaphragm, mm.
@@ -140,7 +187,11 @@ impl Default for Flexspline {
             rim_thickness_mm: 3.16,
             face_width_mm: 30.0,
             kind: FlexsplineKind::Cup,
-            model: FlexsplineModel::Shell,
+            model: FlexsplineModel::SemiMomentless,
+            diaphragm: Diaphragm::RoundSection,
+            diaphragm_thickness_mm: 3.0,
+            hub_diameter_mm: 50.0,
+            teeth_rule: TeethRule::AxialMembrane,
             wall_thickness_mm: 1.6,
             length_mm: 58.0,
             bearing_position_mm: 15.0,

@@ -1,7 +1,7 @@
 //! Checks of a drive description (MODEL.md §2 "Bad input"): every refusal names the
 //! key, the value and the reason. Nothing is clamped silently.
 
-use super::{CamShape, Drive};
+use super::{CamShape, Diaphragm, Drive, FlexsplineKind, FlexsplineModel};
 use crate::checks::{finite, non_negative, positive};
 use crate::error::{Error, Result};
 use crate::geometry::DriveGeometry;
@@ -95,6 +95,30 @@ impl Drive {
                 f.bearing_position_mm,
                 format!("beyond the diaphragm (length_mm = {})", f.length_mm),
             ));
+        }
+        positive(
+            "flexspline.diaphragm_thickness_mm",
+            f.diaphragm_thickness_mm,
+        )?;
+        positive("flexspline.hub_diameter_mm", f.hub_diameter_mm)?;
+        if f.diaphragm == Diaphragm::Plate {
+            if f.kind != FlexsplineKind::Cup {
+                return Err(Error::invalid(
+                    "flexspline.diaphragm",
+                    "plate",
+                    "a pipe has no diaphragm: use `kind = \"cup\"`",
+                ));
+            }
+            if f.model != FlexsplineModel::Revolution {
+                return Err(Error::invalid(
+                    "flexspline.diaphragm",
+                    "plate",
+                    format!(
+                        "a plate diaphragm needs `model = \"revolution\"` (model is `{}`)",
+                        f.model.name()
+                    ),
+                ));
+            }
         }
         positive("flexspline.young_modulus_mpa", f.young_modulus_mpa)?;
         within("flexspline.poisson_ratio", f.poisson_ratio, -1.0, 0.5, "")?;
@@ -253,6 +277,19 @@ impl Drive {
                 "flexspline.rim_thickness_mm",
                 self.flexspline.rim_thickness_mm,
                 "thicker than the root radius of the flexspline",
+            ));
+        }
+
+        if self.flexspline.diaphragm == Diaphragm::Plate
+            && self.flexspline.hub_diameter_mm * 1e-3 >= 2.0 * geo.bore_radius
+        {
+            return Err(Error::invalid(
+                "flexspline.hub_diameter_mm",
+                self.flexspline.hub_diameter_mm,
+                format!(
+                    "the hub must be smaller than the flexspline bore ({})",
+                    mm(2.0 * geo.bore_radius)
+                ),
             ));
         }
 

@@ -89,5 +89,6 @@ pub mod axisymmetric;
 pub mod band;
 pub mod harmonic;
 pub mod hermite;
+pub mod patch;
 pub mod response;
 pub mod revolution;

@@ -17,16 +17,34 @@
 //! - n = 1: bending of the tube, clamped at the diaphragm (the output support).
 //! - The `ring` model: every harmonic is the plane ring of the face width: W is uniform
 //!   along the axis and set by the resultant of the load, W = ∫q dz/(b k_n).
+//! - The `revolution` model: every harmonic n = 0..=N is the general shell of
+//!   revolution ([`super::revolution`]) on the meridian rim – wall – diaphragm, with
+//!   U, V, W solved independently (no semi-momentless kinematics and no "felt
+//!   locally" rule); n = 1 of a pipe is held by the teeth, as above.
+//!
+//! # Channels
+//!
+//! A load on harmonic n acts on the normal displacement (p_w cos nφ) or on the
+//! circumferential one (p_v sin nφ). In the semi-momentless and ring models the two
+//! are one generalised load, q_n = p_w − p_v/n, and a response carries W alone (V and
+//! U follow from it); in the `revolution` model each channel has its own response
+//! ([`FlexsplineResponse::folds_tangential`]).
 //!
 //! Teeth rule: the teeth run along the axis but are interrupted around it, so they
 //! add to the rim's axial membrane stiffness, A_rim = E (h_0 + h_t s_m/p_m) with h_t
 //! the tooth height and s_m/p_m the tooth's share of the pitch at mid-height, and not to
 //! its circumferential bending or hoop stiffness (D and the n = 0 hoop term use h_0).
 
+use std::sync::Arc;
+
 use super::axisymmetric::{AxisymmetricShell, TubeBending};
 use super::harmonic::{ShellEnds, ShellGeometry, ShellHarmonic, ShellSegment};
 use super::hermite::{AxialLoad, BeamDeflection};
-use crate::drive::{Drive, FlexsplineKind, FlexsplineModel};
+use super::revolution::element::Section;
+use super::revolution::{
+    Amplitudes, Channel, Dof, Meridian, RevolutionDeflection, RevolutionHarmonic, Segment,
+};
+use crate::drive::{Diaphragm, Drive, FlexsplineKind, FlexsplineModel, TeethRule};
 use crate::error::Result;
 use crate::geometry::DriveGeometry;
 use crate::mesh::field::{DisplacementField, MidSurface};
@@ -44,6 +62,8 @@ enum System {
     Local(f64),
     /// The plane ring of the face width: W = c ∫q dz / b at every z.
     Ring(f64),
+    /// The general shell of revolution.
+    Revolution(Box<RevolutionHarmonic>),
 }
 
 /// The response of one harmonic to one axial load shape.
@@ -55,6 +75,8 @@ pub enum Response {
     Local(f64, AxialLoad),
     /// Uniform: W = c everywhere.
     Uniform(f64),
+    /// The shell of revolution: W, V and U each solved.
+    Revolution(Box<RevolutionDeflection>),
 }
 
 impl Response {
@@ -67,6 +89,35 @@ impl Response {
             },
             Response::Local(c, load) => (c * intensity(load, z), 0.0),
             Response::Uniform(c) => (*c, 0.0),
+            Response::Revolution(d) => {
+                let a = d.at(z.clamp(0.0, length));
+                (a.w, a.dw)
+            }
+        }
+    }
+
+    /// The amplitudes W, V, U of harmonic n at z (cosine family: w = W cos nφ,
+    /// v = V sin nφ, u = U cos nφ). Without a V and U of their own (the semi-momentless
+    /// and ring responses) they follow from W: V = −W/n, U = −R W′/n² for n ≥ 1, and
+    /// V = U = 0 for n = 0 (module docs of [`super`]).
+    pub fn amplitudes(&self, n: usize, z: f64, length: f64, radius: f64) -> Amplitudes {
+        if let Response::Revolution(d) = self {
+            return d.at(z.clamp(0.0, length));
+        }
+        let (w, dw) = self.at(z, length);
+        if n == 0 {
+            return Amplitudes {
+                w,
+                dw,
+                ..Amplitudes::default()
+            };
+        }
+        let nf = n as f64;
+        Amplitudes {
+            w,
+            dw,
+            v: -w / nf,
+            u: -radius * dw / (nf * nf),
         }
     }
 }
@@ -101,6 +152,39 @@ fn intensity(load: &AxialLoad, z: f64) -> f64 {
             }
         }
         _ => 0.0,
+    }
+}
+
+/// The load times `k`.
+fn scaled(load: &AxialLoad, k: f64) -> AxialLoad {
+    match load.clone() {
+        AxialLoad::Point { z, force } => AxialLoad::Point {
+            z,
+            force: k * force,
+        },
+        AxialLoad::Uniform {
+            from,
+            to,
+            intensity,
+        } => AxialLoad::Uniform {
+            from,
+            to,
+            intensity: k * intensity,
+        },
+        AxialLoad::Hat {
+            left,
+            peak,
+            right,
+            intensity,
+        } => AxialLoad::Hat {
+            left,
+            peak,
+            right,
+            intensity: k * intensity,
+        },
+        AxialLoad::PiecewiseLinear(p) => {
+            AxialLoad::PiecewiseLinear(p.into_iter().map(|(z, q)| (z, k * q)).collect())
+        }
     }
 }
 
@@ -140,6 +224,19 @@ pub struct FlexsplineResponse {
     pub face_width: f64,
 }
 
+/// The teeth's addition to the rim's axial membrane stiffness, E h_t s_m/p_m (N/m), or
+/// 0 for a bare rim (`flexspline.teeth_rule = "none"`).
+fn teeth_stiffness(drive: &Drive, geometry: &DriveGeometry) -> f64 {
+    if drive.flexspline.teeth_rule == TeethRule::None {
+        return 0.0;
+    }
+    let fs = &geometry.flexspline;
+    let ht = fs.tip_radius - fs.root_radius;
+    let mid = 0.5 * (fs.tip_radius + fs.form_radius.max(fs.root_radius));
+    let share = (fs.tooth_thickness(mid) / (mid * fs.angular_pitch())).clamp(0.0, 1.0);
+    drive.flexspline.young_modulus_mpa * 1e6 * ht * share
+}
+
 /// Stiffnesses of the rim and the wall: (A_rim, D_rim, A_wall, D_wall).
 fn stiffnesses(drive: &Drive, geometry: &DriveGeometry) -> (f64, f64, f64, f64) {
     let f = &drive.flexspline;
@@ -147,12 +244,100 @@ fn stiffnesses(drive: &Drive, geometry: &DriveGeometry) -> (f64, f64, f64, f64) 
     let nu = f.poisson_ratio;
     let h0 = f.rim_thickness_mm * 1e-3;
     let h1 = f.wall_thickness_mm * 1e-3;
-    let fs = &geometry.flexspline;
-    let ht = fs.tip_radius - fs.root_radius;
-    let mid = 0.5 * (fs.tip_radius + fs.form_radius.max(fs.root_radius));
-    let share = (fs.tooth_thickness(mid) / (mid * fs.angular_pitch())).clamp(0.0, 1.0);
     let bending = |h: f64| e * h.powi(3) / (12.0 * (1.0 - nu * nu));
-    (e * (h0 + ht * share), bending(h0), e * h1, bending(h1))
+    (
+        e * h0 + teeth_stiffness(drive, geometry),
+        bending(h0),
+        e * h1,
+        bending(h1),
+    )
+}
+
+/// The meridian of the `revolution` model: the rim from the open end (cut at the ball
+/// plane, so that a node sits there), the wall to the diaphragm and, for a `plate`
+/// diaphragm, the annular plate down to the hub; `numerics.axial_elements` elements
+/// on each of the rim, the wall and the plate.
+fn meridian(drive: &Drive, geometry: &DriveGeometry) -> Result<Meridian> {
+    let f = &drive.flexspline;
+    let (e, nu) = (f.young_modulus_mpa * 1e6, f.poisson_ratio);
+    let r = geometry.mid_radius;
+    let (b, length, zb) = (
+        f.face_width_mm * 1e-3,
+        f.length_mm * 1e-3,
+        f.bearing_position_mm * 1e-3,
+    );
+    let per = drive.numerics.axial_elements.max(1) as usize;
+    let rim = Section::isotropic(
+        e,
+        nu,
+        f.rim_thickness_mm * 1e-3,
+        teeth_stiffness(drive, geometry),
+    );
+    let wall = Section::isotropic(e, nu, f.wall_thickness_mm * 1e-3, 0.0);
+    let share = |len: f64, of: f64| ((per as f64 * len / of).round() as usize).max(1);
+    let mut segments = Vec::new();
+    let mut cuts = vec![zb.min(b), b];
+    if zb > b {
+        cuts = vec![b, zb];
+    }
+    let mut at = 0.0;
+    for &c in &cuts {
+        if c > at + 1e-9 {
+            let (section, of) = if c <= b + 1e-12 {
+                (rim, b)
+            } else {
+                (wall, length - b)
+            };
+            segments.push(Segment {
+                to: (r, c),
+                section,
+                elements: share(c - at, of),
+            });
+            at = c;
+        }
+    }
+    if length > at + 1e-9 {
+        segments.push(Segment {
+            to: (r, length),
+            section: wall,
+            elements: share(length - at, (length - b).max(length - at)),
+        });
+    }
+    if f.kind == FlexsplineKind::Cup && f.diaphragm == Diaphragm::Plate {
+        segments.push(Segment {
+            to: (f.hub_diameter_mm * 0.5e-3, length),
+            section: Section::isotropic(e, nu, f.diaphragm_thickness_mm * 1e-3, 0.0),
+            elements: per,
+        });
+    }
+    Meridian::new((r, 0.0), &segments)
+}
+
+/// The supports of harmonic n on the `revolution` meridian: a round-section cup end
+/// holds u_r and v (all of u_r, u_z, v, χ for n ≤ 1, as the other models clamp n = 0, 1
+/// there); a plate is clamped at the hub; a pipe is free (n = 0 keeps u_z = 0 at the
+/// open end, which only removes the axial rigid motion).
+fn revolution_holds(drive: &Drive, m: &Meridian, n: usize) -> Vec<(usize, Dof)> {
+    let f = &drive.flexspline;
+    let last = m.nodes().len() - 1;
+    let all = [Dof::Radial, Dof::Axial, Dof::Circumferential, Dof::Rotation];
+    match (f.kind, f.diaphragm) {
+        (FlexsplineKind::Pipe, _) => {
+            if n == 0 {
+                vec![(0, Dof::Axial)]
+            } else {
+                vec![]
+            }
+        }
+        (FlexsplineKind::Cup, Diaphragm::Plate) => all.iter().map(|&d| (last, d)).collect(),
+        (FlexsplineKind::Cup, Diaphragm::RoundSection) => {
+            if n <= 1 {
+                all.iter().map(|&d| (last, d)).collect()
+            } else {
+                vec![(last, Dof::Radial), (last, Dof::Circumferential)]
+            }
+        }
+    }
 }
 
 impl FlexsplineResponse {
@@ -179,7 +364,23 @@ impl FlexsplineResponse {
                     systems.push(System::Ring(1.0 / k_ring(n)));
                 }
             }
-            FlexsplineModel::Shell => {
+            FlexsplineModel::Revolution => {
+                let m = Arc::new(meridian(drive, geometry)?);
+                for n in 0..=harmonics {
+                    if n == 1 && f.kind == FlexsplineKind::Pipe {
+                        // A pipe has no support against n = 1: it is held by the teeth.
+                        systems.push(System::Local(0.0));
+                        continue;
+                    }
+                    let holds = revolution_holds(drive, &m, n);
+                    systems.push(System::Revolution(Box::new(RevolutionHarmonic::new(
+                        n,
+                        Arc::clone(&m),
+                        &holds,
+                    )?)));
+                }
+            }
+            FlexsplineModel::SemiMomentless => {
                 let mut segments = vec![ShellSegment {
                     length: b,
                     membrane_stiffness: a_rim,
@@ -250,16 +451,44 @@ impl FlexsplineResponse {
         Ok(out)
     }
 
-    /// The response of harmonic n to an axial load shape (uniform or hat) of the
-    /// generalised load per unit area q(z).
+    /// The response of harmonic n to an axial load shape (uniform, hat or point) of the
+    /// normal load per unit area q(z) (the generalised load of a model that folds the
+    /// channels).
     pub fn solve(&self, n: usize, load: &AxialLoad) -> Result<Response> {
+        self.solve_channel(n, load, Channel::Normal)
+    }
+
+    /// The response of harmonic n to an axial load on `channel`. A model that folds the
+    /// tangential channel into the normal one ([`Self::folds_tangential`]) answers a
+    /// circumferential load p_v with the response to q = −p_v/n (zero for n = 0).
+    pub fn solve_channel(&self, n: usize, load: &AxialLoad, channel: Channel) -> Result<Response> {
+        if let System::Revolution(h) = &self.systems[n] {
+            return Ok(Response::Revolution(Box::new(h.solve(load, channel)?)));
+        }
+        let load = match channel {
+            Channel::Normal => load.clone(),
+            Channel::Circumferential if n == 0 => scaled(load, 0.0),
+            Channel::Circumferential => scaled(load, -1.0 / n as f64),
+        };
+        let load = &load;
         Ok(match &self.systems[n] {
             System::Shell(h) => Response::Beam(h.solve(load)?.beam().clone()),
             System::Axisymmetric(a) => Response::Beam(a.solve(load)?),
             System::Tube(t) => Response::Beam(t.solve(load)?),
             System::Local(c) => Response::Local(*c, load.clone()),
             System::Ring(c) => Response::Uniform(c * resultant(load) / self.face_width),
+            System::Revolution(_) => unreachable!("answered above"),
         })
+    }
+
+    /// True if the model answers a circumferential load as the generalised normal load
+    /// −p_v/n (semi-momentless and ring), false if the channels are independent
+    /// (`revolution`).
+    pub fn folds_tangential(&self) -> bool {
+        !self
+            .systems
+            .iter()
+            .any(|s| matches!(s, System::Revolution(_)))
     }
 
     /// Highest harmonic N.
@@ -270,6 +499,11 @@ impl FlexsplineResponse {
     /// U_n(z) and U_n′(z) for a unit-intensity band load.
     pub fn unit(&self, n: usize, z: f64) -> (f64, f64) {
         self.responses[n].at(z, self.length)
+    }
+
+    /// The amplitudes W, V, U of harmonic n at z for a unit-intensity band load.
+    pub fn amplitudes(&self, n: usize, z: f64) -> Amplitudes {
+        self.responses[n].amplitudes(n, z, self.length, self.radius)
     }
 
     /// Mean of U_n over the band (Gauss–Legendre, 5 points on each of 4 pieces).
@@ -334,52 +568,52 @@ impl FlexsplineField<'_> {
     }
 }
 
-/// Mid-surface displacement of harmonic n with load coefficients (C, S) and the
-/// response U(z), U′(z), accumulated into (w, v, u, ∂w/∂φ). Semi-momentless kinematics
-/// for n ≥ 1: v = (S cos nφ − C sin nφ) U/n, u = −R U′ (C cos nφ + S sin nφ)/n²;
-/// n = 0 has w only.
-pub fn add_harmonic(
-    acc: &mut [f64; 4],
-    n: usize,
-    (c, s): (f64, f64),
-    (un, dun): (f64, f64),
-    phi: f64,
-    radius: f64,
-) {
-    add_harmonic_sums(acc, n, [c * un, s * un, c * dun, s * dun], phi, radius);
+/// The amplitude sums of one harmonic, [Σ C W, Σ S W, Σ C V, Σ S V, Σ C U, Σ S U],
+/// of loads with cosine-family coefficients C and sine-family coefficients S.
+pub type HarmonicSums = [f64; 6];
+
+/// Adds `coef` × a response's amplitudes to the sums of the cosine (`(c, 0)`) and sine
+/// (`(0, s)`) families.
+pub fn accumulate(sums: &mut HarmonicSums, (c, s): (f64, f64), a: Amplitudes) {
+    sums[0] += c * a.w;
+    sums[1] += s * a.w;
+    sums[2] += c * a.v;
+    sums[3] += s * a.v;
+    sums[4] += c * a.u;
+    sums[5] += s * a.u;
 }
 
-/// [`add_harmonic`] for a sum of loads on one harmonic, given the sums
-/// [Σ C U, Σ S U, Σ C U′, Σ S U′] (one sin/cos for all of them).
-pub fn add_harmonic_sums(acc: &mut [f64; 4], n: usize, sums: [f64; 4], phi: f64, radius: f64) {
-    let [cu, su, cdu, sdu] = sums;
+/// Accumulates harmonic n of the sums into (w, v, u, ∂w/∂φ): the cosine family
+/// w = W cos nφ, v = V sin nφ, u = U cos nφ and the sine family (turned by π/(2n))
+/// w = W sin nφ, v = −V cos nφ, u = U sin nφ; n = 0 has w and u.
+pub fn add_harmonic_sums(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, phi: f64) {
+    let [cw, sw, cv, sv, cu, su] = sums;
     if n == 0 {
-        acc[0] += cu;
+        acc[0] += cw;
+        acc[2] += cu;
         return;
     }
     let nf = n as f64;
     let (sn, cn) = (nf * phi).sin_cos();
-    let tangential = su * cn - cu * sn;
-    acc[0] += cu * cn + su * sn;
-    acc[1] += tangential / nf;
-    acc[2] += -radius * (cdu * cn + sdu * sn) / (nf * nf);
-    acc[3] += nf * tangential;
+    acc[0] += cw * cn + sw * sn;
+    acc[1] += cv * sn - sv * cn;
+    acc[2] += cu * cn + su * sn;
+    acc[3] += nf * (sw * cn - cw * sn);
 }
 
 /// ∂/∂φ of [`add_harmonic_sums`]: accumulates (∂w/∂φ, ∂v/∂φ, ∂u/∂φ, ∂²w/∂φ²), so that
 /// [`mid_surface`] of the sums is the slope of the displacement (n = 0 adds nothing).
-pub fn add_harmonic_slope(acc: &mut [f64; 4], n: usize, sums: [f64; 4], phi: f64, radius: f64) {
+pub fn add_harmonic_slope(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, phi: f64) {
     if n == 0 {
         return;
     }
-    let [cu, su, cdu, sdu] = sums;
+    let [cw, sw, cv, sv, cu, su] = sums;
     let nf = n as f64;
     let (sn, cn) = (nf * phi).sin_cos();
-    let radial = cu * cn + su * sn;
-    acc[0] += nf * (su * cn - cu * sn);
-    acc[1] -= radial;
-    acc[2] += -radius * (sdu * cn - cdu * sn) / nf;
-    acc[3] -= nf * nf * radial;
+    acc[0] += nf * (sw * cn - cw * sn);
+    acc[1] += nf * (cv * cn + sv * sn);
+    acc[2] += nf * (su * cn - cu * sn);
+    acc[3] -= nf * nf * (cw * cn + sw * sn);
 }
 
 /// The mid-surface displacement from accumulated (w, v, u, ∂w/∂φ): the rotation is
@@ -395,11 +629,14 @@ pub fn mid_surface(acc: [f64; 4], radius: f64) -> MidSurface {
 
 impl DisplacementField for FlexsplineField<'_> {
     fn at(&self, phi: f64, z: f64) -> MidSurface {
-        let r = self.response.radius;
+        let fs = self.response;
+        let r = fs.radius;
         let mut acc = [0.0; 4];
         for (n, &cs) in self.coefficients.iter().enumerate() {
             if cs != (0.0, 0.0) {
-                add_harmonic(&mut acc, n, cs, self.response.unit(n, z), phi, r);
+                let mut sums = [0.0; 6];
+                accumulate(&mut sums, cs, fs.amplitudes(n, z));
+                add_harmonic_sums(&mut acc, n, sums, phi);
             }
         }
         mid_surface(acc, r)
