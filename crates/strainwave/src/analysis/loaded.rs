@@ -79,7 +79,7 @@ use crate::flexspline::response::{
     accumulate, add_harmonic_slope, add_harmonic_sums, mid_surface, FlexsplineField, HarmonicSums,
     Response,
 };
-use crate::flexspline::revolution::{Amplitudes, Channel};
+use crate::flexspline::revolution::{Amplitudes, Channel, RevolutionDeflection};
 use crate::geometry::DriveGeometry;
 use crate::kinematics;
 use crate::mesh::field::{DisplacementField, MidSurface};
@@ -1208,6 +1208,7 @@ impl LoadedModel {
         let rim = theta + self.torsion * torque_teeth;
         (
             LoadedField {
+                combined: combine(self, &bore, &teeth),
                 model: self,
                 bore,
                 teeth,
@@ -1357,6 +1358,44 @@ pub struct LoadedField<'a> {
     /// Tooth load coefficients per harmonic, channel and face hat, already scaled by
     /// 1/(πR).
     teeth: Vec<Vec<Vec<(f64, f64)>>>,
+    /// Per harmonic, when all its responses are shell-of-revolution deflections on one
+    /// meridian: the cosine- and sine-family deflections of all loads summed, so that
+    /// the field costs one evaluation per family and harmonic.
+    combined: Vec<Option<[RevolutionDeflection; 2]>>,
+}
+
+/// The [`LoadedField::combined`] deflections of bore and tooth loads.
+fn combine(
+    model: &LoadedModel,
+    bore: &FlexsplineField,
+    teeth: &[Vec<Vec<(f64, f64)>>],
+) -> Vec<Option<[RevolutionDeflection; 2]>> {
+    let fs = &model.generator.flexspline;
+    teeth
+        .iter()
+        .enumerate()
+        .map(|(n, rows)| {
+            let Response::Revolution(unit) = fs.unit_response(n) else {
+                return None;
+            };
+            let mut parts: Vec<((f64, f64), &RevolutionDeflection)> =
+                vec![(bore.coefficients()[n], unit)];
+            for (row, resp) in rows.iter().zip(&model.face_responses[n]) {
+                for (&cs, r) in row.iter().zip(resp) {
+                    let Response::Revolution(d) = r else {
+                        return None;
+                    };
+                    if cs != (0.0, 0.0) {
+                        parts.push((cs, d));
+                    }
+                }
+            }
+            Some([
+                RevolutionDeflection::combination(parts.iter().map(|((c, _), d)| (*c, *d))),
+                RevolutionDeflection::combination(parts.iter().map(|((_, s), d)| (*s, *d))),
+            ])
+        })
+        .collect()
 }
 
 impl LoadedField<'_> {
@@ -1365,6 +1404,11 @@ impl LoadedField<'_> {
     fn sums(&self, z: f64) -> impl Iterator<Item = (usize, HarmonicSums)> + '_ {
         let fs = &self.model.generator.flexspline;
         self.teeth.iter().enumerate().filter_map(move |(n, rows)| {
+            if let Some([c, s]) = &self.combined[n] {
+                let (a, b) = (c.at(z), s.at(z));
+                let sums = [a.w, b.w, a.v, b.v, a.u, b.u];
+                return (sums != [0.0; 6]).then_some((n, sums));
+            }
             let bc = self.bore.coefficients()[n];
             let mut sums = [0.0; 6];
             if bc != (0.0, 0.0) {

@@ -501,6 +501,11 @@ impl FlexsplineResponse {
         self.responses[n].at(z, self.length)
     }
 
+    /// The response of harmonic n to the unit-intensity band load.
+    pub fn unit_response(&self, n: usize) -> &Response {
+        &self.responses[n]
+    }
+
     /// The amplitudes W, V, U of harmonic n at z for a unit-intensity band load.
     pub fn amplitudes(&self, n: usize, z: f64) -> Amplitudes {
         self.responses[n].amplitudes(n, z, self.length, self.radius)

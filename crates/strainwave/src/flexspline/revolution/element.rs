@@ -232,16 +232,10 @@ impl Frustum {
             }
             let scale = wg * l * cn * cone.r;
             let cb: Vec<[f64; 6]> = b.iter().map(|col| self.section.stress(col)).collect();
-            for i in 0..ELEMENT_DOFS {
-                for j in 0..=i {
-                    let s: f64 = b[i].iter().zip(&cb[j]).map(|(x, y)| x * y).sum();
-                    k[i][j] += scale * s;
+            for (row, bi) in k.iter_mut().zip(&b) {
+                for (kij, cbj) in row.iter_mut().zip(&cb) {
+                    *kij += scale * bi.iter().zip(cbj).map(|(x, y)| x * y).sum::<f64>();
                 }
-            }
-        }
-        for i in 0..ELEMENT_DOFS {
-            for j in i + 1..ELEMENT_DOFS {
-                k[i][j] = k[j][i];
             }
         }
         k

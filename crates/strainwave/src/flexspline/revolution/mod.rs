@@ -110,7 +110,7 @@ impl Meridian {
         let mut at = start;
         for (i, s) in segments.iter().enumerate() {
             let len = (s.to.0 - at.0).hypot(s.to.1 - at.1);
-            if s.elements == 0 || !(len > 0.0) || !len.is_finite() {
+            if s.elements == 0 || len.is_nan() || len <= 0.0 || !len.is_finite() {
                 return Err(Error::invalid(
                     "flexspline.meridian",
                     format!("segment {i}"),
@@ -129,7 +129,7 @@ impl Meridian {
             }
             at = s.to;
         }
-        if nodes.iter().any(|p| !(p.0 > 0.0)) {
+        if nodes.iter().any(|p| p.0.is_nan() || p.0 <= 0.0) {
             return Err(Error::invalid(
                 "flexspline.meridian",
                 "r ≤ 0",
@@ -218,9 +218,9 @@ impl RevolutionHarmonic {
         let mut k = BandMatrix::zeros(ndof, ELEMENT_DOFS - 1);
         for (e, el) in meridian.elements.iter().enumerate() {
             let ke = el.stiffness(n);
-            for i in 0..ELEMENT_DOFS {
-                for j in 0..=i {
-                    k.add(STEP * e + i, STEP * e + j, ke[i][j]);
+            for (i, row) in ke.iter().enumerate() {
+                for (j, &v) in row.iter().enumerate().take(i + 1) {
+                    k.add(STEP * e + i, STEP * e + j, v);
                 }
             }
         }
@@ -448,6 +448,33 @@ impl RevolutionDeflection {
             v: f.v.0,
             u: f.u.0,
         }
+    }
+
+    /// Σ c_i d_i of deflections of one harmonic on one meridian (the first part's);
+    /// empty parts give a zero deflection on an empty meridian.
+    pub fn combination<'a>(parts: impl Iterator<Item = (f64, &'a RevolutionDeflection)>) -> Self {
+        let mut out: Option<RevolutionDeflection> = None;
+        for (c, d) in parts {
+            let acc = out.get_or_insert_with(|| RevolutionDeflection {
+                n: d.n,
+                meridian: Arc::clone(&d.meridian),
+                dofs: vec![0.0; d.dofs.len()],
+            });
+            debug_assert!(Arc::ptr_eq(&acc.meridian, &d.meridian) && acc.n == d.n);
+            if c != 0.0 {
+                for (a, x) in acc.dofs.iter_mut().zip(&d.dofs) {
+                    *a += c * x;
+                }
+            }
+        }
+        out.unwrap_or_else(|| RevolutionDeflection {
+            n: 0,
+            meridian: Arc::new(Meridian {
+                nodes: vec![(1.0, 0.0)],
+                elements: Vec::new(),
+            }),
+            dofs: vec![0.0; 4],
+        })
     }
 
     /// The global DOF vector.
