@@ -27,8 +27,8 @@ fn main() -> Result<(), strainwave::Error> {
         println!("  ball {:7.2}°  {:9.2} N", a.to_degrees(), p);
     }
     let pressure = model.bore_pressure(&state);
-    let contact: Vec<String> = state
-        .hat_angles
+    let contact: Vec<String> = model
+        .hat_angles()
         .iter()
         .zip(&pressure)
         .filter(|(_, p)| **p > 0.0)

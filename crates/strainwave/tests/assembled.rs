@@ -57,7 +57,7 @@ fn loads_repeat_every_half_turn_and_mirror_about_the_major_axis() {
 fn outer_ring_is_in_equilibrium_and_unloaded_parts_carry_nothing() {
     let u = Unloaded::solve(&preset("paper-1", &["numerics.harmonics=64"]), 0.1).unwrap();
     let st = &u.state;
-    let h = std::f64::consts::TAU / st.hat_angles.len() as f64;
+    let h = std::f64::consts::TAU / u.model.hats as f64;
     let s1 = ((h / 2.0).sin() / (h / 2.0)).powi(2);
     let (mut fx, mut fy) = (0.0, 0.0);
     for (t, p) in st.ball_angles.iter().zip(&st.ball_loads) {
@@ -106,7 +106,22 @@ fn cam_is_sized_to_w0_in_the_ball_plane() {
 fn semi_momentless_kinematics_hold_in_the_output() {
     // ε_φ = (∂v/∂φ + w)/R = 0 except for the n = 0 hoop stretch, and
     // γ_zφ = ∂u/(R ∂φ) + ∂v/∂z = 0, by central differences of the output field.
-    let u = Unloaded::solve(&preset("paper-1", &["numerics.harmonics=64"]), 0.0).unwrap();
+    // The semi-momentless model with the bore pressure uniform across the width: with
+    // rows across it, the harmonics above numerics.shell_harmonics, felt locally,
+    // follow the rows' shape along z without the axial displacement that would go
+    // with it, so γ_zφ ≠ 0 under the bearing (8.8e-8 at z = 15 mm).
+    let u = Unloaded::solve(
+        &preset(
+            "paper-1",
+            &[
+                "numerics.harmonics=64",
+                "flexspline.model=semi-momentless",
+                "numerics.bore_width_hats=1",
+            ],
+        ),
+        0.0,
+    )
+    .unwrap();
     let f = u.model.field(&u.state);
     let r = u.geometry.mid_radius;
     let (dp, dz) = (1e-5, 1e-6);
@@ -147,4 +162,39 @@ fn a_cup_cones_and_a_ring_does_not() {
     .unwrap();
     let g = ring.model.field(&ring.state);
     assert!((g.at(0.0, 3.1e-3).w - g.at(0.0, 26.9e-3).w).abs() < 1e-12);
+}
+
+#[test]
+fn the_bore_passes_the_outer_ring_at_neither_edge_and_the_ring_balances_its_moments() {
+    // Three rows across the width (the default): every bore node, the two edges
+    // included, has a gap ≥ 0 and a force ≥ 0, one of them zero; and the ring's
+    // tilt is in equilibrium: Σ f_kl ζ_l (cos, sin) φ_k = 0.
+    for model in ["semi-momentless", "revolution"] {
+        let u = Unloaded::solve(
+            &preset(
+                "paper-1",
+                &["numerics.harmonics=64", &format!("flexspline.model={model}")],
+            ),
+            0.1,
+        )
+        .unwrap();
+        let (st, g) = (&u.state, &u.model);
+        assert_eq!(g.rows, 3);
+        let nb = st.ball_loads.len();
+        let scale = st.ball_loads.iter().fold(0.0f64, |m, &p| m.max(p));
+        let sol = &st.solution;
+        for (h, (&f, &gap)) in sol.forces[nb..].iter().zip(&sol.gaps[nb..]).enumerate() {
+            assert!(gap >= -1e-12, "{model}: node {h} (row {}) overlaps by {gap}", h % 3);
+            assert!(f >= 0.0 && (f * gap).abs() < 1e-9 * scale * 1e-6, "{model}: node {h}");
+        }
+        let arms = g.row_arms();
+        assert!(arms[0] < 0.0 && arms[2] > 0.0 && arms[1].abs() < 1e-12);
+        let (mut mx, mut my) = (0.0, 0.0);
+        for (h, (&a, &f)) in st.hat_angles.iter().zip(&st.hat_forces).enumerate() {
+            mx += f * arms[h % 3] * a.cos();
+            my += f * arms[h % 3] * a.sin();
+        }
+        let total: f64 = st.hat_forces.iter().sum::<f64>() * 0.012;
+        assert!(mx.abs() < 1e-9 * total && my.abs() < 1e-9 * total, "{model}: {mx} {my}");
+    }
 }

@@ -120,8 +120,8 @@ pub fn run(a: &Args) -> miette::Result<String> {
                 })
             })
             .collect();
-        let bore: Vec<Value> = st
-            .hat_angles
+        let bore: Vec<Value> = sm
+            .bore_angles
             .iter()
             .zip(&sm.bore_pressure)
             .map(|(t, p)| json!({"angle_deg": deg(*t), "pressure_n_per_mm": p * 1e-3}))
@@ -327,7 +327,7 @@ fn plot(
     .equal()
     .svg(&series)
     .map_err(draw)?;
-    let svg_bore = crate::plots::bore_pressure_svg(&st.hat_angles, &sm.bore_pressure)?;
+    let svg_bore = crate::plots::bore_pressure_svg(&sm.bore_angles, &sm.bore_pressure)?;
     Ok(vec![
         write_atomic(&dir.join("ball-loads.svg"), svg_balls.as_bytes())?,
         write_atomic(&dir.join("tooth-load-map.svg"), svg_map.as_bytes())?,

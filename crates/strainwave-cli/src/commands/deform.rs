@@ -112,14 +112,37 @@ pub fn run(a: &Args) -> miette::Result<String> {
         .map(|((t, p), d)| json!({"angle_deg": t.to_degrees().rem_euclid(360.0), "load_n": p, "deflection_um": d * 1e6}))
         .collect();
     let pressure = u.model.bore_pressure(st);
-    let bore: Vec<Value> = st
-        .hat_angles
+    let hat_angles = u.model.hat_angles();
+    let bore: Vec<Value> = hat_angles
         .iter()
         .zip(&pressure)
         .map(|(t, p)| json!({"angle_deg": t.to_degrees(), "pressure_n_per_mm": p * 1e-3}))
         .collect();
-    let lift: Vec<bool> = st.hat_forces.iter().map(|&f| f <= 0.0).collect();
-    let lift_off = zones(&st.hat_angles, &lift);
+    let lift: Vec<bool> = pressure.iter().map(|&f| f <= 0.0).collect();
+    let lift_off = zones(&hat_angles, &lift);
+    // Per row across the bearing width: where that row of the bore lifts off.
+    let rows = u.model.rows;
+    let row_contact: Vec<Value> = u
+        .model
+        .flexspline
+        .rows
+        .iter()
+        .enumerate()
+        .map(|(l, row)| {
+            let lift: Vec<bool> = st
+                .hat_forces
+                .iter()
+                .skip(l)
+                .step_by(rows)
+                .map(|&f| f <= 0.0)
+                .collect();
+            let z = row.quadrature.iter().map(|&(z, w)| z * w).sum::<f64>();
+            json!({
+                "z_mm": mm(z),
+                "lift_off_deg": zones(&hat_angles, &lift).iter().map(|(s, e)| json!([s, e])).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
     let sol = &st.solution;
     let solver = json!({
         "method": sol.method.name(),
@@ -145,6 +168,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
             "balls": balls,
             "bore_contact": bore,
             "lift_off_deg": lift_off.iter().map(|(s, e)| json!([s, e])).collect::<Vec<_>>(),
+            "bore_rows": row_contact,
             "outer_ring_translation_um": [st.ring_translation[0] * 1e6, st.ring_translation[1] * 1e6],
             "interference_mm": mm(inter.value),
             "peak_overlap_mm": mm(inter.peak_overlap),
@@ -300,7 +324,7 @@ fn plot(
         &st.ball_angles,
         &st.ball_loads,
     )?;
-    let svg3 = crate::plots::bore_pressure_svg(&st.hat_angles, &u.model.bore_pressure(st))?;
+    let svg3 = crate::plots::bore_pressure_svg(&u.model.hat_angles(), &u.model.bore_pressure(st))?;
     let _ = angles;
     Ok(vec![
         write_atomic(&dir.join("deformed.svg"), svg1.as_bytes())?,

@@ -226,6 +226,7 @@ impl Problem {
     ) -> Result<usize> {
         let idx: Vec<usize> = (0..self.len()).filter(|&i| active[i]).collect();
         let (na, m) = (idx.len(), t.len());
+        let undetermined = self.undetermined_free(&idx);
         let scale = self.gap_scale();
         let mut last = f64::NAN;
         for it in 0..100 {
@@ -247,7 +248,9 @@ impl Problem {
                     e += self.coupling[(i, k)] * f[i];
                 }
                 rhs[(na + k, 0)] = -e;
-                norm = norm.max(e.abs() / force_scale);
+                if !undetermined[k] {
+                    norm = norm.max(e.abs() / force_scale);
+                }
             }
             if norm < tol {
                 return Ok(it);
@@ -260,8 +263,17 @@ impl Problem {
                 }
                 jac[(a, a)] += self.laws[i].approach(y[i]).1;
                 for k in 0..m {
-                    jac[(a, na + k)] = self.coupling[(i, k)];
-                    jac[(na + k, a)] = self.coupling[(i, k)] * self.laws[i].force(y[i]).1;
+                    if !undetermined[k] {
+                        jac[(a, na + k)] = self.coupling[(i, k)];
+                        jac[(na + k, a)] = self.coupling[(i, k)] * self.laws[i].force(y[i]).1;
+                    }
+                }
+            }
+            for (k, &u) in undetermined.iter().enumerate() {
+                if u {
+                    // Held at its value: its balance is a combination of the others'.
+                    jac[(na + k, na + k)] = 1.0;
+                    rhs[(na + k, 0)] = 0.0;
                 }
             }
             let dx = jac.partial_piv_lu().solve(&rhs);
@@ -285,6 +297,37 @@ impl Problem {
             residual: last,
             changes: 0,
         })
+    }
+
+    /// The free unknowns that the active nodes `idx` leave undetermined: those whose
+    /// coupling column over the active nodes is (to 10⁻⁹) a combination of the columns
+    /// before it (Gram–Schmidt). A ring whose active bore nodes all lie in one row, or
+    /// on one diameter, cannot fix its tilt about that diameter; the tilt is then held at
+    /// its value and its moment balance holds with the others'.
+    fn undetermined_free(&self, idx: &[usize]) -> Vec<bool> {
+        let m = self.coupling.ncols();
+        let mut basis: Vec<Vec<f64>> = Vec::new();
+        (0..m)
+            .map(|k| {
+                let mut v: Vec<f64> = idx.iter().map(|&i| self.coupling[(i, k)]).collect();
+                let norm0 = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                for b in &basis {
+                    let d: f64 = v.iter().zip(b).map(|(x, y)| x * y).sum();
+                    for (x, y) in v.iter_mut().zip(b) {
+                        *x -= d * y;
+                    }
+                }
+                let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if norm0 == 0.0 || norm <= 1e-9 * norm0 {
+                    // No active node sees it (the caller's `couple_free_unknowns`
+                    // prevents that for a lone unknown) or it repeats the others.
+                    norm0 > 0.0
+                } else {
+                    basis.push(v.iter().map(|x| x / norm).collect());
+                    false
+                }
+            })
+            .collect()
     }
 
     /// Keeps every free unknown determined: a free unknown that no active node is

@@ -7,19 +7,29 @@
 //!   f the normalised cam shape ([`CamProfile`]);
 //! - each ball is two Hertz contacts in series after the radial clearance c,
 //!   P = K δ^{3/2} ([`BallContacts`]); balls sit at θ_j = θ_cage + 2πj/n;
-//! - the outer ring is a thin ring (radius of its mid-surface, E I = E B t³/12,
-//!   E A = E B t) loaded by the balls and the bore pressure; it is a free body, so its
-//!   rigid translation t is an unknown and its force balance an equation;
-//! - the bore pressure p(φ) is uniform across the bearing width and expanded in
-//!   `numerics.bore_hats` periodic hats N_k(φ); each hat is a node with its resultant
-//!   f_k (N) and the hat-weighted mean gap between bore and outer ring
-//!   (Bubnov–Galerkin), rigid, unilateral;
+//! - the outer ring is a thin curved beam (radius of its mid-surface, E I = E B t³/12,
+//!   E A = E B t) loaded by the balls and the bore pressure. It moves radially and
+//!   tangentially in its plane and its section twists (turns by β about the
+//!   circumferential axis, [`ring_twist_stiffness`]), so the radial displacement of
+//!   its outer surface at ζ = z − z_b across the width is w(φ) + ζ β(φ). It is a free
+//!   body: its rigid translation t and, with more than one row of bore hats, its rigid
+//!   tilt α (the n = 1 twist) are unknowns, and its force and moment balance equations;
+//! - the bore pressure p(φ, z) is resolved around the circumference on
+//!   `numerics.bore_hats` periodic hats N_k(φ) and across the bearing width on
+//!   `numerics.bore_width_hats` rows ([`crate::flexspline::response::bore_rows`]: hats
+//!   whose nodes include both edges, or one uniform row); each (hat, row) is a node with
+//!   its resultant f_kl (N) and the weighted mean gap between bore and outer ring
+//!   (Bubnov–Galerkin), rigid, unilateral: the bore can pass the ring at neither edge,
+//!   and either edge may lift off. Nodes are numbered h = k L + l (L rows);
 //! - the flexspline responds through [`FlexsplineResponse`].
 //!
 //! All influence functions are Fourier series in φ: a unit radial force at θ′ on a
 //! ring gives w(φ) = Σ c_n cos n(φ − θ′) with c_0 = R/(2π E A) and
-//! c_n = R³/(π E I (n² − 1)²) for n ≥ 2; a unit hat of half-width h has the
-//! coefficients c_n σ_n, σ_n = (sin(nh/2)/(nh/2))², and its Galerkin mean another σ_n.
+//! c_n = R³/(π E I (n² − 1)²) for n ≥ 2; a unit twisting moment gives
+//! β(φ) = Σ c^β_n cos n(φ − θ′), c^β_n = 1/(π R k_β(n)) (2π R for n = 0); a unit hat of
+//! half-width h has the coefficients c_n σ_n, σ_n = (sin(nh/2)/(nh/2))², and its
+//! Galerkin mean another σ_n. A bore node at lever ζ_l puts the moment f ζ_l on the
+//! ring, so two nodes see each other through c_n + c^bore_n[l][l′] + ζ_l ζ_l′ c^β_n.
 //!
 //! The cam is sized so that the flexspline's largest radial displacement in the ball
 //! plane z_b is w_0: the cam amplitude A is iterated, A ← A w_0 / max_φ w(φ, z_b),
@@ -58,10 +68,15 @@ pub struct GeneratorModel {
     /// Outer ring compliance coefficients c_n (n = 0..=N; c_1 = 0: rigid translation
     /// is an unknown).
     pub ring_compliance: Vec<f64>,
-    /// Flexspline band-mean compliance coefficients c_n.
-    pub bore_compliance: Vec<f64>,
-    /// Number of bore hats.
+    /// Outer ring twist compliance coefficients c^β_n (c^β_1 = 0: the rigid tilt is an
+    /// unknown).
+    pub twist_compliance: Vec<f64>,
+    /// Flexspline bore compliance between the rows, [n][l][l′].
+    pub bore_compliance: Vec<Vec<Vec<f64>>>,
+    /// Number of bore hats around the circumference.
     pub hats: usize,
+    /// Rows of bore hats across the width.
+    pub rows: usize,
     /// w_0, m.
     pub w0: f64,
     /// Solver settings.
@@ -81,9 +96,9 @@ pub struct GeneratorState {
     pub ball_loads: Vec<f64>,
     /// Ball approach δ (Hertz, both contacts), m.
     pub ball_approach: Vec<f64>,
-    /// Hat angles, rad.
+    /// Angles of the bore nodes (node h = k L + l at hat k), rad.
     pub hat_angles: Vec<f64>,
-    /// Hat resultants f_k, N.
+    /// Bore node resultants f_kl, N.
     pub hat_forces: Vec<f64>,
     /// Rigid translation of the outer ring (x, y), m.
     pub ring_translation: [f64; 2],
@@ -91,6 +106,33 @@ pub struct GeneratorState {
     pub solution: Solution,
     /// Cam sizing iterations.
     pub sizing_iterations: usize,
+}
+
+/// The twist stiffness of a thin circular ring per unit length, k_β(n), for a
+/// distributed twisting moment m cos nφ about its circumferential axis, with the ring
+/// free to move out of its plane (out-of-plane curved beam: bending curvature about the
+/// radial axis κ_b = (β + u″/R)/R, torsion κ_t = (β′ − u′/R)/R, ′ = d/dφ, u the axial
+/// displacement; rigid motions give zero). Eliminating u from the energy
+/// ½ E I_r κ_b² + ½ G J κ_t²:
+///
+/// ```text
+///   k_β(n) = E I_r G J (n² − 1)² / (R² (E I_r n² + G J)),
+/// ```
+///
+/// so n = 0 is the eversion of the ring, β = m R²/(E I_r), and n = 1 the free tilt
+/// (k_β = 0). E I_r about the radial axis (B³ t/12 for a section of width B and
+/// thickness t), G J its torsion.
+pub fn ring_twist_stiffness(n: usize, radius: f64, ei_r: f64, gj: f64) -> f64 {
+    let n2 = (n * n) as f64;
+    ei_r * gj * (n2 - 1.0).powi(2) / (radius * radius * (ei_r * n2 + gj))
+}
+
+/// The torsion constant of a solid rectangle a × b (a ≥ b), Roark's
+/// J = a b³ (1/3 − 0.21 (b/a)(1 − (b/a)⁴/12)).
+pub fn rectangle_torsion_constant(a: f64, b: f64) -> f64 {
+    let (a, b) = if a >= b { (a, b) } else { (b, a) };
+    let r = b / a;
+    a * b.powi(3) * (1.0 / 3.0 - 0.21 * r * (1.0 - r.powi(4) / 12.0))
 }
 
 /// Hat factor σ_n = (sin(nh/2)/(nh/2))²: the Fourier coefficient of a unit hat of
@@ -136,10 +178,21 @@ impl GeneratorModel {
         for (n, c) in ring.iter_mut().enumerate().skip(2) {
             *c = r_ring.powi(3) / (PI * ei * ((n * n) as f64 - 1.0).powi(2));
         }
-        let flexspline = FlexsplineResponse::new(drive, geometry, harmonics)?;
-        let bore: Vec<f64> = (0..=harmonics)
-            .map(|n| flexspline.band_compliance(n))
+        // The ring's twist: E I about the radial axis and the section's torsion.
+        let ei_r = e * t_o * width.powi(3) / 12.0;
+        let gj = e / (2.0 * (1.0 + b.poisson_ratio)) * rectangle_torsion_constant(width, t_o);
+        let twist: Vec<f64> = (0..=harmonics)
+            .map(|n| match n {
+                1 => 0.0,
+                0 => 1.0 / (TAU * r_ring * ring_twist_stiffness(0, r_ring, ei_r, gj)),
+                _ => 1.0 / (PI * r_ring * ring_twist_stiffness(n, r_ring, ei_r, gj)),
+            })
             .collect();
+        let flexspline = FlexsplineResponse::new(drive, geometry, harmonics)?;
+        let bore: Vec<Vec<Vec<f64>>> = (0..=harmonics)
+            .map(|n| flexspline.bore_compliance(n))
+            .collect();
+        let rows = flexspline.rows.len();
         let cam = CamProfile::new(&drive.cam, geometry.mid_radius, drive.w0_m(), harmonics)?;
         let options = Options {
             method: match drive.numerics.solver {
@@ -158,8 +211,10 @@ impl GeneratorModel {
             outer_race_radius: outer_race,
             ball_diameter: dw,
             ring_compliance: ring,
+            twist_compliance: twist,
             bore_compliance: bore,
             hats: drive.numerics.bore_hats.max(8) as usize,
+            rows,
             w0: drive.w0_m(),
             options,
         })
@@ -172,6 +227,43 @@ impl GeneratorModel {
 
     fn hat_half_width(&self) -> f64 {
         TAU / self.hats as f64
+    }
+
+    /// Bore nodes: hats around the circumference times rows across the width.
+    pub fn hat_nodes(&self) -> usize {
+        self.hats * self.rows
+    }
+
+    /// The lever ζ_l of each bore row about the ball plane, m.
+    pub fn row_arms(&self) -> Vec<f64> {
+        self.flexspline.rows.iter().map(|r| r.arm).collect()
+    }
+
+    /// Free unknowns of the ring: the translation (x, y) and, with more than one row,
+    /// the tilt (about x, about y).
+    pub fn ring_unknowns(&self) -> usize {
+        if self.rows > 1 {
+            4
+        } else {
+            2
+        }
+    }
+
+    /// The angle of each bore node (node h = k L + l at hat k's angle), with hat 0 at
+    /// `offset`.
+    pub fn node_angles_from(&self, offset: f64) -> Vec<f64> {
+        self.hat_angles_from(offset)
+            .into_iter()
+            .flat_map(|a| std::iter::repeat_n(a, self.rows))
+            .collect()
+    }
+
+    /// The resultant of each hat around the circumference, summed over the rows.
+    pub fn hat_resultants(&self, node_forces: &[f64]) -> Vec<f64> {
+        node_forces
+            .chunks(self.rows)
+            .map(|c| c.iter().sum())
+            .collect()
     }
 
     /// Kernel Σ_n w_n cos nΔ for weights w_n (c_n times a power of σ_n), summed with
@@ -222,6 +314,7 @@ impl GeneratorModel {
     ) -> f64 {
         let cross = self.weighted(&self.ring_compliance, 1);
         let hats = self.hat_angles_from(hat_offset);
+        let hat_forces = &self.hat_resultants(hat_forces);
         self.ball_angles(cage)
             .iter()
             .zip(ball_loads)
@@ -267,7 +360,8 @@ impl GeneratorModel {
     }
 
     /// The contact problem for a cam amplitude and cage angle. Nodes: balls first,
-    /// then hats; free unknowns: the outer ring's translation (x, y).
+    /// then the bore nodes; free unknowns: the outer ring's translation (x, y) and,
+    /// with more than one row, its tilt ([`Self::ring_unknowns`]).
     pub fn problem(&self, cam_amplitude: f64, cage: f64) -> Problem {
         self.problem_with_hats(cam_amplitude, cage, 0.0)
     }
@@ -276,41 +370,55 @@ impl GeneratorModel {
     pub fn problem_with_hats(&self, cam_amplitude: f64, cage: f64, offset: f64) -> Problem {
         let th = self.ball_angles(cage);
         let ph = self.hat_angles_from(offset);
-        let (nb, nh) = (th.len(), ph.len());
+        let rows = self.rows;
+        let arms = self.row_arms();
+        let (nb, nk) = (th.len(), ph.len());
+        let nh = nk * rows;
         let n = nb + nh;
-        let angle = |i: usize| if i < nb { th[i] } else { ph[i - nb] };
-        let both: Vec<f64> = self
-            .ring_compliance
-            .iter()
-            .zip(&self.bore_compliance)
-            .map(|(a, b)| a + b)
-            .collect();
-        // The n = 1 of the flexspline is real; the outer ring's n = 1 is the free translation.
-        // Kernels depend on the angle difference only: tabulate the hat–hat one.
-        let (w_ring, w_cross, w_both) = (
+        let angle = |i: usize| if i < nb { th[i] } else { ph[(i - nb) / rows] };
+        // The n = 1 of the flexspline is real; the outer ring's n = 1 is the free
+        // translation and tilt. Kernels depend on the angle difference only: tabulate
+        // the hat–hat ones per pair of rows.
+        let (w_ring, w_cross) = (
             self.weighted(&self.ring_compliance, 0),
             self.weighted(&self.ring_compliance, 1),
-            self.weighted(&both, 2),
         );
-        let hat_hat: Vec<f64> = (0..nh)
-            .map(|d| Self::kernel(&w_both, TAU * d as f64 / nh as f64))
+        let hat_hat: Vec<Vec<f64>> = (0..rows * rows)
+            .map(|ll| {
+                let (l, lp) = (ll / rows, ll % rows);
+                let both: Vec<f64> = (0..=self.harmonics())
+                    .map(|m| {
+                        self.ring_compliance[m]
+                            + self.bore_compliance[m][l][lp]
+                            + arms[l] * arms[lp] * self.twist_compliance[m]
+                    })
+                    .collect();
+                let w = self.weighted(&both, 2);
+                (0..nk)
+                    .map(|d| Self::kernel(&w, TAU * d as f64 / nk as f64))
+                    .collect()
+            })
             .collect();
         let compliance = Mat::from_fn(n, n, |i, j| {
             let d = angle(i) - angle(j);
             match (i < nb, j < nb) {
                 (true, true) => Self::kernel(&w_ring, d),
-                (false, false) => hat_hat[(i + nh - j) % nh],
+                (false, false) => {
+                    let (hi, hj) = (i - nb, j - nb);
+                    hat_hat[(hi % rows) * rows + hj % rows][(hi / rows + nk - hj / rows) % nk]
+                }
                 _ => -Self::kernel(&w_cross, d),
             }
         });
         let s1 = hat_factor(1, self.hat_half_width());
-        let coupling = Mat::from_fn(n, 2, |i, k| {
+        let coupling = Mat::from_fn(n, self.ring_unknowns(), |i, k| {
             let a = angle(i);
-            let e = if k == 0 { a.cos() } else { a.sin() };
-            if i < nb {
-                e
-            } else {
-                -s1 * e
+            let e = if k % 2 == 0 { a.cos() } else { a.sin() };
+            match (i < nb, k < 2) {
+                (true, true) => e,
+                (true, false) => 0.0,
+                (false, true) => -s1 * e,
+                (false, false) => -s1 * arms[(i - nb) % rows] * e,
             }
         });
         let mut problem_gaps = vec![0.0; n];
@@ -326,7 +434,7 @@ impl GeneratorModel {
             gap0,
             compliance,
             coupling,
-            load: vec![0.0, 0.0],
+            load: vec![0.0; self.ring_unknowns()],
             laws,
         }
     }
@@ -338,27 +446,31 @@ impl GeneratorModel {
         }
     }
 
-    /// Flexspline load coefficients (C_n, S_n) per unit π R B from the hat forces.
-    pub fn load_coefficients(&self, hat_forces: &[f64]) -> Vec<(f64, f64)> {
+    /// Flexspline load coefficients (C_n, S_n) of each bore row, [n][l], per unit πR
+    /// (2πR for n = 0) from the bore node forces.
+    pub fn load_coefficients(&self, hat_forces: &[f64]) -> Vec<Vec<(f64, f64)>> {
         self.load_coefficients_at(hat_forces, 0.0)
     }
 
     /// [`Self::load_coefficients`] with the hats at [`Self::hat_angles_from`]`(offset)`.
-    pub fn load_coefficients_at(&self, hat_forces: &[f64], offset: f64) -> Vec<(f64, f64)> {
+    pub fn load_coefficients_at(&self, hat_forces: &[f64], offset: f64) -> Vec<Vec<(f64, f64)>> {
         let h = self.hat_half_width();
         let r = self.flexspline.radius;
-        let w = self.flexspline.band.1 - self.flexspline.band.0;
+        let rows = self.rows;
         let ph = self.hat_angles_from(offset);
         (0..=self.harmonics())
             .map(|n| {
                 let s = hat_factor(n, h);
-                let div = if n == 0 { TAU } else { PI } * r * w;
-                let (mut c, mut si) = (0.0, 0.0);
-                for (f, a) in hat_forces.iter().zip(&ph) {
-                    c += f * s * (n as f64 * a).cos();
-                    si += f * s * (n as f64 * a).sin();
+                let div = if n == 0 { TAU } else { PI } * r;
+                let mut out = vec![(0.0, 0.0); rows];
+                for (forces, a) in hat_forces.chunks(rows).zip(&ph) {
+                    let (sn, cn) = (n as f64 * a).sin_cos();
+                    for (o, f) in out.iter_mut().zip(forces) {
+                        o.0 += f * s * cn / div;
+                        o.1 += f * s * sn / div;
+                    }
                 }
-                (c / div, si / div)
+                out
             })
             .collect()
     }
@@ -371,21 +483,30 @@ impl GeneratorModel {
 
     /// Largest radial displacement of the flexspline in the ball plane, over φ.
     fn plane_max(&self, hat_forces: &[f64]) -> f64 {
-        let coeffs = self.load_coefficients(hat_forces);
-        let units: Vec<f64> = (0..coeffs.len())
-            .map(|n| self.flexspline.unit(n, self.flexspline.ball_plane).0)
+        let fs = &self.flexspline;
+        let zb = fs.ball_plane;
+        // Per harmonic, the ball-plane displacement's cosine and sine coefficients.
+        let coeffs: Vec<(f64, f64)> = self
+            .load_coefficients(hat_forces)
+            .iter()
+            .enumerate()
+            .map(|(n, row)| {
+                row.iter().enumerate().fold((0.0, 0.0), |acc, (l, &(c, s))| {
+                    let u = fs.row_response(n, l).at(zb, fs.length).0;
+                    (acc.0 + c * u, acc.1 + s * u)
+                })
+            })
             .collect();
         let w = |phi: f64| -> f64 {
             coeffs
                 .iter()
-                .zip(&units)
                 .enumerate()
-                .map(|(n, (&(c, s), &u))| {
+                .map(|(n, &(c, s))| {
                     if n == 0 {
-                        c * u
+                        c
                     } else {
                         let (sn, cn) = (n as f64 * phi).sin_cos();
-                        (c * cn + s * sn) * u
+                        c * cn + s * sn
                     }
                 })
                 .sum()
@@ -454,7 +575,7 @@ impl GeneratorModel {
                     ball_angles: th.clone(),
                     ball_loads: loads,
                     ball_approach: approach,
-                    hat_angles: self.hat_angles(),
+                    hat_angles: self.node_angles_from(0.0),
                     hat_forces: hats.to_vec(),
                     ring_translation: [solution.free[0], solution.free[1]],
                     sizing_iterations: it,
@@ -472,10 +593,19 @@ impl GeneratorModel {
         })
     }
 
-    /// Bore pressure at the hats as a line load around the circumference, N/m.
+    /// Bore pressure at the hats as a line load around the circumference (the rows
+    /// summed), N/m, one value per hat of [`Self::hat_angles`].
     pub fn bore_pressure(&self, state: &GeneratorState) -> Vec<f64> {
+        self.bore_line_load(&state.hat_forces)
+    }
+
+    /// [`Self::bore_pressure`] of bore node forces.
+    pub fn bore_line_load(&self, node_forces: &[f64]) -> Vec<f64> {
         let arc = self.flexspline.radius * self.hat_half_width();
-        state.hat_forces.iter().map(|f| f / arc).collect()
+        self.hat_resultants(node_forces)
+            .iter()
+            .map(|f| f / arc)
+            .collect()
     }
 }
 
@@ -487,5 +617,63 @@ fn rename(e: Error, prefix: &str) -> Error {
             reason,
         },
         other => other,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const E: f64 = 2.08e11;
+
+    #[test]
+    fn a_ring_under_a_uniform_twisting_moment_everts_as_grashof_says() {
+        // Eversion: a twisting moment m per unit length turns every section by
+        // β = m R²/(E I_r) (Timoshenko, Strength of Materials II, the ring's eversion),
+        // whatever the torsion stiffness.
+        let (r, b, t): (f64, f64, f64) = (0.0745, 0.024, 0.003);
+        let ei = E * t * b.powi(3) / 12.0;
+        for gj in [1.0, 1e3, 1e6] {
+            let k = ring_twist_stiffness(0, r, ei, gj);
+            assert!((1.0 / k - r * r / ei).abs() < 1e-12 * r * r / ei);
+        }
+        // n = 1 is the rigid tilt.
+        assert_eq!(ring_twist_stiffness(1, r, ei, 123.0), 0.0);
+    }
+
+    #[test]
+    fn the_twist_stiffness_is_the_minimum_of_the_curved_beams_energy() {
+        // Energy per unit length of u = U cos nφ, β = B cos nφ (mean over φ):
+        // ¼ [E I_r (B − n²U/R)² + G J n² (B − U/R)²]/R²; minimised over U at B = 1 it is
+        // ¼ k_β(n). Golden section over U.
+        let (r, ei, gj) = (0.0745, 3.6e2, 8.0);
+        for n in [2usize, 3, 6] {
+            let nf = n as f64;
+            let energy = |u: f64| {
+                0.25 * (ei * (1.0 - nf * nf * u / r).powi(2) + gj * nf * nf * (1.0 - u / r).powi(2))
+                    / (r * r)
+            };
+            let (mut a, mut b) = (-r, 2.0 * r);
+            let g = (5f64.sqrt() - 1.0) / 2.0;
+            for _ in 0..200 {
+                let (c, d) = (b - g * (b - a), a + g * (b - a));
+                if energy(c) < energy(d) {
+                    b = d;
+                } else {
+                    a = c;
+                }
+            }
+            let min = energy(0.5 * (a + b));
+            let k = ring_twist_stiffness(n, r, ei, gj);
+            assert!((4.0 * min / k - 1.0).abs() < 1e-9, "n = {n}: {} vs {k}", 4.0 * min);
+        }
+    }
+
+    #[test]
+    fn the_torsion_constant_of_a_rectangle_has_its_limits() {
+        // Square: 0.1406 a⁴ (Roark, table 10.7); thin strip: a b³/3.
+        assert!((rectangle_torsion_constant(1.0, 1.0) / 0.1406 - 1.0).abs() < 2e-3);
+        let thin = rectangle_torsion_constant(1.0, 1e-3);
+        assert!((thin / (1e-9 / 3.0) - 1.0).abs() < 1e-3);
     }
 }

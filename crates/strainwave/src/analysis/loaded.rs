@@ -137,9 +137,9 @@ pub struct LoadedModel {
     /// Hat-weighted means over hat m of the channel-a displacement (W, or V) of those
     /// responses to the channel-b load on hat m′: [n][a * channels + b][m * nz + m′].
     face_influence: Vec<Vec<Vec<f64>>>,
-    /// Hat-weighted means of the channel-c displacement of the unit band responses:
-    /// [n][c][m].
-    band_on_face: Vec<Vec<Vec<f64>>>,
+    /// Hat-weighted means of the channel-c displacement of the responses to each bore
+    /// row's unit resultant: [n][c][l][m].
+    band_on_face: Vec<Vec<Vec<Vec<f64>>>>,
     /// Torsional compliance of the wall, rad/(N·m).
     pub torsion: f64,
     /// Tooth-pair stiffness per unit width, N/m².
@@ -559,8 +559,14 @@ impl LoadedModel {
             band_on_face.push(
                 (0..channels)
                     .map(|c| {
-                        (0..nz)
-                            .map(|m| mean(m, &|z| conjugate(fs.amplitudes(n, z), c)))
+                        (0..fs.rows.len())
+                            .map(|l| {
+                                (0..nz)
+                                    .map(|m| {
+                                        mean(m, &|z| conjugate(fs.row_amplitudes(n, l, z), c))
+                                    })
+                                    .collect()
+                            })
                             .collect()
                     })
                     .collect(),
@@ -627,16 +633,19 @@ impl LoadedModel {
     /// old hats that bracket each new one, so that the bore pressure stays where it
     /// was on the wave.
     fn move_hats(&self, v: &mut [f64], from: f64, to: f64) {
-        let (nb, nh) = (self.generator.balls, self.generator.hats);
+        let g = &self.generator;
+        let (nb, nk, rows) = (g.balls, g.hats, g.rows);
+        let nh = nk * rows;
         if v.len() < nb + nh || to == from {
             return;
         }
-        let x = (to - from) / (TAU / nh as f64);
+        let x = (to - from) / (TAU / nk as f64);
         let (whole, t) = (x.floor(), x - x.floor());
         let old = v[nb..nb + nh].to_vec();
         for (h, out) in v[nb..nb + nh].iter_mut().enumerate() {
-            let j = (h as isize + whole as isize).rem_euclid(nh as isize) as usize;
-            *out = (1.0 - t) * old[j] + t * old[(j + 1) % nh];
+            let (k, l) = (h / rows, h % rows);
+            let j = (k as isize + whole as isize).rem_euclid(nk as isize) as usize;
+            *out = (1.0 - t) * old[j * rows + l] + t * old[((j + 1) % nk) * rows + l];
         }
     }
 
@@ -793,13 +802,12 @@ impl LoadedModel {
         hat_trig: &[Vec<(f64, f64)>],
     ) -> Mat<f64> {
         let g = &self.generator;
-        let (nb, nh) = (g.balls, g.hats);
+        let (nb, nh, rows) = (g.balls, g.hat_nodes(), g.rows);
         let nt = nodes.len();
         let n = nb + nh + nt;
         let r = self.geometry.mid_radius;
         let nz = self.face_nodes.len();
         let harmonics = g.harmonics();
-        let band = g.flexspline.band.1 - g.flexspline.band.0;
         // Harmonic loads of each tooth node (unit force along ∇g), per channel.
         let ch = self.channels;
         let q: Vec<Vec<[(f64, f64); 2]>> = lin
@@ -835,25 +843,29 @@ impl LoadedModel {
                 c[(nb + nh + a, nb + nh + bb)] = sum;
                 c[(nb + nh + bb, nb + nh + a)] = sum;
             }
-            // Tooth node a's weights per harmonic, then one dot product per hat.
-            let wa: Vec<(f64, f64)> = q[a]
-                .iter()
-                .enumerate()
-                .map(|(k, qa)| {
-                    let scale = kappa(k, r) / band;
-                    qa[..ch]
-                        .iter()
-                        .zip(&self.band_on_face[k])
-                        .fold((0.0, 0.0), |acc, (q, bof)| {
-                            let w = bof[ma] * scale;
-                            (acc.0 + q.0 * w, acc.1 + q.1 * w)
+            // Tooth node a's weights per bore row and harmonic, then one dot product
+            // per bore node.
+            let wa: Vec<Vec<(f64, f64)>> = (0..rows)
+                .map(|l| {
+                    q[a].iter()
+                        .enumerate()
+                        .map(|(k, qa)| {
+                            let scale = kappa(k, r);
+                            qa[..ch].iter().zip(&self.band_on_face[k]).fold(
+                                (0.0, 0.0),
+                                |acc, (q, bof)| {
+                                    let w = bof[l][ma] * scale;
+                                    (acc.0 + q.0 * w, acc.1 + q.1 * w)
+                                },
+                            )
                         })
+                        .collect()
                 })
                 .collect();
-            for (h, trig) in hat_trig.iter().enumerate() {
-                let sum: f64 = wa
+            for h in 0..nh {
+                let sum: f64 = wa[h % rows]
                     .iter()
-                    .zip(trig)
+                    .zip(&hat_trig[h / rows])
                     .map(|(w, t)| w.0 * t.0 + w.1 * t.1)
                     .sum();
                 c[(nb + nh + a, nb + h)] = sum;
@@ -891,8 +903,8 @@ impl LoadedModel {
         let (ri, ro) = self.races;
         let hat_offset = self.hat_offset(psi);
         let base = g.problem_with_hats(self.cam_amplitude, cage, hat_offset);
-        let (nb, nh) = (g.balls, g.hats);
-        let hat_angles = g.hat_angles_from(hat_offset);
+        let (nb, nh) = (g.balls, g.hat_nodes());
+        let hat_angles = g.node_angles_from(hat_offset);
         let hat_trig = self.hat_trig_at(hat_offset);
 
         // Reference state: the previous solution, or the generator alone.
@@ -999,13 +1011,16 @@ impl LoadedModel {
                 _ => self.contact_compliance(&base.compliance, &nodes, &lin, &hat_trig),
             };
             assembled = Some((nodes.clone(), c.clone()));
-            let mut coupling = Mat::<f64>::zeros(n, 3);
+            // The ring's free unknowns (translation, tilt), then the windup.
+            let ring = base.coupling.ncols();
+            let mut coupling = Mat::<f64>::zeros(n, ring + 1);
             for i in 0..nb + nh {
-                coupling[(i, 0)] = base.coupling[(i, 0)];
-                coupling[(i, 1)] = base.coupling[(i, 1)];
+                for k in 0..ring {
+                    coupling[(i, k)] = base.coupling[(i, k)];
+                }
             }
             for (a, l) in lin.iter().enumerate() {
-                coupling[(nb + nh + a, 2)] = l.windup;
+                coupling[(nb + nh + a, ring)] = l.windup;
             }
             let mut gap0 = base.gap0.clone();
             let mut laws = base.laws.clone();
@@ -1025,13 +1040,17 @@ impl LoadedModel {
                 gap0,
                 compliance: c,
                 coupling,
-                load: vec![0.0, 0.0, -torque],
+                load: {
+                    let mut load = vec![0.0; ring];
+                    load.push(-torque);
+                    load
+                },
                 laws,
             };
             let warm = previous.as_ref().filter(|p| p.forces.len() == n);
             let sol = problem.solve_from(&g.options, warm)?;
             let reference = (std::mem::replace(&mut forces, sol.forces.clone()), theta);
-            theta = sol.free[2];
+            theta = sol.free[ring];
             // Exact gaps in the new pose against the linear ones.
             lin_prev = lin.iter().map(|l| Some(*l)).collect();
             let (field, rim) = self.field(
@@ -1059,6 +1078,12 @@ impl LoadedModel {
             let fresh = self.flanks_below(&setup, &field, &nodes, 0.0);
             let joined = fresh.len();
             let settled = err < LINEAR_TOL && joined == 0;
+            if std::env::var("SW_TRACE").is_ok() {
+                let active_bore: Vec<usize> = (0..g.rows)
+                    .map(|l| (0..nh).filter(|h| h % g.rows == l && forces[nb + h] > 0.0).count())
+                    .collect();
+                eprintln!("round {round} {phase:?} err {err:.3e} joined {joined} turned {turned:.2e} nodes {} bore {active_bore:?} theta {theta:.6e} undet", nodes.len());
+            }
             // The directions must be the gradients of the state they act in, or the
             // forces do not derive from the strain energy: a state reached by chord
             // rounds is polished first (with a stale direction at one node, 91 % off,
@@ -1375,11 +1400,13 @@ fn combine(
         .iter()
         .enumerate()
         .map(|(n, rows)| {
-            let Response::Revolution(unit) = fs.unit_response(n) else {
-                return None;
-            };
-            let mut parts: Vec<((f64, f64), &RevolutionDeflection)> =
-                vec![(bore.coefficients()[n], unit)];
+            let mut parts: Vec<((f64, f64), &RevolutionDeflection)> = Vec::new();
+            for (l, &cs) in bore.coefficients()[n].iter().enumerate() {
+                let Response::Revolution(unit) = fs.row_response(n, l) else {
+                    return None;
+                };
+                parts.push((cs, unit));
+            }
             for (row, resp) in rows.iter().zip(&model.face_responses[n]) {
                 for (&cs, r) in row.iter().zip(resp) {
                     let Response::Revolution(d) = r else {
@@ -1409,10 +1436,11 @@ impl LoadedField<'_> {
                 let sums = [a.w, b.w, a.v, b.v, a.u, b.u];
                 return (sums != [0.0; 6]).then_some((n, sums));
             }
-            let bc = self.bore.coefficients()[n];
             let mut sums = [0.0; 6];
-            if bc != (0.0, 0.0) {
-                accumulate(&mut sums, bc, fs.amplitudes(n, z));
+            for (l, &bc) in self.bore.coefficients()[n].iter().enumerate() {
+                if bc != (0.0, 0.0) {
+                    accumulate(&mut sums, bc, fs.row_amplitudes(n, l, z));
+                }
             }
             for (row, resp) in rows.iter().zip(&self.model.face_responses[n]) {
                 for (&cs, r) in row.iter().zip(resp) {

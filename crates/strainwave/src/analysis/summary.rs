@@ -3,7 +3,6 @@
 //! driving torque against virtual work, and the balances of the flexspline and the
 //! outer ring.
 
-use std::f64::consts::TAU;
 
 use super::loaded::{LoadedModel, LoadedState};
 use crate::kinematics;
@@ -36,7 +35,9 @@ pub struct Summary {
     pub total_tooth_force: f64,
     /// Hertz approach of each ball, δ = (P/K)^{2/3}, m.
     pub ball_deflections: Vec<f64>,
-    /// Bore line pressure at each hat, N/m.
+    /// Angles of the bore hats around the circumference, rad.
+    pub bore_angles: Vec<f64>,
+    /// Bore line pressure at each hat (the rows across the width summed), N/m.
     pub bore_pressure: Vec<f64>,
     /// The torque the tooth forces put on the flexspline, Σ f_i ∂g_i/∂θ, N·m; the torque
     /// balance makes it −M_c.
@@ -117,7 +118,6 @@ impl Summary {
             fs_force[1] += f * t.sin();
             scale += f.abs();
         }
-        let arc = g.flexspline.radius * TAU / g.hats as f64;
         Summary {
             zones: zones(model, &teeth),
             teeth,
@@ -127,7 +127,8 @@ impl Summary {
                 .iter()
                 .map(|&p| (p.max(0.0) / g.ball_stiffness).powf(2.0 / 3.0))
                 .collect(),
-            bore_pressure: state.hat_forces.iter().map(|f| f / arc).collect(),
+            bore_angles: g.hat_angles_from(state.hat_offset()),
+            bore_pressure: g.bore_line_load(&state.hat_forces),
             tooth_torque,
             virtual_work_torque: state.torque / kinematics::gear_ratio(&model.drive).abs(),
             flexspline_net_force: fs_force,

@@ -102,12 +102,14 @@ pub enum FlexsplineKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum FlexsplineModel {
-    /// Semi-momentless (Vlasov) cylindrical shell (default; `shell` is its old name).
+    /// Semi-momentless (Vlasov) cylindrical shell (default for now; `shell` is its old
+    /// name).
     #[default]
     #[serde(alias = "shell")]
     SemiMomentless,
     /// General thin shell of revolution (Sanders–Koiter, Fourier harmonics, elements
-    /// along the meridian; [`crate::flexspline::revolution`]).
+    /// along the meridian; [`crate::flexspline::revolution`]): the one CalculiX
+    /// supports (docs/validation-shell.md), not yet the default (docs/elasticity.md).
     Revolution,
     /// Plane ring: no variation along the axis.
     Ring,
@@ -421,6 +423,9 @@ pub struct Numerics {
     pub shell_harmonics: i64,
     /// Courant (hat) functions of the outer-ring/bore pressure around the circumference.
     pub bore_hats: i64,
+    /// Rows of bore hats across the bearing width (1: the pressure is uniform across
+    /// it).
+    pub bore_width_hats: i64,
     /// Courant (hat) functions of each tooth's line load along the face width.
     pub face_hats: i64,
     /// Generator positions over one period of the ball pattern for the averages of the
@@ -441,6 +446,7 @@ impl Default for Numerics {
             axial_elements: 16,
             shell_harmonics: 16,
             bore_hats: 96,
+            bore_width_hats: 3,
             face_hats: 8,
             generator_positions: 12,
             solver: Solver::ActiveSet,

@@ -200,6 +200,7 @@ impl Drive {
             n.harmonics,
         )?;
         count("numerics.bore_hats", n.bore_hats, 8, 4096)?;
+        count("numerics.bore_width_hats", n.bore_width_hats, 1, 16)?;
         if n.bore_hats > 2 * n.harmonics + 1 {
             return Err(Error::invalid(
                 "numerics.bore_hats",

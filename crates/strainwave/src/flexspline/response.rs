@@ -206,12 +206,95 @@ fn resultant(load: &AxialLoad) -> f64 {
     }
 }
 
-/// The flexspline's harmonic solvers and its unit band-load responses U_n(z),
-/// n = 0..=N.
+/// One row of the bore pressure across the bearing width: the axial shape
+/// N_l(z)/∫N_l (unit resultant) and its Galerkin quadrature (points z and weights
+/// N_l(z) dz/∫N_l, summing to 1).
+#[derive(Debug, Clone)]
+pub struct BoreRow {
+    /// The load shape, unit resultant along z (1/m).
+    pub load: AxialLoad,
+    /// Quadrature of the row's weighted mean.
+    pub quadrature: Vec<(f64, f64)>,
+    /// Lever of the row about the ball plane, the weighted mean of z − z_b, m.
+    pub arm: f64,
+}
+
+/// The rows of the bore pressure across the bearing width `band` (`numerics.
+/// bore_width_hats` = L): L = 1 is a pressure uniform across the width; L ≥ 2 Courant
+/// hats on L equally spaced nodes from edge to edge (so that both edges are nodes).
+pub fn bore_rows(band: (f64, f64), rows: usize, ball_plane: f64) -> Vec<BoreRow> {
+    let (a, b) = band;
+    let gauss = |lo: f64, hi: f64, shape: &dyn Fn(f64) -> f64, out: &mut Vec<(f64, f64)>| {
+        for (x, w) in GAUSS5_UNIT {
+            let z = lo + x * (hi - lo);
+            out.push((z, w * (hi - lo) * shape(z)));
+        }
+    };
+    let finish = |load: AxialLoad, mut q: Vec<(f64, f64)>| {
+        let total: f64 = q.iter().map(|p| p.1).sum();
+        for p in &mut q {
+            p.1 /= total;
+        }
+        let arm = q.iter().map(|&(z, w)| w * (z - ball_plane)).sum();
+        BoreRow {
+            load,
+            quadrature: q,
+            arm,
+        }
+    };
+    if rows <= 1 {
+        let mut q = Vec::new();
+        for p in 0..4 {
+            let (lo, hi) = (a + (b - a) * p as f64 / 4.0, a + (b - a) * (p + 1) as f64 / 4.0);
+            gauss(lo, hi, &|_| 1.0, &mut q);
+        }
+        let load = AxialLoad::Uniform {
+            from: a,
+            to: b,
+            intensity: 1.0 / (b - a),
+        };
+        return vec![finish(load, q)];
+    }
+    let dz = (b - a) / (rows - 1) as f64;
+    let node = |l: usize| a + dz * l as f64;
+    (0..rows)
+        .map(|l| {
+            let (left, peak, right) = (
+                node(l.saturating_sub(1)),
+                node(l),
+                node((l + 1).min(rows - 1)),
+            );
+            let mut q = Vec::new();
+            if peak > left {
+                gauss(left, peak, &|z| (z - left) / (peak - left), &mut q);
+            }
+            if right > peak {
+                gauss(peak, right, &|z| (right - z) / (right - peak), &mut q);
+            }
+            let area = 0.5 * (right - left);
+            let load = AxialLoad::Hat {
+                left,
+                peak,
+                right,
+                intensity: 1.0 / area,
+            };
+            finish(load, q)
+        })
+        .collect()
+}
+
+/// Gauss–Legendre points and weights on [0, 1].
+const GAUSS5_UNIT: [(f64, f64); 5] = super::revolution::element::GAUSS5;
+
+/// The flexspline's harmonic solvers and the responses U_n,l(z) to each bore row's
+/// unit resultant, n = 0..=N.
 #[derive(Debug, Clone)]
 pub struct FlexsplineResponse {
     systems: Vec<System>,
-    responses: Vec<Response>,
+    /// [n][l]: the response of harmonic n to bore row l.
+    responses: Vec<Vec<Response>>,
+    /// The bore rows across the bearing width.
+    pub rows: Vec<BoreRow>,
     /// Mid-surface radius R, m.
     pub radius: f64,
     /// Band: (start, end) in z, m.
@@ -434,19 +517,15 @@ impl FlexsplineResponse {
         let mut out = FlexsplineResponse {
             systems,
             responses: Vec::new(),
+            rows: bore_rows(band, drive.numerics.bore_width_hats as usize, zb),
             radius: r,
             band,
             ball_plane: zb,
             length,
             face_width: b,
         };
-        let unit = AxialLoad::Uniform {
-            from: band.0,
-            to: band.1,
-            intensity: 1.0,
-        };
         out.responses = (0..=harmonics)
-            .map(|n| out.solve(n, &unit))
+            .map(|n| out.rows.iter().map(|row| out.solve(n, &row.load)).collect())
             .collect::<Result<_>>()?;
         Ok(out)
     }
@@ -496,61 +575,47 @@ impl FlexsplineResponse {
         self.responses.len() - 1
     }
 
-    /// U_n(z) and U_n′(z) for a unit-intensity band load.
-    pub fn unit(&self, n: usize, z: f64) -> (f64, f64) {
-        self.responses[n].at(z, self.length)
+    /// The response of harmonic n to bore row l's unit resultant.
+    pub fn row_response(&self, n: usize, l: usize) -> &Response {
+        &self.responses[n][l]
     }
 
-    /// The response of harmonic n to the unit-intensity band load.
-    pub fn unit_response(&self, n: usize) -> &Response {
-        &self.responses[n]
+    /// The amplitudes W, V, U of harmonic n at z under bore row l's unit resultant.
+    pub fn row_amplitudes(&self, n: usize, l: usize, z: f64) -> Amplitudes {
+        self.responses[n][l].amplitudes(n, z, self.length, self.radius)
     }
 
-    /// The amplitudes W, V, U of harmonic n at z for a unit-intensity band load.
-    pub fn amplitudes(&self, n: usize, z: f64) -> Amplitudes {
-        self.responses[n].amplitudes(n, z, self.length, self.radius)
+    /// The weighted mean over bore row l of f(z).
+    pub fn row_mean(&self, l: usize, f: &dyn Fn(f64) -> f64) -> f64 {
+        self.rows[l].quadrature.iter().map(|&(z, w)| w * f(z)).sum()
     }
 
-    /// Mean of U_n over the band (Gauss–Legendre, 5 points on each of 4 pieces).
-    pub fn band_mean(&self, n: usize) -> f64 {
-        const X: [f64; 5] = [
-            -0.906_179_845_938_664,
-            -0.538_469_310_105_683,
-            0.0,
-            0.538_469_310_105_683,
-            0.906_179_845_938_664,
-        ];
-        const W: [f64; 5] = [
-            0.236_926_885_056_189,
-            0.478_628_670_499_366,
-            0.568_888_888_888_889,
-            0.478_628_670_499_366,
-            0.236_926_885_056_189,
-        ];
-        let (a, b) = self.band;
-        let pieces = 4;
-        let h = (b - a) / pieces as f64;
-        let mut sum = 0.0;
-        for p in 0..pieces {
-            let c = a + (p as f64 + 0.5) * h;
-            for (x, w) in X.iter().zip(W) {
-                sum += w * self.unit(n, c + 0.5 * h * x).0 * 0.5 * h;
+    /// The bore compliance of harmonic n between the rows, per unit force: the mean over
+    /// row l of W under a unit force on row l′ spread as that row around a unit
+    /// circumferential harmonic, c_n[l][l′] = mean_l(W_n,l′)/(πR) (2πR for n = 0),
+    /// symmetrised (Maxwell–Betti holds to the quadrature).
+    pub fn bore_compliance(&self, n: usize) -> Vec<Vec<f64>> {
+        let rows = self.rows.len();
+        let f = if n == 0 { 2.0 } else { 1.0 } * std::f64::consts::PI * self.radius;
+        let mut c = vec![vec![0.0; rows]; rows];
+        for (l, row) in c.iter_mut().enumerate() {
+            for (lp, v) in row.iter_mut().enumerate() {
+                *v = self.row_mean(l, &|z| self.responses[n][lp].at(z, self.length).0) / f;
             }
         }
-        sum / (b - a)
+        for l in 0..rows {
+            for lp in l + 1..rows {
+                let avg = 0.5 * (c[l][lp] + c[lp][l]);
+                c[l][lp] = avg;
+                c[lp][l] = avg;
+            }
+        }
+        c
     }
 
-    /// Radial displacement per unit total force for harmonic n, band-averaged:
-    /// c_n = Ū_n/(π R B) (n ≥ 1), Ū_0/(2π R B).
-    pub fn band_compliance(&self, n: usize) -> f64 {
-        let w = self.band.1 - self.band.0;
-        let f = if n == 0 { 2.0 } else { 1.0 };
-        self.band_mean(n) / (f * std::f64::consts::PI * self.radius * w)
-    }
-
-    /// The displacement field for load coefficients `(C_n, S_n)` per unit total force
-    /// (see the module docs).
-    pub fn field(&self, coefficients: Vec<(f64, f64)>) -> FlexsplineField<'_> {
+    /// The displacement field for load coefficients `(C_n, S_n)` of each bore row,
+    /// [n][l], per unit resultant of the row (see the module docs).
+    pub fn field(&self, coefficients: Vec<Vec<(f64, f64)>>) -> FlexsplineField<'_> {
         FlexsplineField {
             response: self,
             coefficients,
@@ -562,13 +627,13 @@ impl FlexsplineResponse {
 #[derive(Debug, Clone)]
 pub struct FlexsplineField<'a> {
     pub(crate) response: &'a FlexsplineResponse,
-    /// (C_n, S_n) per harmonic, already divided by (π R B) or (2π R B).
-    coefficients: Vec<(f64, f64)>,
+    /// (C_n, S_n) per harmonic and bore row, already divided by πR or 2πR.
+    coefficients: Vec<Vec<(f64, f64)>>,
 }
 
 impl FlexsplineField<'_> {
-    /// Load coefficients per harmonic.
-    pub fn coefficients(&self) -> &[(f64, f64)] {
+    /// Load coefficients per harmonic and bore row.
+    pub fn coefficients(&self) -> &[Vec<(f64, f64)>] {
         &self.coefficients
     }
 }
@@ -637,10 +702,14 @@ impl DisplacementField for FlexsplineField<'_> {
         let fs = self.response;
         let r = fs.radius;
         let mut acc = [0.0; 4];
-        for (n, &cs) in self.coefficients.iter().enumerate() {
-            if cs != (0.0, 0.0) {
-                let mut sums = [0.0; 6];
-                accumulate(&mut sums, cs, fs.amplitudes(n, z));
+        for (n, row) in self.coefficients.iter().enumerate() {
+            let mut sums = [0.0; 6];
+            for (l, &cs) in row.iter().enumerate() {
+                if cs != (0.0, 0.0) {
+                    accumulate(&mut sums, cs, fs.row_amplitudes(n, l, z));
+                }
+            }
+            if sums != [0.0; 6] {
                 add_harmonic_sums(&mut acc, n, sums, phi);
             }
         }
