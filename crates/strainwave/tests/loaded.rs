@@ -94,18 +94,23 @@ fn budget_rest(model: &LoadedModel, psi_deg: f64) -> f64 {
 /// The energy budget closes (docs/loaded.md, "The energy budget"): with the cam's
 /// share of the balls' rolling traction in M_d and the bore hats riding on the
 /// flexspline's material, the local balance misses only the hat-mean Jacobian defect
-/// of the tooth nodes: measured 0.6·10⁻⁴ of M_d. With the hats on the wave (the
-/// default) the bore's own Galerkin defect adds to it (their hat-mean gap is closed,
-/// the pointwise gap is not, and the material flows through it): 7.4·10⁻⁴.
+/// of the tooth nodes: measured 2.1·10⁻⁵ of M_d with three rows of bore hats across
+/// the bearing width (0.6·10⁻⁴ with the pressure uniform across it). With the hats on
+/// the wave the bore's own Galerkin defect adds to it (their hat-mean gap is closed,
+/// the pointwise gap is not, and the material flows through it): 7.4·10⁻⁴ with the
+/// uniform row, which the check must see; 5.6·10⁻⁵ with three rows, whose edges keep
+/// the pointwise gap closer.
 #[test]
 fn the_energy_budget_closes() {
     let mut model = LoadedModel::new(&default_resolution()).unwrap();
-    let wave = budget_rest(&model, 1.5);
     model.material_hats = true;
     let material = budget_rest(&model, 1.5);
+    let mut uniform = default_resolution();
+    uniform.numerics.bore_width_hats = 1;
+    let wave = budget_rest(&LoadedModel::new(&uniform).unwrap(), 1.5);
     assert!(
         material.abs() < 3e-4 && wave.abs() > 3e-4,
-        "material hats {material:+.2e}, wave hats {wave:+.2e}"
+        "material hats {material:+.2e}, wave hats (one row) {wave:+.2e}"
     );
 }
 

@@ -112,8 +112,8 @@ impl Meridian {
             let len = (s.to.0 - at.0).hypot(s.to.1 - at.1);
             if s.elements == 0 || len.is_nan() || len <= 0.0 || !len.is_finite() {
                 return Err(Error::invalid(
-                    "flexspline.meridian",
-                    format!("segment {i}"),
+                    "flexspline.length_mm",
+                    format!("segment {i} of the meridian"),
                     "a segment needs a positive length and at least one element",
                 ));
             }
@@ -131,7 +131,7 @@ impl Meridian {
         }
         if nodes.iter().any(|p| p.0.is_nan() || p.0 <= 0.0) {
             return Err(Error::invalid(
-                "flexspline.meridian",
+                "flexspline.hub_diameter_mm",
                 "r ≤ 0",
                 "the meridian must stay off the axis",
             ));
