@@ -5,6 +5,7 @@ use std::ops::Range;
 
 use clap::Args;
 use miette::{Diagnostic, NamedSource, SourceSpan};
+use strainwave::drive::spans::{key_root, key_span};
 use strainwave::drive::{self, LoadedDrive};
 use strainwave::presets;
 use strainwave::Error;
@@ -122,15 +123,15 @@ impl DriveArgs {
 pub fn report(source: &DriveSource, overrides: &[String], e: &Error) -> miette::Report {
     let src = || Some(NamedSource::new(source.name.clone(), source.text.clone()));
     let r = match e {
-        Error::Parse { message, span: Some(span) } => InputReport {
-            message: format!("invalid drive in {}: {}", source.name, message.trim()),
+        Error::Parse { span: Some(span), .. } => InputReport {
+            message: format!("invalid drive in {}: {}", source.name, e.to_string().trim()),
             src: src(),
             span: Some(to_span(span.clone())),
             label: "here".into(),
             help: Some("`strainwave preset paper-1` prints a complete drive file with every key documented".into()),
         },
-        Error::Parse { message, span: None } => InputReport::plain(
-            format!("invalid drive after --set overrides ({}): {}", overrides.join(" "), message.trim()),
+        Error::Parse { span: None, .. } => InputReport::plain(
+            format!("invalid drive after --set overrides ({}): {}", overrides.join(" "), e.to_string().trim()),
             None,
         ),
         Error::Invalid { key, .. } => {
@@ -157,19 +158,4 @@ pub fn report(source: &DriveSource, overrides: &[String], e: &Error) -> miette::
 
 fn to_span(r: Range<usize>) -> SourceSpan {
     SourceSpan::from(r.start..r.end)
-}
-
-/// `cam.fourier[0].n` → `cam.fourier`.
-fn key_root(key: &str) -> &str {
-    key.split('[').next().unwrap_or(key)
-}
-
-/// Byte span of a dotted key's value in TOML text, if the text gives it.
-fn key_span(text: &str, key: &str) -> Option<Range<usize>> {
-    let doc = toml_edit::ImDocument::parse(text.to_string()).ok()?;
-    let mut item: &toml_edit::Item = doc.as_item();
-    for part in key_root(key).split('.') {
-        item = item.as_table_like()?.get(part)?;
-    }
-    item.span()
 }

@@ -7,13 +7,18 @@ use std::ops::Range;
 #[derive(Debug, thiserror::Error, Clone, PartialEq)]
 pub enum Error {
     /// The drive description is not valid TOML, or does not match the schema
-    /// (unknown key, wrong type). `span` is a byte range in the source text.
-    #[error("{message}")]
+    /// (unknown key, wrong type). `span` is a byte range in the source text; `key` the
+    /// dotted key there (`None` only for text that is not TOML at all, where the span
+    /// gives the line).
+    #[error("{}{message}", key.as_ref().map(|k| format!("`{k}`: ")).unwrap_or_default())]
     Parse {
         /// What the parser said.
         message: String,
         /// Where in the source, if known.
         span: Option<Range<usize>>,
+        /// The dotted key the error is on, e.g. `gears.teeth_flexspline` or
+        /// `cam.fourier[1].n`.
+        key: Option<String>,
     },
 
     /// A value is outside what the model accepts.
@@ -117,6 +122,28 @@ pub enum Error {
         direction_change: f64,
     },
 
+    /// A solver's failure (no convergence, a singular system) at one state of the
+    /// drive: which solve, the generator angle, the cage angle and the torque, and
+    /// the solver's own error with its last residuals.
+    #[error(
+        "the {stage} did not solve at generator angle {psi_deg:.4}° (cage angle \
+         {cage_deg:.4}°) under {torque_nm} N·m: {source}"
+    )]
+    SolveFailed {
+        /// Which solve: `unloaded drive` or `loaded drive`.
+        stage: String,
+        /// Generator angle ψ, degrees.
+        psi_deg: f64,
+        /// Cage angle (ball 0 from the major axis), degrees.
+        cage_deg: f64,
+        /// Output torque, N·m.
+        torque_nm: f64,
+        /// The solver's error ([`Error::NoConvergence`] or
+        /// [`Error::SingularContactSystem`]).
+        #[source]
+        source: Box<Error>,
+    },
+
     /// The drive has no tooth engagement at all, so no interference is defined.
     #[error("no flexspline tooth engages the circular spline: {detail}")]
     NoEngagement {
@@ -135,10 +162,46 @@ impl Error {
         }
     }
 
-    /// The dotted key the error is about, if it is about one.
+    /// A solver's error ([`Error::NoConvergence`], [`Error::SingularContactSystem`])
+    /// as an [`Error::SolveFailed`] at the given state (angles in rad, torque in N·m);
+    /// any other error is returned unchanged.
+    pub fn at_state(self, stage: &str, psi: f64, cage: f64, torque_nm: f64) -> Self {
+        match self {
+            Error::NoConvergence { .. } | Error::SingularContactSystem { .. } => {
+                Error::SolveFailed {
+                    stage: stage.to_string(),
+                    psi_deg: psi.to_degrees(),
+                    cage_deg: cage.to_degrees(),
+                    torque_nm,
+                    source: Box::new(self),
+                }
+            }
+            other => other,
+        }
+    }
+
+    /// The generator angle (degrees) at which a solve failed, for the errors that
+    /// carry one.
+    pub fn generator_angle_deg(&self) -> Option<f64> {
+        match self {
+            Error::SolveFailed { psi_deg, .. }
+            | Error::LinearisationNoConvergence { psi_deg, .. } => Some(*psi_deg),
+            _ => None,
+        }
+    }
+
+    /// The dotted key the error is about, if it is about one: the refused key, the key
+    /// a parser error stands on, or the key of a refused override.
     pub fn key(&self) -> Option<&str> {
         match self {
             Error::Invalid { key, .. } => Some(key),
+            Error::Parse { key, .. } => key.as_deref(),
+            Error::Override { assignment, .. } => {
+                let key = assignment
+                    .split_once('=')
+                    .map_or(assignment.as_str(), |(k, _)| k);
+                Some(key.trim()).filter(|k| !k.is_empty())
+            }
             _ => None,
         }
     }

@@ -88,10 +88,8 @@ impl Preset {
     /// the same drive.
     pub fn complete_toml(&self) -> Result<String> {
         let loaded = self.load(&[])?;
-        let given: toml::Table = toml::from_str(self.text).map_err(|e| Error::Parse {
-            message: e.message().to_string(),
-            span: e.span(),
-        })?;
+        let given: toml::Table =
+            toml::from_str(self.text).map_err(|e| drive::parse_error(self.text, &e))?;
         let origin = |key: &str| -> String {
             if let Some((_, why)) = self.choices.iter().find(|(k, _)| *k == key) {
                 format!("preset choice: {why}")

@@ -415,8 +415,14 @@ impl GeneratorModel {
         best.max(w(0.5 * (a + b)))
     }
 
-    /// Solves the assembled drive at a cage angle, sizing the cam to w_0.
+    /// Solves the assembled drive at a cage angle, sizing the cam to w_0. A solver
+    /// failure is an [`Error::SolveFailed`] at generator angle 0 and this cage angle.
     pub fn solve(&self, cage: f64) -> Result<GeneratorState> {
+        self.size_cam(cage)
+            .map_err(|e| e.at_state("unloaded drive", 0.0, cage, 0.0))
+    }
+
+    fn size_cam(&self, cage: f64) -> Result<GeneratorState> {
         let nb = self.balls;
         let mut amplitude = self.w0;
         let mut previous: Option<Solution> = None;

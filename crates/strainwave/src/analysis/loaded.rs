@@ -785,6 +785,8 @@ impl LoadedModel {
 
     /// Solves the loaded drive at generator angle `psi` (rad) under output torque
     /// `torque` (N·m), starting from `start` if given (a neighbouring load or angle).
+    /// A contact solver's failure is an [`Error::SolveFailed`] that names the angle;
+    /// the linearisation's is [`Error::LinearisationNoConvergence`].
     pub fn solve(&self, psi: f64, torque: f64, start: Option<&LoadedState>) -> Result<LoadedState> {
         if !(psi.is_finite() && torque.is_finite() && torque >= 0.0) {
             return Err(Error::invalid(
@@ -796,6 +798,7 @@ impl LoadedModel {
         let (ri, ro) = self.races;
         let cage = kinematics::cage_turn(&self.drive, psi, ri, ro);
         self.solve_with_cage(psi, cage, torque, start)
+            .map_err(|e| e.at_state("loaded drive", psi, cage, torque))
     }
 
     /// [`Self::solve`] with the cage angle (ball 0 from the major axis, rad) given

@@ -8,6 +8,7 @@
 
 pub mod overrides;
 pub mod schema;
+pub mod spans;
 mod validate;
 
 use serde::{Deserialize, Serialize};
@@ -409,22 +410,29 @@ pub struct LoadedDrive {
 
 impl Drive {
     /// Reads a drive from TOML text. Unknown keys and wrong types are
-    /// [`Error::Parse`] with the byte span of the offending item.
+    /// [`Error::Parse`] with the byte span of the offending item and its dotted key.
     pub fn from_toml_str(text: &str) -> Result<Self> {
-        toml::from_str(text).map_err(|e| Error::Parse {
-            message: e.message().to_string(),
-            span: e.span(),
-        })
+        toml::from_str(text).map_err(|e| parse_error(text, &e))
     }
 
-    /// Builds a drive from a TOML table (after overrides).
+    /// Builds a drive from a TOML table (after overrides). A wrong type is an
+    /// [`Error::Parse`] with the dotted key and no span (the table has no text).
     pub fn from_table(table: toml::Table) -> Result<Self> {
-        toml::Value::Table(table)
-            .try_into()
-            .map_err(|e: toml::de::Error| Error::Parse {
-                message: e.message().to_string(),
+        // The table is written out and read back so that the parser's error carries a
+        // span in that text, which names the key.
+        let text = toml::to_string(&table).map_err(|e| Error::Parse {
+            message: e.to_string(),
+            span: None,
+            key: None,
+        })?;
+        Drive::from_toml_str(&text).map_err(|e| match e {
+            Error::Parse { message, key, .. } => Error::Parse {
+                message,
                 span: None,
-            })
+                key,
+            },
+            other => other,
+        })
     }
 
     /// The drive as a TOML table (every key, defaults filled in).
@@ -447,6 +455,17 @@ impl Drive {
     }
 }
 
+/// A parser error on `text` as an [`Error::Parse`], with the dotted key its span
+/// falls on.
+pub(crate) fn parse_error(text: &str, e: &toml::de::Error) -> Error {
+    let span = e.span();
+    Error::Parse {
+        message: e.message().to_string(),
+        key: span.as_ref().and_then(|s| spans::key_at(text, s.start)),
+        span,
+    }
+}
+
 /// Reads, overrides and validates a drive: the one entry point the commands use.
 ///
 /// `text` is the TOML source; `assignments` are `dotted.key=value` overrides applied
@@ -454,10 +473,7 @@ impl Drive {
 pub fn load(text: &str, assignments: &[String]) -> Result<LoadedDrive> {
     // Parse the source alone first, so that its own errors carry a span.
     Drive::from_toml_str(text)?;
-    let mut table: toml::Table = toml::from_str(text).map_err(|e| Error::Parse {
-        message: e.message().to_string(),
-        span: e.span(),
-    })?;
+    let mut table: toml::Table = toml::from_str(text).map_err(|e| parse_error(text, &e))?;
     for a in assignments {
         overrides::apply(&mut table, a)?;
     }

@@ -349,6 +349,17 @@ impl Drive {
                 "the flexspline tips strike the circular spline's tips near the minor axis: there the flexspline tip circle reaches {} (w = {}), beyond the circular spline's tip circle {}; raise gears.tip_diameter_circular_mm or lower gears.tip_diameter_flexspline_mm",
                 mm(fs_tip_minor), mm(w_min), mm(cs.tip_radius))));
         }
+        let clearance = self.bearing.radial_clearance_mm * 1e-3;
+        if clearance >= w0 {
+            return Err(Error::invalid(
+                "bearing.radial_clearance_mm",
+                self.bearing.radial_clearance_mm,
+                format!(
+                    "not below w_0 = {} (cam.deformation_ratio × m): the clearance would swallow the wave and no ball would carry load",
+                    mm(w0)
+                ),
+            ));
+        }
         if w0 >= geo.bore_radius * 0.1 {
             return Err(Error::invalid(
                 "cam.deformation_ratio",
