@@ -10,6 +10,7 @@ mod plots;
 mod studies;
 
 use std::io::Write;
+use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
@@ -45,9 +46,13 @@ enum Command {
     Reproduce(commands::reproduce::Args),
 }
 
-fn main() -> miette::Result<()> {
+/// Exit codes: 0 done; 1 an error (bad input, a file that cannot be written, with
+/// `reproduce --check` a conclusion not held); 2 bad arguments (clap);
+/// [`studies::EXIT_POINTS_FAILED`] a sweep or `reproduce` that wrote every output but
+/// has failed points.
+fn main() -> ExitCode {
     let cli = Cli::parse();
-    let text = match cli.command {
+    let result = match cli.command {
         Command::Presets(a) => commands::presets::list(&a),
         Command::Preset(a) => commands::presets::print(&a),
         Command::Geometry(a) => commands::geometry::run(&a),
@@ -58,7 +63,23 @@ fn main() -> miette::Result<()> {
         Command::Efficiency(a) => commands::efficiency::run(&a),
         Command::Sweep(a) => commands::sweep::run(&a),
         Command::Reproduce(a) => commands::reproduce::run(&a),
-    }?;
+    };
+    let (text, code) = match result {
+        Ok(text) => (text, ExitCode::SUCCESS),
+        Err(e) => match e.downcast_ref::<studies::PointsFailed>() {
+            Some(p) => {
+                eprintln!("{e:?}");
+                (
+                    p.report.clone(),
+                    ExitCode::from(studies::EXIT_POINTS_FAILED),
+                )
+            }
+            None => {
+                eprintln!("Error: {e:?}");
+                return ExitCode::FAILURE;
+            }
+        },
+    };
     // Each command builds its whole report first, so a failure prints no partial
     // output; a closed pipe (`| head`) is not an error.
     let mut stdout = std::io::stdout().lock();
@@ -67,8 +88,9 @@ fn main() -> miette::Result<()> {
         .and_then(|()| stdout.flush())
     {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-            Err(miette::miette!("cannot write to standard output: {e}"))
+            eprintln!("Error: cannot write to standard output: {e}");
+            ExitCode::FAILURE
         }
-        _ => Ok(()),
+        _ => code,
     }
 }

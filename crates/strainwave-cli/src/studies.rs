@@ -3,6 +3,10 @@
 //! the outputs) and an SVG plot. Each load curve depends only on its own inputs (its
 //! torques are solved in order, warm-started one from the next), so the rows are the
 //! same whatever the thread count; they are written in grid order.
+//!
+//! Each finished load curve is kept at once in the output folder's `.checkpoints`
+//! ([`Checkpoints`]), so that a run killed midway loses only the curves in flight and
+//! `--resume` takes up the rest; the folder goes once the outputs are written.
 
 use std::path::{Path, PathBuf};
 
@@ -11,7 +15,43 @@ use strainwave::study::figures::Metric;
 use strainwave::study::{Point, Row, Study, TORQUE_KEY};
 use strainwave_report::{Plot, Series};
 
-use crate::files::write_atomic;
+use crate::files::{ensure_dir, write_atomic};
+
+/// The exit code of a study that wrote its outputs but has failed points.
+pub const EXIT_POINTS_FAILED: u8 = 3;
+
+/// A study run that wrote every output but some of whose points failed: `main` prints
+/// the report on stdout as for a success and exits with [`EXIT_POINTS_FAILED`].
+#[derive(Debug, thiserror::Error, miette::Diagnostic)]
+#[error("{failed} of {total} points failed (their `status` column in the CSV says why); every output is written")]
+pub struct PointsFailed {
+    /// The command's report.
+    pub report: String,
+    /// Failed points.
+    pub failed: usize,
+    /// All points.
+    pub total: usize,
+}
+
+/// `Ok(report)` if every point solved, else [`PointsFailed`].
+pub fn outcome(report: String, rows: &[&[Row]]) -> miette::Result<String> {
+    let total = rows.iter().map(|r| r.len()).sum();
+    let failed = rows
+        .iter()
+        .flat_map(|r| r.iter())
+        .filter(|r| r.result.is_err())
+        .count();
+    if failed == 0 {
+        Ok(report)
+    } else {
+        Err(PointsFailed {
+            report,
+            failed,
+            total,
+        }
+        .into())
+    }
+}
 
 /// Output columns after the varied keys.
 pub const OUTPUT_COLUMNS: &[&str] = &[
@@ -31,10 +71,99 @@ pub const OUTPUT_COLUMNS: &[&str] = &[
     "status",
 ];
 
+/// Finished load curves of a run, one file each in `<out>/.checkpoints`, written whole
+/// as soon as the curve is solved. A file is named by a hash of the strainwave build,
+/// the study and the curve's points, so `--resume` only ever takes rows that this
+/// binary computed for exactly this curve.
+pub struct Checkpoints {
+    dir: PathBuf,
+    resume: bool,
+    build: String,
+}
+
+/// What a checkpoint file holds.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct CurveFile {
+    /// The hashed description, kept to tell collisions from matches.
+    curve: String,
+    rows: Vec<Row>,
+}
+
+impl Checkpoints {
+    /// The checkpoints of a run writing into `out`; with `resume`, the curves kept by
+    /// an earlier run of the same build are read instead of solved.
+    pub fn new(out: &Path, resume: bool) -> miette::Result<Self> {
+        let dir = out.join(".checkpoints");
+        ensure_dir(&dir)?;
+        // The binary's size and time of building stand for its model: a checkpoint of
+        // another build is never resumed.
+        let build = std::env::current_exe()
+            .and_then(std::fs::metadata)
+            .map(|m| format!("{} {:?}", m.len(), m.modified().ok()))
+            .unwrap_or_default();
+        Ok(Checkpoints {
+            dir,
+            resume,
+            build: format!("strainwave {} {build}", env!("CARGO_PKG_VERSION")),
+        })
+    }
+
+    fn describe(&self, study: &Study, points: &[Point]) -> String {
+        format!("{}\n{study:?}\n{points:?}", self.build)
+    }
+
+    fn path(&self, curve: &str) -> PathBuf {
+        // FNV-1a, 64 bits: stable across builds and platforms.
+        let hash = curve.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+            (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+        });
+        self.dir.join(format!("curve-{hash:016x}.toml"))
+    }
+
+    /// The kept rows of a curve, if resuming and a whole, matching file is there.
+    fn load(&self, study: &Study, points: &[Point]) -> Option<Vec<Row>> {
+        if !self.resume {
+            return None;
+        }
+        let curve = self.describe(study, points);
+        let text = std::fs::read_to_string(self.path(&curve)).ok()?;
+        let file: CurveFile = toml::from_str(&text).ok()?;
+        let matches = file.curve == curve
+            && file.rows.len() == points.len()
+            && file.rows.iter().zip(points).all(|(r, p)| r.point == *p);
+        matches.then_some(file.rows)
+    }
+
+    /// Keeps a solved curve.
+    fn save(&self, study: &Study, points: &[Point], rows: &[Row]) -> miette::Result<()> {
+        let curve = self.describe(study, points);
+        let path = self.path(&curve);
+        let text = toml::to_string(&CurveFile {
+            curve,
+            rows: rows.to_vec(),
+        })
+        .map_err(|e| miette::miette!("cannot write the checkpoint {}: {e}", path.display()))?;
+        write_atomic(&path, text.as_bytes()).map(|_| ())
+    }
+
+    /// Removes the checkpoints once the run's outputs are written.
+    pub fn finish(self) -> miette::Result<()> {
+        std::fs::remove_dir_all(&self.dir).map_err(|e| {
+            miette::miette!("cannot remove the checkpoints {}: {e}", self.dir.display())
+        })
+    }
+}
+
 /// Runs every load curve of every study on `threads` threads (0: rayon's default), all
 /// curves in one pool so that long studies do not leave cores idle; rows come back in
-/// each study's grid order.
-pub fn run(studies: &[&Study], threads: usize, label: &str) -> miette::Result<Vec<Vec<Row>>> {
+/// each study's grid order, with the number of points taken from `checkpoints` (a
+/// curve kept there is not solved again; every curve solved is kept).
+pub fn run(
+    studies: &[&Study],
+    threads: usize,
+    label: &str,
+    checkpoints: &Checkpoints,
+) -> miette::Result<(Vec<Vec<Row>>, usize)> {
     let points: Vec<Vec<Point>> = studies.iter().map(|s| s.points()).collect();
     let jobs: Vec<(usize, Vec<usize>)> = studies
         .iter()
@@ -47,26 +176,41 @@ pub fn run(studies: &[&Study], threads: usize, label: &str) -> miette::Result<Ve
         .num_threads(threads)
         .build()
         .map_err(|e| miette::miette!("cannot start the worker threads: {e}"))?;
-    let done: Vec<(usize, Vec<usize>, Vec<Row>)> = pool.install(|| {
+    let done: Vec<(usize, Vec<usize>, Vec<Row>, bool)> = pool.install(|| {
         jobs.into_par_iter()
             .map(|(i, curve)| {
                 let pts: Vec<Point> = curve.iter().map(|&j| points[i][j].clone()).collect();
-                let rows = studies[i].evaluate_curve(&pts, |_| bar.inc(1));
-                (i, curve, rows)
+                let (rows, kept) = match checkpoints.load(studies[i], &pts) {
+                    Some(rows) => {
+                        bar.inc(rows.len() as u64);
+                        (rows, true)
+                    }
+                    None => {
+                        let rows = studies[i].evaluate_curve(&pts, |_| bar.inc(1));
+                        checkpoints.save(studies[i], &pts, &rows)?;
+                        (rows, false)
+                    }
+                };
+                Ok((i, curve, rows, kept))
             })
-            .collect()
-    });
+            .collect::<miette::Result<_>>()
+    })?;
     bar.finish_and_clear();
     let mut out: Vec<Vec<Option<Row>>> = points.iter().map(|p| vec![None; p.len()]).collect();
-    for (i, curve, rows) in done {
+    let mut resumed = 0;
+    for (i, curve, rows, kept) in done {
+        if kept {
+            resumed += rows.len();
+        }
         for (j, r) in curve.into_iter().zip(rows) {
             out[i][j] = Some(r);
         }
     }
-    Ok(out
+    let rows = out
         .into_iter()
         .map(|rows| rows.into_iter().flatten().collect())
-        .collect())
+        .collect();
+    Ok((rows, resumed))
 }
 
 /// The output values of a row, as CSV fields (empty where the point failed).
@@ -210,4 +354,73 @@ pub fn write(
         write_atomic(&dir.join(format!("{stem}.csv")), csv.as_bytes())?,
         write_atomic(&dir.join(format!("{stem}.svg")), svg.as_bytes())?,
     ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use strainwave::efficiency::{Efficiency, Position};
+    use strainwave::study::Vary;
+
+    #[test]
+    fn a_kept_curve_reads_back_to_the_same_bytes() {
+        let study = Study {
+            base: "[gears]\nmodule_mm = 0.8\n".into(),
+            fixed: vec!["numerics.harmonics=48".into()],
+            vary: vec![Vary::one(TORQUE_KEY, &["100.0", "200.0"])],
+            hold_interference: None,
+        };
+        let points = study.points();
+        let position = |x: f64| Position {
+            psi: x,
+            driving_torque: 1.0 / 3.0,
+            bearing_loss: 1e-300,
+            mesh_loss: -0.0,
+            eta_generator: 0.1 + 0.2,
+            eta_mesh: x.sqrt(),
+        };
+        let rows = vec![
+            Row {
+                point: points[0].clone(),
+                shift_circular: 3.95,
+                interference: 0.213e-3 / 7.0,
+                result: Ok(Efficiency {
+                    torque: 100.0,
+                    positions: vec![position(0.1), position(2f64.sqrt())],
+                    driving_torque: std::f64::consts::PI,
+                    virtual_work_torque: 100.0 / 98.0,
+                    bearing_loss: 5e-324,
+                    mesh_loss: 1e300,
+                    eta_generator: 0.5665,
+                    eta_mesh: 2.0 / 3.0,
+                    periods: (0.48, 0.0317),
+                }),
+            },
+            Row {
+                point: points[1].clone(),
+                shift_circular: f64::NAN,
+                interference: f64::NAN,
+                result: Err("the loaded drive did not solve, \"quoted\"\nover two lines".into()),
+            },
+        ];
+        let out = std::env::temp_dir().join(format!("sw-checkpoint-{}", std::process::id()));
+        let kept = Checkpoints::new(&out, true).unwrap();
+        assert!(kept.load(&study, &points).is_none());
+        kept.save(&study, &points, &rows).unwrap();
+        let back = kept.load(&study, &points).expect("kept");
+        assert_eq!(format!("{back:?}"), format!("{rows:?}"));
+        assert_eq!(
+            csv_text(&study, &back).unwrap(),
+            csv_text(&study, &rows).unwrap()
+        );
+        // Another curve, or a run without --resume, does not take it.
+        assert!(kept.load(&study, &points[..1]).is_none());
+        assert!(Checkpoints::new(&out, false)
+            .unwrap()
+            .load(&study, &points)
+            .is_none());
+        kept.finish().unwrap();
+        assert!(!out.join(".checkpoints").exists());
+        std::fs::remove_dir_all(&out).unwrap();
+    }
 }

@@ -170,8 +170,9 @@ impl Error {
             Error::NoConvergence { .. } | Error::SingularContactSystem { .. } => {
                 Error::SolveFailed {
                     stage: stage.to_string(),
-                    psi_deg: psi.to_degrees(),
-                    cage_deg: cage.to_degrees(),
+                    // + 0.0: no "-0.0000°" in the message.
+                    psi_deg: psi.to_degrees() + 0.0,
+                    cage_deg: cage.to_degrees() + 0.0,
                     torque_nm,
                     source: Box::new(self),
                 }

@@ -108,6 +108,18 @@ fn clearance_that_swallows_the_wave() {
     .is_ok());
 }
 
+#[test]
+fn moduli_outside_any_material() {
+    // Found by the fuzz run: a bearing modulus of 5e-324 MPa passed as positive and
+    // no ball carried load.
+    for key in ["bearing.young_modulus_mpa", "flexspline.young_modulus_mpa"] {
+        for v in ["5e-324", "0.5", "1e300"] {
+            let e = load_err(&[&format!("{key}={v}")]);
+            assert_eq!(e.key(), Some(key), "{e}");
+        }
+    }
+}
+
 /// Replaces the `i`-th number in the text by `value`.
 fn replace_number(text: &str, i: usize, value: &str) -> String {
     let mut out = String::new();
@@ -289,14 +301,25 @@ struct Case {
     byte: Option<(usize, u8)>,
 }
 
+/// The value of a key in a preset's complete drive (0 if not a number). The complete
+/// drives are built once: strategies call this again while shrinking.
 fn preset_value(name: &str, key: &str) -> f64 {
-    let table: toml::Table = toml::from_str(
-        &presets::find(name)
-            .and_then(|p| p.complete_toml())
-            .unwrap_or_default(),
-    )
-    .unwrap_or_default();
-    match schema::lookup(&table, key) {
+    static COMPLETE: std::sync::OnceLock<Vec<(&'static str, toml::Table)>> =
+        std::sync::OnceLock::new();
+    let all = COMPLETE.get_or_init(|| {
+        presets::PRESETS
+            .iter()
+            .map(|p| {
+                let text = p.complete_toml().expect("a preset loads");
+                (
+                    p.name,
+                    toml::from_str(&text).expect("a complete preset is TOML"),
+                )
+            })
+            .collect()
+    });
+    let table = all.iter().find(|(n, _)| *n == name).map(|(_, t)| t);
+    match table.and_then(|t| schema::lookup(t, key)) {
         Some(toml::Value::Float(x)) => *x,
         Some(toml::Value::Integer(i)) => *i as f64,
         _ => 0.0,
@@ -553,7 +576,7 @@ fn fuzz(cases: u32, rng: TestRng, resolution: &'static [&'static str]) -> BTreeM
     let config = Config {
         cases,
         failure_persistence: None,
-        max_shrink_iters: 2000,
+        max_shrink_iters: 500,
         ..Config::default()
     };
     let mut runner = TestRunner::new_with_rng(config, rng);
@@ -600,9 +623,10 @@ fn random_drives_are_refused_by_key_or_solve_finite() {
     );
 }
 
-/// The long run: 10⁵ cases (or `STRAINWAVE_FUZZ_CASES`) from a random seed, at the
-/// presets' own resolution where it is cheap enough to solve. Run it with
-/// `cargo test --release -p strainwave --test bad_input -- --ignored --nocapture`.
+/// The long run: 10⁵ cases (or `STRAINWAVE_FUZZ_CASES`) from a random seed (printed;
+/// `STRAINWAVE_FUZZ_SEED` repeats it), at the fast subset's resolution, which the
+/// cases' own edits of the numerics keys may raise up to [`cheap`]'s bounds. Run it
+/// with `cargo test -p strainwave --test bad_input -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn fuzz_many_drives() {

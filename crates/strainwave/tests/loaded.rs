@@ -383,6 +383,59 @@ fn non_convergence_is_a_typed_error() {
     }
 }
 
+/// A drive that cannot converge by extreme but valid numerics: a contact tolerance of
+/// 10⁻¹⁵ holds for the unloaded drive (its Newton residual reaches 3·10⁻¹⁶) but not for
+/// the loaded one (stalls at ≈ 2·10⁻¹⁵). The solve is an answer: a typed error with the
+/// generator angle, the torque and the solver's last residual; and a study over it
+/// marks that point failed and solves the next.
+#[test]
+fn a_drive_that_cannot_converge_is_an_answer() {
+    let model = LoadedModel::new(&drive(&["numerics.tolerance=1e-15"])).unwrap();
+    let e = model.solve(2f64.to_radians(), 800.0, None).unwrap_err();
+    let Error::SolveFailed {
+        stage,
+        psi_deg,
+        torque_nm,
+        source,
+        ..
+    } = &e
+    else {
+        panic!("expected SolveFailed, got {e:?}");
+    };
+    assert_eq!(stage, "loaded drive");
+    assert!((psi_deg - 2.0).abs() < 1e-12 && *torque_nm == 800.0, "{e}");
+    assert_eq!(e.generator_angle_deg(), Some(*psi_deg));
+    match **source {
+        Error::NoConvergence { residual, .. } => {
+            assert!(residual.is_finite() && residual > 1e-15, "{residual}")
+        }
+        ref other => panic!("expected NoConvergence inside, got {other:?}"),
+    }
+    assert!(e.to_string().contains("generator angle 2.0000°"), "{e}");
+    let study = strainwave::study::Study {
+        base: presets::find("paper-1").unwrap().text.to_string(),
+        fixed: REDUCED
+            .iter()
+            .chain(&["numerics.generator_positions=2"])
+            .map(|s| s.to_string())
+            .collect(),
+        vary: vec![strainwave::study::Vary::one(
+            "numerics.tolerance",
+            &["1e-15", "1e-10"],
+        )],
+        hold_interference: None,
+    };
+    let rows: Vec<_> = study.points().iter().map(|p| study.evaluate(p)).collect();
+    let why = rows[0].result.as_ref().unwrap_err();
+    assert!(why.contains("did not solve at generator angle"), "{why}");
+    assert!(
+        rows[0].interference.is_finite(),
+        "the unloaded drive did solve"
+    );
+    let eff = rows[1].result.as_ref().expect("the next point solves");
+    assert!(eff.eta_generator > 0.0 && eff.eta_generator < 1.0);
+}
+
 /// A solved state is a fixed point of the solve: started from itself, the solve
 /// returns it. With 11 face hats and 192 bore hats, paper-1's cold solve at X_b = 4.34,
 /// ψ = 3° cycles and goes on as a chord iteration; a chord state left one node's force 91 % off its gap's gradient,

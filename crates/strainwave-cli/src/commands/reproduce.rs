@@ -29,6 +29,10 @@ pub struct Args {
     /// Worker threads (default: one per core).
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
+    /// Take the load curves that an interrupted run of this build kept in
+    /// DIR/.checkpoints instead of solving them again.
+    #[arg(long)]
+    pub resume: bool,
 }
 
 /// HTML-escapes text.
@@ -56,7 +60,13 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let figures = paper_figures(res).map_err(|e| miette::miette!("{e}"))?;
     let started = std::time::Instant::now();
     let studies_ref: Vec<_> = figures.iter().map(|f| &f.study).collect();
-    let rows = studies::run(&studies_ref, a.threads, "reproduce: study points")?;
+    let checkpoints = studies::Checkpoints::new(&a.out, a.resume)?;
+    let (rows, resumed) = studies::run(
+        &studies_ref,
+        a.threads,
+        "reproduce: study points",
+        &checkpoints,
+    )?;
     let elapsed = started.elapsed().as_secs_f64();
     ensure_dir(&a.out)?;
     let mut written = Vec::new();
@@ -79,13 +89,14 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let verdicts = conclusions::evaluate(&fr);
     let html = index_html(&figures, &rows, &verdicts, res, elapsed)?;
     written.push(write_atomic(&a.out.join("index.html"), html.as_bytes())?);
+    checkpoints.finish()?;
 
     let mut out = String::new();
     let points: usize = rows.iter().map(Vec::len).sum();
     let failed: usize = rows.iter().flatten().filter(|r| r.result.is_err()).count();
     outln!(
         out,
-        "strainwave reproduce — {} figures, {points} points ({failed} failed) in {elapsed:.0} s at {} resolution",
+        "strainwave reproduce — {} figures, {points} points ({failed} failed, {resumed} resumed) in {elapsed:.0} s at {} resolution",
         figures.len(),
         if a.quick { "quick" } else { "study" }
     );
@@ -114,7 +125,8 @@ pub fn run(a: &Args) -> miette::Result<String> {
             a.out.join("index.html").display()
         ));
     }
-    Ok(out)
+    let per_figure: Vec<&[Row]> = rows.iter().map(Vec::as_slice).collect();
+    studies::outcome(out, &per_figure)
 }
 
 /// The results page.

@@ -32,6 +32,10 @@ pub struct Args {
     /// Worker threads (default: one per core).
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
+    /// Take the load curves that an interrupted run of this build kept in
+    /// DIR/.checkpoints instead of solving them again.
+    #[arg(long)]
+    pub resume: bool,
 }
 
 fn parse_metric(s: &str) -> Result<Metric, String> {
@@ -65,14 +69,17 @@ pub fn run(a: &Args) -> miette::Result<String> {
     if let Some(p) = study.points().first() {
         study.drive(p).map_err(fail)?;
     }
-    let rows = studies::run(&[&study], a.threads, "sweep points")?.remove(0);
+    let checkpoints = studies::Checkpoints::new(&a.out, a.resume)?;
+    let (mut rows, resumed) = studies::run(&[&study], a.threads, "sweep points", &checkpoints)?;
+    let rows = rows.remove(0);
     ensure_dir(&a.out)?;
     let paths = studies::write(&a.out, "sweep", &study, &rows, a.metric, "Sweep", None)?;
+    checkpoints.finish()?;
     let failed = rows.iter().filter(|r| r.result.is_err()).count();
     let mut out = String::new();
     outln!(
         out,
-        "strainwave sweep — {} points of {}, {failed} failed",
+        "strainwave sweep — {} points of {}, {failed} failed, {resumed} resumed",
         rows.len(),
         input.source.name
     );
@@ -86,5 +93,5 @@ pub fn run(a: &Args) -> miette::Result<String> {
     }
     outln!(out);
     outln!(out, "{}", provenance_text(&input));
-    Ok(out)
+    studies::outcome(out, &[&rows])
 }

@@ -19,6 +19,12 @@ fn within(key: &str, v: f64, lo: f64, hi: f64, what: &str) -> Result<f64> {
     }
 }
 
+/// A Young's modulus, MPa: from soft plastics to diamond. A positive value far outside
+/// (the fuzz run found 5e-324) makes the contact stiffness underflow to zero.
+fn modulus(key: &str, v: f64) -> Result<f64> {
+    within(key, v, 1.0, 1e7, " MPa (soft plastics to diamond)")
+}
+
 fn count(key: &str, v: i64, lo: i64, hi: i64) -> Result<i64> {
     if (lo..=hi).contains(&v) {
         Ok(v)
@@ -96,7 +102,7 @@ impl Drive {
                 format!("beyond the diaphragm (length_mm = {})", f.length_mm),
             ));
         }
-        positive("flexspline.young_modulus_mpa", f.young_modulus_mpa)?;
+        modulus("flexspline.young_modulus_mpa", f.young_modulus_mpa)?;
         within("flexspline.poisson_ratio", f.poisson_ratio, -1.0, 0.5, "")?;
 
         let b = &self.bearing;
@@ -124,7 +130,7 @@ impl Drive {
         positive("bearing.inner_ring_thickness_mm", b.inner_ring_thickness_mm)?;
         positive("bearing.outer_ring_thickness_mm", b.outer_ring_thickness_mm)?;
         non_negative("bearing.radial_clearance_mm", b.radial_clearance_mm)?;
-        positive("bearing.young_modulus_mpa", b.young_modulus_mpa)?;
+        modulus("bearing.young_modulus_mpa", b.young_modulus_mpa)?;
         within("bearing.poisson_ratio", b.poisson_ratio, -1.0, 0.5, "")?;
         non_negative("bearing.rolling_resistance_k", b.rolling_resistance_k)?;
 

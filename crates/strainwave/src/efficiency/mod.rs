@@ -24,7 +24,7 @@ use crate::error::Result;
 use crate::kinematics;
 
 /// Efficiency at one generator position.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Position {
     /// Generator angle ψ, rad.
     pub psi: f64,
@@ -41,7 +41,7 @@ pub struct Position {
 }
 
 /// Efficiencies averaged over the generator angle.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Efficiency {
     /// Output torque M_c, N·m.
     pub torque: f64,

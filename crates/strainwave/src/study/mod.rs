@@ -121,14 +121,15 @@ pub struct Study {
 }
 
 /// One grid point: the value of each varied key.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Point {
     /// Values, in the order of [`Study::keys`].
     pub values: Vec<String>,
 }
 
-/// The result at a point.
-#[derive(Debug, Clone, PartialEq)]
+/// The result at a point. It serialises (serde) with every number exact, so that a
+/// caller can keep finished points and resume an interrupted study.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Row {
     /// The point.
     pub point: Point,
