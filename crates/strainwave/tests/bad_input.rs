@@ -120,6 +120,21 @@ fn moduli_outside_any_material() {
     }
 }
 
+#[test]
+fn walls_far_from_thin() {
+    // Found by the fuzz run: a wall of 1.6·10⁶ mm passed validation and the shell
+    // refused it with an undocumented key (`flexspline.ends`, now `flexspline.kind`).
+    for key in [
+        "flexspline.wall_thickness_mm",
+        "flexspline.rim_thickness_mm",
+    ] {
+        let e = load_err(&[&format!("{key}=1.6e6")]);
+        assert_eq!(e.key(), Some(key), "{e}");
+    }
+    let e = load_err(&["flexspline.wall_thickness_mm=9"]);
+    assert!(e.to_string().contains("thin-shell"), "{e}");
+}
+
 /// Replaces the `i`-th number in the text by `value`.
 fn replace_number(text: &str, i: usize, value: &str) -> String {
     let mut out = String::new();
@@ -473,6 +488,8 @@ enum Outcome {
     ValidNotSolved,
     /// Valid and solved unloaded: geometry, state and interference all finite.
     Solved,
+    /// Valid, but refused by the model while solving, naming a documented key.
+    RefusedBySolve,
     /// Valid, but the unloaded solve ended in a typed solver error.
     SolverError,
 }
@@ -555,6 +572,14 @@ fn check(text: &str, sets: &[String]) -> Result<Outcome, TestCaseError> {
             finite_debug("the unloaded state", &u.state)?;
             finite_debug("the interference", &i)?;
             Ok(Outcome::Solved)
+        }
+        Err(e @ Error::Invalid { .. }) => {
+            let key = e.key().unwrap_or_default();
+            prop_assert!(
+                schema::find(spans::key_root(key)).is_some() && e.to_string().contains(key),
+                "the solve refused an undocumented key: {e}"
+            );
+            Ok(Outcome::RefusedBySolve)
         }
         Err(e) => {
             prop_assert!(

@@ -261,6 +261,24 @@ impl Drive {
                 "thicker than the root radius of the flexspline",
             ));
         }
+        // The shell and ring theories are for thin walls (the fuzz run found a wall of
+        // 1.6·10⁶ mm that made a shell harmonic singular).
+        let f = &self.flexspline;
+        for (key, h) in [
+            ("flexspline.rim_thickness_mm", f.rim_thickness_mm),
+            ("flexspline.wall_thickness_mm", f.wall_thickness_mm),
+        ] {
+            if h * 1e-3 > 0.1 * geo.mid_radius {
+                return Err(Error::invalid(
+                    key,
+                    h,
+                    format!(
+                        "above a tenth of the rim's mid radius ({}): far outside a thin-shell model",
+                        mm(geo.mid_radius)
+                    ),
+                ));
+            }
+        }
 
         // Circular spline teeth.
         let cs_tip_key = if g.tip_diameter_circular_mm.is_some() {

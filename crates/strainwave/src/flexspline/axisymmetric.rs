@@ -139,7 +139,7 @@ impl TubeBending {
         })?;
         let system = BeamSystem::new(mesh, EndCondition::Free, far_end).map_err(|_| {
             Error::invalid(
-                "flexspline.ends",
+                "flexspline.kind",
                 format!("{far_end:?}"),
                 "the tube (harmonic 1) needs a support that stops translation and tilt",
             )
@@ -184,7 +184,7 @@ pub fn torsion_compliance(
     geometry.validate()?;
     if geometry.ends != ShellEnds::Cup {
         return Err(Error::invalid(
-            "flexspline.ends",
+            "flexspline.kind",
             format!("{:?}", geometry.ends),
             "torsion needs the diaphragm of a cup to react the torque",
         ));
@@ -295,7 +295,7 @@ mod tests {
         };
         assert_eq!(
             TubeBending::for_geometry(&g).unwrap_err().key(),
-            Some("flexspline.ends")
+            Some("flexspline.kind")
         );
     }
 

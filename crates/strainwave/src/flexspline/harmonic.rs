@@ -223,7 +223,7 @@ impl ShellHarmonic {
         };
         let system = BeamSystem::new(mesh, EndCondition::Free, far).map_err(|_| {
             Error::invalid(
-                "flexspline.ends",
+                "flexspline.kind",
                 format!("{:?}", geometry.ends),
                 "singular shell harmonic",
             )
