@@ -131,6 +131,9 @@ fn walls_far_from_thin() {
         let e = load_err(&[&format!("{key}=1.6e6")]);
         assert_eq!(e.key(), Some(key), "{e}");
     }
+    // …and a length of 1.8·10³⁰⁸ mm that left the shell without stiffness.
+    let e = load_err(&["flexspline.length_mm=1.7976931348623157e308"]);
+    assert_eq!(e.key(), Some("flexspline.length_mm"), "{e}");
     let e = load_err(&["flexspline.wall_thickness_mm=9"]);
     assert!(e.to_string().contains("thin-shell"), "{e}");
 }
@@ -606,16 +609,36 @@ fn fuzz(cases: u32, rng: TestRng, resolution: &'static [&'static str]) -> BTreeM
     };
     let mut runner = TestRunner::new_with_rng(config, rng);
     let tally = std::cell::RefCell::new(BTreeMap::new());
+    // STRAINWAVE_FUZZ_SURVEY=1: go on past failures and list them at the end (the
+    // kinds of failure, one case each), to find several bugs in one run.
+    let survey = std::env::var_os("STRAINWAVE_FUZZ_SURVEY").is_some();
+    let found = std::cell::RefCell::new(BTreeMap::<String, String>::new());
     let result = runner.run(&case(resolution), |(c, res)| {
         let (text, sets) = build(&c, res);
         let outcome = check(&text, &sets).map_err(|e| {
             TestCaseError::fail(format!(
                 "{e}\n--- drive file:\n{text}\n--- overrides: {sets:?}"
             ))
-        })?;
+        });
+        let outcome = match outcome {
+            Err(e) if survey => {
+                let kind: String = e.to_string().chars().take(100).collect();
+                found.borrow_mut().entry(kind).or_insert(e.to_string());
+                return Ok(());
+            }
+            other => other?,
+        };
         *tally.borrow_mut().entry(outcome).or_insert(0) += 1;
         Ok(())
     });
+    for (i, e) in found.borrow().values().enumerate() {
+        eprintln!("=== failure {i}:\n{e}");
+    }
+    assert!(
+        found.borrow().is_empty(),
+        "{} kinds of failure",
+        found.borrow().len()
+    );
     if let Err(e) = result {
         panic!("{e}");
     }

@@ -214,3 +214,46 @@ fn index_html(
     w(&mut h, "</ul>\n</body></html>\n");
     Ok(h)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failed_point_is_marked_on_the_page_and_in_the_csv() {
+        let figures = paper_figures(Resolution::Quick).unwrap();
+        let why = "the loaded drive did not solve at generator angle 1.5000° <here>";
+        let rows: Vec<Vec<Row>> = figures
+            .iter()
+            .enumerate()
+            .map(|(i, f)| {
+                f.study
+                    .points()
+                    .into_iter()
+                    .enumerate()
+                    .map(|(j, point)| Row {
+                        point,
+                        shift_circular: f64::NAN,
+                        interference: f64::NAN,
+                        result: Err(if i == 1 && j == 0 { why } else { "not run" }.into()),
+                    })
+                    .collect()
+            })
+            .collect();
+        let fr: Vec<FigureRows> = figures
+            .iter()
+            .zip(&rows)
+            .map(|(figure, rows)| FigureRows { figure, rows })
+            .collect();
+        let verdicts = conclusions::evaluate(&fr);
+        let html = index_html(&figures, &rows, &verdicts, Resolution::Quick, 1.0).unwrap();
+        assert!(html.contains("(1 points, 1 failed)"), "fig3 has one point");
+        assert!(html.contains(&esc(why)), "the reason is on the page");
+        let csv = studies::csv_text(&figures[1].study, &rows[1]).unwrap();
+        let last = csv.lines().nth(1).unwrap();
+        assert!(
+            last.ends_with(&format!("\"{why}\"")) || last.ends_with(why),
+            "{last}"
+        );
+    }
+}

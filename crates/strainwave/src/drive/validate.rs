@@ -261,9 +261,21 @@ impl Drive {
                 "thicker than the root radius of the flexspline",
             ));
         }
+        let f = &self.flexspline;
+        // A cup or pipe some radii long at most (the fuzz run found a length of
+        // 1.8·10³⁰⁸ mm that left the shell's beam mesh without stiffness).
+        if f.length_mm * 1e-3 > 10.0 * geo.mid_radius {
+            return Err(Error::invalid(
+                "flexspline.length_mm",
+                f.length_mm,
+                format!(
+                    "above ten times the rim's mid radius ({}): not a harmonic drive's flexspline",
+                    mm(geo.mid_radius)
+                ),
+            ));
+        }
         // The shell and ring theories are for thin walls (the fuzz run found a wall of
         // 1.6·10⁶ mm that made a shell harmonic singular).
-        let f = &self.flexspline;
         for (key, h) in [
             ("flexspline.rim_thickness_mm", f.rim_thickness_mm),
             ("flexspline.wall_thickness_mm", f.wall_thickness_mm),
