@@ -138,6 +138,26 @@ fn walls_far_from_thin() {
     assert!(e.to_string().contains("thin-shell"), "{e}");
 }
 
+#[test]
+fn lengths_far_below_a_micrometre_and_unused_cam_terms() {
+    // Found by the fuzz run: widths, walls and balls of 10⁻³⁰⁰ mm passed as positive
+    // and the solve failed or refused an internal key.
+    for key in [
+        "bearing.width_mm",
+        "bearing.ball_diameter_mm",
+        "flexspline.face_width_mm",
+        "flexspline.wall_thickness_mm",
+    ] {
+        let e = load_err(&[&format!("{key}=1e-300")]);
+        assert_eq!(e.key(), Some(key), "{e}");
+    }
+    // …and Fourier terms with NaN rode along on a four-force cam.
+    let e = load_err(&["cam.fourier=[{ n = 6, cos = nan, sin = 0.0 }]"]);
+    assert_eq!(e.key(), Some("cam.fourier[0]"), "{e}");
+    let e = load_err(&["cam.table=[{ angle_deg = 0, radial = 1 }]"]);
+    assert_eq!(e.key(), Some("cam.table"), "{e}");
+}
+
 /// Replaces the `i`-th number in the text by `value`.
 fn replace_number(text: &str, i: usize, value: &str) -> String {
     let mut out = String::new();

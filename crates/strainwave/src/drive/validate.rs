@@ -19,6 +19,12 @@ fn within(key: &str, v: f64, lo: f64, hi: f64, what: &str) -> Result<f64> {
     }
 }
 
+/// A length, mm: from a micrometre to 100 m. Positive lengths far below (the fuzz run
+/// found widths, walls and balls of 10⁻³⁰⁰ mm) leave a stiffness or a load of zero.
+fn length(key: &str, v: f64) -> Result<f64> {
+    within(key, v, 1e-3, 1e5, " mm")
+}
+
 /// A Young's modulus, MPa: from soft plastics to diamond. A positive value far outside
 /// (the fuzz run found 5e-324) makes the contact stiffness underflow to zero.
 fn modulus(key: &str, v: f64) -> Result<f64> {
@@ -48,7 +54,7 @@ impl Drive {
 
     fn validate_values(&self) -> Result<()> {
         let g = &self.gears;
-        positive("gears.module_mm", g.module_mm)?;
+        length("gears.module_mm", g.module_mm)?;
         count("gears.teeth_flexspline", g.teeth_flexspline, 20, 100_000)?;
         count("gears.teeth_circular", g.teeth_circular, 22, 100_002)?;
         if g.teeth_circular - g.teeth_flexspline != 2 {
@@ -76,17 +82,17 @@ impl Drive {
         non_negative("gears.root_fillet_coefficient", g.root_fillet_coefficient)?;
         non_negative("gears.min_tip_land_coefficient", g.min_tip_land_coefficient)?;
         if let Some(d) = g.tip_diameter_flexspline_mm {
-            positive("gears.tip_diameter_flexspline_mm", d)?;
+            length("gears.tip_diameter_flexspline_mm", d)?;
         }
         if let Some(d) = g.tip_diameter_circular_mm {
-            positive("gears.tip_diameter_circular_mm", d)?;
+            length("gears.tip_diameter_circular_mm", d)?;
         }
 
         let f = &self.flexspline;
-        positive("flexspline.rim_thickness_mm", f.rim_thickness_mm)?;
-        positive("flexspline.face_width_mm", f.face_width_mm)?;
-        positive("flexspline.wall_thickness_mm", f.wall_thickness_mm)?;
-        positive("flexspline.length_mm", f.length_mm)?;
+        length("flexspline.rim_thickness_mm", f.rim_thickness_mm)?;
+        length("flexspline.face_width_mm", f.face_width_mm)?;
+        length("flexspline.wall_thickness_mm", f.wall_thickness_mm)?;
+        length("flexspline.length_mm", f.length_mm)?;
         if f.face_width_mm > f.length_mm {
             return Err(Error::invalid(
                 "flexspline.face_width_mm",
@@ -106,12 +112,12 @@ impl Drive {
         within("flexspline.poisson_ratio", f.poisson_ratio, -1.0, 0.5, "")?;
 
         let b = &self.bearing;
-        positive("bearing.bore_diameter_mm", b.bore_diameter_mm)?;
+        length("bearing.bore_diameter_mm", b.bore_diameter_mm)?;
         if let Some(d) = b.outer_diameter_mm {
-            positive("bearing.outer_diameter_mm", d)?;
+            length("bearing.outer_diameter_mm", d)?;
         }
-        positive("bearing.width_mm", b.width_mm)?;
-        positive("bearing.ball_diameter_mm", b.ball_diameter_mm)?;
+        length("bearing.width_mm", b.width_mm)?;
+        length("bearing.ball_diameter_mm", b.ball_diameter_mm)?;
         count("bearing.ball_count", b.ball_count, 3, 1000)?;
         within(
             "bearing.groove_ratio_inner",
@@ -127,8 +133,8 @@ impl Drive {
             1.0,
             ": the groove must be wider than the ball",
         )?;
-        positive("bearing.inner_ring_thickness_mm", b.inner_ring_thickness_mm)?;
-        positive("bearing.outer_ring_thickness_mm", b.outer_ring_thickness_mm)?;
+        length("bearing.inner_ring_thickness_mm", b.inner_ring_thickness_mm)?;
+        length("bearing.outer_ring_thickness_mm", b.outer_ring_thickness_mm)?;
         non_negative("bearing.radial_clearance_mm", b.radial_clearance_mm)?;
         modulus("bearing.young_modulus_mpa", b.young_modulus_mpa)?;
         within("bearing.poisson_ratio", b.poisson_ratio, -1.0, 0.5, "")?;
@@ -378,6 +384,25 @@ impl Drive {
             w0,
             self.numerics.harmonics as usize,
         )?;
+        // Terms given for a shape the cam does not have are checked all the same, so
+        // that a drive never carries a NaN (they serve when cam.shape is changed).
+        for (shape, given) in [
+            (CamShape::Fourier, !self.cam.fourier.is_empty()),
+            (CamShape::Table, !self.cam.table.is_empty()),
+        ] {
+            if given && self.cam.shape != shape {
+                let cam = crate::drive::Cam {
+                    shape,
+                    ..self.cam.clone()
+                };
+                crate::cam::CamProfile::new(
+                    &cam,
+                    geo.mid_radius,
+                    w0,
+                    self.numerics.harmonics as usize,
+                )?;
+            }
+        }
         let w_min = w0 * profile_min(&profile);
         let fs_tip_minor = fs.tip_radius + w_min;
         if fs_tip_minor >= cs.tip_radius {
