@@ -145,8 +145,10 @@ pub enum Error {
     },
 
     /// The drive has no tooth engagement at all, so no interference is defined.
-    #[error("no flexspline tooth engages the circular spline: {detail}")]
+    #[error("`{key}`: no flexspline tooth engages the circular spline: {detail}")]
     NoEngagement {
+        /// The key that sets the wave's depth, `cam.deformation_ratio`.
+        key: String,
         /// What the geometry shows.
         detail: String,
     },
@@ -195,7 +197,7 @@ impl Error {
     /// a parser error stands on, or the key of a refused override.
     pub fn key(&self) -> Option<&str> {
         match self {
-            Error::Invalid { key, .. } => Some(key),
+            Error::Invalid { key, .. } | Error::NoEngagement { key, .. } => Some(key),
             Error::Parse { key, .. } => key.as_deref(),
             Error::Override { assignment, .. } => {
                 let key = assignment

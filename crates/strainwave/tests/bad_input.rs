@@ -158,6 +158,24 @@ fn lengths_far_below_a_micrometre_and_unused_cam_terms() {
     assert_eq!(e.key(), Some("cam.table"), "{e}");
 }
 
+#[test]
+fn a_wave_that_leaves_the_major_axis_out_of_mesh_names_its_key() {
+    // Found by the fuzz run: ratio-99 with the four forces at β = 61° is valid, but
+    // the tooth on the major axis is out of mesh after the unloaded solve; the error
+    // named no key. It names the wave's depth now.
+    let mut sets: Vec<String> = FAST.iter().map(|s| s.to_string()).collect();
+    sets.push("cam.beta_deg=61.165608410887955".into());
+    let d = drive::load(presets::find("ratio-99").unwrap().text, &sets)
+        .unwrap()
+        .drive;
+    let e = Unloaded::solve(&d, 0.0)
+        .and_then(|u| u.interference(&d))
+        .unwrap_err();
+    assert!(matches!(e, Error::NoEngagement { .. }), "{e:?}");
+    assert_eq!(e.key(), Some("cam.deformation_ratio"), "{e}");
+    assert!(e.to_string().starts_with("`cam.deformation_ratio`"), "{e}");
+}
+
 /// Replaces the `i`-th number in the text by `value`.
 fn replace_number(text: &str, i: usize, value: &str) -> String {
     let mut out = String::new();
@@ -596,7 +614,7 @@ fn check(text: &str, sets: &[String]) -> Result<Outcome, TestCaseError> {
             finite_debug("the interference", &i)?;
             Ok(Outcome::Solved)
         }
-        Err(e @ Error::Invalid { .. }) => {
+        Err(e @ (Error::Invalid { .. } | Error::NoEngagement { .. })) => {
             let key = e.key().unwrap_or_default();
             prop_assert!(
                 schema::find(spans::key_root(key)).is_some() && e.to_string().contains(key),

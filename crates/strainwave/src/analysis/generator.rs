@@ -436,6 +436,7 @@ impl GeneratorModel {
             let max = self.plane_max(hats);
             if !(max.is_finite() && max > 0.0) {
                 return Err(Error::NoEngagement {
+                    key: "cam.deformation_ratio".into(),
                     detail: "the cam does not deform the flexspline (no ball carries load)".into(),
                 });
             }

@@ -97,8 +97,9 @@ pub fn interference_in(
         let fs = &geometry.flexspline;
         let cs = &geometry.circular;
         return Err(Error::NoEngagement {
+            key: "cam.deformation_ratio".into(),
             detail: format!(
-                "with w0 = {:.4} mm the flexspline tip circle reaches {:.4} mm, inside the circular spline's tip circle {:.4} mm (cam.deformation_ratio)",
+                "with w0 = {:.4} mm the flexspline tip circle reaches {:.4} mm, inside the circular spline's tip circle {:.4} mm",
                 drive.w0_m() * 1e3,
                 (fs.tip_radius + drive.w0_m()) * 1e3,
                 cs.tip_radius * 1e3
@@ -118,8 +119,9 @@ pub fn interference_in(
     }
     if !value.is_finite() {
         return Err(Error::NoEngagement {
+            key: "cam.deformation_ratio".into(),
             detail: format!(
-                "the tooth on the major axis is out of mesh on at least one flank (w0 = {:.4} mm; cam.deformation_ratio)",
+                "the tooth on the major axis is out of mesh on at least one flank (w0 = {:.4} mm)",
                 drive.w0_m() * 1e3
             ),
         });
