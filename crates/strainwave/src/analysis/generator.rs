@@ -536,8 +536,14 @@ impl GeneratorModel {
         best.max(w(0.5 * (a + b)))
     }
 
-    /// Solves the assembled drive at a cage angle, sizing the cam to w_0.
+    /// Solves the assembled drive at a cage angle, sizing the cam to w_0. A solver
+    /// failure is an [`Error::SolveFailed`] at generator angle 0 and this cage angle.
     pub fn solve(&self, cage: f64) -> Result<GeneratorState> {
+        self.size_cam(cage)
+            .map_err(|e| e.at_state("unloaded drive", 0.0, cage, 0.0))
+    }
+
+    fn size_cam(&self, cage: f64) -> Result<GeneratorState> {
         let nb = self.balls;
         let mut amplitude = self.w0;
         let mut previous: Option<Solution> = None;
@@ -551,6 +557,7 @@ impl GeneratorModel {
             let max = self.plane_max(hats);
             if !(max.is_finite() && max > 0.0) {
                 return Err(Error::NoEngagement {
+                    key: "cam.deformation_ratio".into(),
                     detail: "the cam does not deform the flexspline (no ball carries load)".into(),
                 });
             }

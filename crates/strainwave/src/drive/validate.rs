@@ -19,6 +19,18 @@ fn within(key: &str, v: f64, lo: f64, hi: f64, what: &str) -> Result<f64> {
     }
 }
 
+/// A length, mm: from a micrometre to 100 m. Positive lengths far below (the fuzz run
+/// found widths, walls and balls of 10⁻³⁰⁰ mm) leave a stiffness or a load of zero.
+fn length(key: &str, v: f64) -> Result<f64> {
+    within(key, v, 1e-3, 1e5, " mm")
+}
+
+/// A Young's modulus, MPa: from soft plastics to diamond. A positive value far outside
+/// (the fuzz run found 5e-324) makes the contact stiffness underflow to zero.
+fn modulus(key: &str, v: f64) -> Result<f64> {
+    within(key, v, 1.0, 1e7, " MPa (soft plastics to diamond)")
+}
+
 fn count(key: &str, v: i64, lo: i64, hi: i64) -> Result<i64> {
     if (lo..=hi).contains(&v) {
         Ok(v)
@@ -42,7 +54,7 @@ impl Drive {
 
     fn validate_values(&self) -> Result<()> {
         let g = &self.gears;
-        positive("gears.module_mm", g.module_mm)?;
+        length("gears.module_mm", g.module_mm)?;
         count("gears.teeth_flexspline", g.teeth_flexspline, 20, 100_000)?;
         count("gears.teeth_circular", g.teeth_circular, 22, 100_002)?;
         if g.teeth_circular - g.teeth_flexspline != 2 {
@@ -70,17 +82,17 @@ impl Drive {
         non_negative("gears.root_fillet_coefficient", g.root_fillet_coefficient)?;
         non_negative("gears.min_tip_land_coefficient", g.min_tip_land_coefficient)?;
         if let Some(d) = g.tip_diameter_flexspline_mm {
-            positive("gears.tip_diameter_flexspline_mm", d)?;
+            length("gears.tip_diameter_flexspline_mm", d)?;
         }
         if let Some(d) = g.tip_diameter_circular_mm {
-            positive("gears.tip_diameter_circular_mm", d)?;
+            length("gears.tip_diameter_circular_mm", d)?;
         }
 
         let f = &self.flexspline;
-        positive("flexspline.rim_thickness_mm", f.rim_thickness_mm)?;
-        positive("flexspline.face_width_mm", f.face_width_mm)?;
-        positive("flexspline.wall_thickness_mm", f.wall_thickness_mm)?;
-        positive("flexspline.length_mm", f.length_mm)?;
+        length("flexspline.rim_thickness_mm", f.rim_thickness_mm)?;
+        length("flexspline.face_width_mm", f.face_width_mm)?;
+        length("flexspline.wall_thickness_mm", f.wall_thickness_mm)?;
+        length("flexspline.length_mm", f.length_mm)?;
         if f.face_width_mm > f.length_mm {
             return Err(Error::invalid(
                 "flexspline.face_width_mm",
@@ -96,11 +108,8 @@ impl Drive {
                 format!("beyond the diaphragm (length_mm = {})", f.length_mm),
             ));
         }
-        positive(
-            "flexspline.diaphragm_thickness_mm",
-            f.diaphragm_thickness_mm,
-        )?;
-        positive("flexspline.hub_diameter_mm", f.hub_diameter_mm)?;
+        length("flexspline.diaphragm_thickness_mm", f.diaphragm_thickness_mm)?;
+        length("flexspline.hub_diameter_mm", f.hub_diameter_mm)?;
         if f.diaphragm == Diaphragm::Plate {
             if f.kind != FlexsplineKind::Cup {
                 return Err(Error::invalid(
@@ -120,16 +129,16 @@ impl Drive {
                 ));
             }
         }
-        positive("flexspline.young_modulus_mpa", f.young_modulus_mpa)?;
+        modulus("flexspline.young_modulus_mpa", f.young_modulus_mpa)?;
         within("flexspline.poisson_ratio", f.poisson_ratio, -1.0, 0.5, "")?;
 
         let b = &self.bearing;
-        positive("bearing.bore_diameter_mm", b.bore_diameter_mm)?;
+        length("bearing.bore_diameter_mm", b.bore_diameter_mm)?;
         if let Some(d) = b.outer_diameter_mm {
-            positive("bearing.outer_diameter_mm", d)?;
+            length("bearing.outer_diameter_mm", d)?;
         }
-        positive("bearing.width_mm", b.width_mm)?;
-        positive("bearing.ball_diameter_mm", b.ball_diameter_mm)?;
+        length("bearing.width_mm", b.width_mm)?;
+        length("bearing.ball_diameter_mm", b.ball_diameter_mm)?;
         count("bearing.ball_count", b.ball_count, 3, 1000)?;
         within(
             "bearing.groove_ratio_inner",
@@ -145,10 +154,10 @@ impl Drive {
             1.0,
             ": the groove must be wider than the ball",
         )?;
-        positive("bearing.inner_ring_thickness_mm", b.inner_ring_thickness_mm)?;
-        positive("bearing.outer_ring_thickness_mm", b.outer_ring_thickness_mm)?;
+        length("bearing.inner_ring_thickness_mm", b.inner_ring_thickness_mm)?;
+        length("bearing.outer_ring_thickness_mm", b.outer_ring_thickness_mm)?;
         non_negative("bearing.radial_clearance_mm", b.radial_clearance_mm)?;
-        positive("bearing.young_modulus_mpa", b.young_modulus_mpa)?;
+        modulus("bearing.young_modulus_mpa", b.young_modulus_mpa)?;
         within("bearing.poisson_ratio", b.poisson_ratio, -1.0, 0.5, "")?;
         non_negative("bearing.rolling_resistance_k", b.rolling_resistance_k)?;
 
@@ -280,6 +289,36 @@ impl Drive {
                 "thicker than the root radius of the flexspline",
             ));
         }
+        let f = &self.flexspline;
+        // A cup or pipe some radii long at most (the fuzz run found a length of
+        // 1.8·10³⁰⁸ mm that left the shell's beam mesh without stiffness).
+        if f.length_mm * 1e-3 > 10.0 * geo.mid_radius {
+            return Err(Error::invalid(
+                "flexspline.length_mm",
+                f.length_mm,
+                format!(
+                    "above ten times the rim's mid radius ({}): not a harmonic drive's flexspline",
+                    mm(geo.mid_radius)
+                ),
+            ));
+        }
+        // The shell and ring theories are for thin walls (the fuzz run found a wall of
+        // 1.6·10⁶ mm that made a shell harmonic singular).
+        for (key, h) in [
+            ("flexspline.rim_thickness_mm", f.rim_thickness_mm),
+            ("flexspline.wall_thickness_mm", f.wall_thickness_mm),
+        ] {
+            if h * 1e-3 > 0.1 * geo.mid_radius {
+                return Err(Error::invalid(
+                    key,
+                    h,
+                    format!(
+                        "above a tenth of the rim's mid radius ({}): far outside a thin-shell model",
+                        mm(geo.mid_radius)
+                    ),
+                ));
+            }
+        }
 
         if self.flexspline.diaphragm == Diaphragm::Plate
             && self.flexspline.hub_diameter_mm * 1e-3 >= 2.0 * geo.bore_radius
@@ -380,12 +419,42 @@ impl Drive {
             w0,
             self.numerics.harmonics as usize,
         )?;
+        // Terms given for a shape the cam does not have are checked all the same, so
+        // that a drive never carries a NaN (they serve when cam.shape is changed).
+        for (shape, given) in [
+            (CamShape::Fourier, !self.cam.fourier.is_empty()),
+            (CamShape::Table, !self.cam.table.is_empty()),
+        ] {
+            if given && self.cam.shape != shape {
+                let cam = crate::drive::Cam {
+                    shape,
+                    ..self.cam.clone()
+                };
+                crate::cam::CamProfile::new(
+                    &cam,
+                    geo.mid_radius,
+                    w0,
+                    self.numerics.harmonics as usize,
+                )?;
+            }
+        }
         let w_min = w0 * profile_min(&profile);
         let fs_tip_minor = fs.tip_radius + w_min;
         if fs_tip_minor >= cs.tip_radius {
             return Err(Error::invalid(cs_tip_key, cs_tip_value, format!(
                 "the flexspline tips strike the circular spline's tips near the minor axis: there the flexspline tip circle reaches {} (w = {}), beyond the circular spline's tip circle {}; raise gears.tip_diameter_circular_mm or lower gears.tip_diameter_flexspline_mm",
                 mm(fs_tip_minor), mm(w_min), mm(cs.tip_radius))));
+        }
+        let clearance = self.bearing.radial_clearance_mm * 1e-3;
+        if clearance >= w0 {
+            return Err(Error::invalid(
+                "bearing.radial_clearance_mm",
+                self.bearing.radial_clearance_mm,
+                format!(
+                    "not below w_0 = {} (cam.deformation_ratio × m): the clearance would swallow the wave and no ball would carry load",
+                    mm(w0)
+                ),
+            ));
         }
         if w0 >= geo.bore_radius * 0.1 {
             return Err(Error::invalid(
