@@ -26,10 +26,12 @@ How
     cylindrical *TRANSFORM, so the symmetry, ball-plane and diaphragm conditions and
     the radial loads (consistent nodal forces) are in (r, phi, z). Every run checks
     the statics (reactions + loads = 0 in x, y, z). A refinement study on three
-    cases halves the element size in each direction, and a check with ccx's S8R shell
-    elements documents why they are not the main model. If the strainwave CLI has
+    cases halves the element size in each direction, a check with ccx's S8R shell
+    elements documents why they are not the main model, and the ball-plane support
+    on the mid-surface line only is a sensitivity. If the strainwave CLI has
     `shell-response`, the script runs it on every arc-load case for every flexspline
-    model value and tabulates FE against model.
+    model value (load scaled up for precision, w scaled back) and tabulates FE against
+    model, plus a thin-cup check (h0 and h1 halved, FE and model) on four cases.
 
 Usage
     python3 validation/calculix/shell_response.py [--workdir DIR] [--no-doc]
@@ -49,7 +51,8 @@ Usage
 
     Needs Python 3 (standard library only) and CalculiX `ccx`
     (Debian: apt-get install calculix-ccx). ccx runs with OMP_NUM_THREADS=1 under
-    `nice -n 10`. About 8-9 minutes of wall time in all (each solve 4-25 s).
+    `nice -n 10`. About 8-10 minutes of wall time in all (a main-mesh solve 4-15 s, the
+    largest refinement solve 35-50 s).
     Exit status: 0 all checks passed (and, when the CLI has `shell-response`, the
     shell of revolution within 10 % of FE); 1 a statics check, a statement of the
     docs page or the 10 % acceptance failed (printed as warnings); 2 ccx missing.
@@ -1362,6 +1365,37 @@ between the ball plane and the open end)."""
             sm_text = f"""Semi-momentless, for context (without the † cases): its front-face stiffness is
 {min(x.k_ratio for x in sm):.2f}–{max(x.k_ratio for x in sm):.2f} times FE's (too stiff with the ball plane held,
 too soft with it free), profile errors up to {100 * max(x.dw_rel for x in sm):.0f} %."""
+        thin_text = ""
+        pairs: list[tuple[int, float, float]] = []
+        for tc in THIN_CASES:
+            base_name = tc.name[:-len("-thin")]
+            xa = next((x for x in comps if x.case == base_name and x.ok
+                       and x.kind == "shell of revolution"), None)
+            xb = next((x for x in v["thin_comps"] if x.case == tc.name and x.ok
+                       and x.kind == "shell of revolution"), None)
+            if xa and xb:
+                pairs.append((num(base_name), xa.k_ratio, xb.k_ratio))
+        if pairs:
+            held_p = [(n, a_, b_) for n, a_, b_ in pairs if CASES[n - 1].ball == "held"]
+            free_p = [(n, a_, b_) for n, a_, b_ in pairs if CASES[n - 1].ball == "free"]
+            thin_text = ("Shell of revolution, stiffness/FE at the real and at half the "
+                         "thickness: " + "; ".join(f"case {n}: {a_:.3f} → {b_:.3f}"
+                                                   for n, a_, b_ in pairs) + ".")
+            if held_p:
+                thin_text += (" With the ball plane held the excess over FE falls by a factor "
+                              "of " + " and ".join(f"{(a_ - 1) / (b_ - 1):.1f}"
+                                                   for n, a_, b_ in held_p
+                                                   if abs(b_ - 1) > 1e-6)
+                              + " (a thickness-squared effect would give 4).")
+            if free_p:
+                thin_text += (" With it free the model comes to within "
+                              f"{100 * max(abs(b_ - 1) for n, a_, b_ in free_p):.1f} % of FE.")
+            thin_text += (f" So the {100 * min(x.k_ratio - 1 for x in sor):.0f}–"
+                          f"{100 * max(x.k_ratio - 1 for x in sor):.0f} % excess at the real "
+                          "thickness behaves like the "
+                          "thick-shell effect (transverse shear, through-thickness strain) "
+                          "that a thin-shell theory leaves out, and the model approaches the "
+                          "3D solution as the shell gets thinner.")
         cmp_text = f"""`strainwave shell-response` (`{cli.version}`) was run for every arc-load case
 with `--bare-rim`, for each value of `flexspline.model` that `strainwave preset paper-1`
 lists: {", ".join(f"`{m}` ({kd})" for m, kd in cli.models)}. Drive-file keys set per case:
@@ -1389,6 +1423,8 @@ deformation. The same four base load cases with h0 and h1 halved (FE and model b
 the FE mesh as above, with 2 and 4 layers through the halved thicknesses):
 
 {v["table_thin"]}
+
+{thin_text}
 """
     else:
         cmp_text = f"""**No comparison yet: {cli.note}.** The tables above are FE only. When the
@@ -1427,6 +1463,15 @@ revolution: within 10 %; the semi-momentless model for context)."""
                 "support, load placement, the model version it was compared with) are not "
                 "recorded, so the difference cannot be traced further here.")
         coning_verdict = "confirmed" if abs(coning / KNOWN_CONING - 1) < 0.01 else "not confirmed"
+    line_text = ""
+    xr = next((x for x in comps if x.case == BASE and x.ok and x.kind == "shell of revolution"),
+              None)
+    if xr is not None and line:
+        kl = xr.k_ratio * abs(line[BASE][0].w0) / abs(base.w0)
+        line_text = (f" Against the line-supported FE, the shell of revolution's stiffness ratio on "
+                     f"case 1 would be {kl:.3f} instead of {xr.k_ratio:.3f}"
+                     + (" — outside 10 %: for the held face cases the acceptance depends on "
+                        "this choice." if kl > 1 + ACCEPT else "."))
 
     return f"""# CalculiX check of the flexspline as a shell (the cup alone)
 
@@ -1573,9 +1618,11 @@ softer:
 
 {v['table_line']}
 
-The line support does not drift with refinement, so this is a definite modelling
-difference of the order of h0/(local length scale), not a discretisation error. It is
-largest for the face load, which acts right at the support.
+The line support does not drift with refinement, so this is a modelling difference
+(the local through-thickness compliance around a line support), not a discretisation
+error. It is largest for the face load, which acts right at the support. The whole
+section is the support that matches the shell's kinematics (w the same through the
+thickness), so it is the main model's choice.{line_text}
 
 ## The two numbers from the earlier FE model
 

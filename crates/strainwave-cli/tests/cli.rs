@@ -439,6 +439,10 @@ fn a_point_that_cannot_converge_is_marked_failed_and_the_sweep_goes_on() {
         "paper-1",
         "--vary",
         "numerics.tolerance=1e-15,1e-10",
+        // One row across the bearing width: with three, the unloaded drive stalls at
+        // 4e-15 as well (the point must fail loaded, not before).
+        "--set",
+        "numerics.bore_width_hats=1",
         "--out",
         d,
     ];

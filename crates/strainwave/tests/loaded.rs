@@ -392,10 +392,15 @@ fn non_convergence_is_a_typed_error() {
 /// 10⁻¹⁵ holds for the unloaded drive (its Newton residual reaches 3·10⁻¹⁶) but not for
 /// the loaded one (stalls at ≈ 2·10⁻¹⁵). The solve is an answer: a typed error with the
 /// generator angle, the torque and the solver's last residual; and a study over it
-/// marks that point failed and solves the next.
+/// marks that point failed and solves the next. With the bore pressure uniform across
+/// the bearing width: with three rows the unloaded drive stalls at 4·10⁻¹⁵ too.
 #[test]
 fn a_drive_that_cannot_converge_is_an_answer() {
-    let model = LoadedModel::new(&drive(&["numerics.tolerance=1e-15"])).unwrap();
+    let model = LoadedModel::new(&drive(&[
+        "numerics.tolerance=1e-15",
+        "numerics.bore_width_hats=1",
+    ]))
+    .unwrap();
     let e = model.solve(2f64.to_radians(), 800.0, None).unwrap_err();
     let Error::SolveFailed {
         stage,
@@ -421,7 +426,7 @@ fn a_drive_that_cannot_converge_is_an_answer() {
         base: presets::find("paper-1").unwrap().text.to_string(),
         fixed: REDUCED
             .iter()
-            .chain(&["numerics.generator_positions=2"])
+            .chain(&["numerics.generator_positions=2", "numerics.bore_width_hats=1"])
             .map(|s| s.to_string())
             .collect(),
         vary: vec![strainwave::study::Vary::one(
