@@ -633,3 +633,61 @@ fn a_killed_sweep_leaves_whole_files_and_resumes_to_the_same_bytes() {
 fn a_killed_quick_reproduce_leaves_whole_files_and_resumes_to_the_same_bytes() {
     kill_and_resume(&["reproduce", "--quick"], "reproduce", 3);
 }
+
+#[test]
+fn shell_response_json_has_the_issue_keys() {
+    let v = json(&[
+        "shell-response",
+        "--preset",
+        "paper-1",
+        "--load-n",
+        "1000",
+        "--arc-deg",
+        "10",
+        "--ball-plane",
+        "held",
+        "--bare-rim",
+        "--set",
+        "flexspline.model=revolution",
+        "--json",
+    ]);
+    assert_eq!(v["deformation_model"], "revolution");
+    assert_eq!(v["bare_rim"], true);
+    let samples = v["samples"].as_array().unwrap();
+    assert!(samples.len() > 50);
+    assert_eq!(samples[0]["z_mm"].as_f64().unwrap(), 0.0);
+    assert!(
+        samples[0]["w_mm"].as_f64().unwrap() < 0.0,
+        "inward is negative"
+    );
+    let k = v["front_face_stiffness_n_per_mm"].as_f64().unwrap();
+    assert!((k - 1000.0 / samples[0]["w_mm"].as_f64().unwrap().abs()).abs() < 1e-6 * k);
+    // A bad arc names the flag.
+    sw().args([
+        "shell-response",
+        "--preset",
+        "paper-1",
+        "--load-n",
+        "1000",
+        "--arc-deg",
+        "120",
+    ])
+    .assert()
+    .failure()
+    .stderr(predicate::str::contains("--arc-deg"));
+    // A plate diaphragm on the semi-momentless shell is refused by key.
+    sw().args([
+        "shell-response",
+        "--preset",
+        "paper-1",
+        "--load-n",
+        "1000",
+        "--arc-deg",
+        "10",
+        "--set",
+        "flexspline.diaphragm=plate",
+    ])
+    .assert()
+    .failure()
+    .stderr(predicate::str::contains("flexspline.diaphragm"));
+}

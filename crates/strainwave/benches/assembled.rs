@@ -30,6 +30,17 @@ fn total_ball_load(u: &Unloaded) -> f64 {
     u.state.ball_loads.iter().sum()
 }
 
+/// The whole assembled solve on each structure: the flexspline model and the rows of
+/// bore hats across the bearing width.
+#[divan::bench(args = ["flexspline.model=semi-momentless", "flexspline.model=revolution", "numerics.bore_width_hats=1"], sample_count = 30, sample_size = 1)]
+fn unloaded_structure(bencher: Bencher, set: &str) {
+    let d = drive(&[set.to_string()]);
+    bencher.bench(|| {
+        let u = Unloaded::solve(divan::black_box(&d), divan::black_box(0.0)).unwrap();
+        divan::black_box(total_ball_load(&u))
+    });
+}
+
 /// The whole assembled solve at the defaults: geometry, model, contact, cam sizing.
 #[divan::bench(sample_count = 60, sample_size = 1)]
 fn unloaded_solve(bencher: Bencher) {
@@ -48,7 +59,7 @@ fn model_new(bencher: Bencher) {
     let geo = DriveGeometry::new(&d);
     bencher.bench(|| {
         let m = GeneratorModel::new(divan::black_box(&d), divan::black_box(&geo)).unwrap();
-        divan::black_box(m.bore_compliance[2])
+        divan::black_box(m.bore_compliance[2][0][0])
     });
 }
 
@@ -60,7 +71,7 @@ fn flexspline_response(bencher: Bencher) {
     let n = d.numerics.harmonics as usize;
     bencher.bench(|| {
         let r = FlexsplineResponse::new(divan::black_box(&d), &geo, n).unwrap();
-        divan::black_box(r.band_compliance(2))
+        divan::black_box(r.bore_compliance(2)[0][0])
     });
 }
 

@@ -35,6 +35,17 @@ fn analyze(bencher: Bencher) {
     });
 }
 
+/// One analysis on the shell of revolution, and with the bore pressure uniform across
+/// the bearing width (the structure before the rows).
+#[divan::bench(args = ["flexspline.model=revolution", "numerics.bore_width_hats=1"], sample_count = 5, sample_size = 1)]
+fn analyze_structure(bencher: Bencher, set: &str) {
+    let d = drive(&[set]);
+    bencher.bench(|| {
+        let model = LoadedModel::new(divan::black_box(&d)).unwrap();
+        model.solve(0.0, 800.0, None).unwrap().driving_torque
+    });
+}
+
 /// The load-independent model alone.
 #[divan::bench(sample_count = 10, sample_size = 1)]
 fn model_only(bencher: Bencher) {

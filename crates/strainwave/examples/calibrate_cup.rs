@@ -35,7 +35,10 @@ fn main() -> Result<(), strainwave::Error> {
     let l = 0.5 * (lo + hi);
     println!("length_mm = {l:.3}");
     for xb in [3.95, 3.97, 3.99] {
-        println!("X_b = {xb}: interference {:.4} mm", interference_mm(l, xb, &extra)?);
+        println!(
+            "X_b = {xb}: interference {:.4} mm",
+            interference_mm(l, xb, &extra)?
+        );
     }
     Ok(())
 }

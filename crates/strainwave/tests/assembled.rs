@@ -173,7 +173,10 @@ fn the_bore_passes_the_outer_ring_at_neither_edge_and_the_ring_balances_its_mome
         let u = Unloaded::solve(
             &preset(
                 "paper-1",
-                &["numerics.harmonics=64", &format!("flexspline.model={model}")],
+                &[
+                    "numerics.harmonics=64",
+                    &format!("flexspline.model={model}"),
+                ],
             ),
             0.1,
         )
@@ -184,8 +187,15 @@ fn the_bore_passes_the_outer_ring_at_neither_edge_and_the_ring_balances_its_mome
         let scale = st.ball_loads.iter().fold(0.0f64, |m, &p| m.max(p));
         let sol = &st.solution;
         for (h, (&f, &gap)) in sol.forces[nb..].iter().zip(&sol.gaps[nb..]).enumerate() {
-            assert!(gap >= -1e-12, "{model}: node {h} (row {}) overlaps by {gap}", h % 3);
-            assert!(f >= 0.0 && (f * gap).abs() < 1e-9 * scale * 1e-6, "{model}: node {h}");
+            assert!(
+                gap >= -1e-12,
+                "{model}: node {h} (row {}) overlaps by {gap}",
+                h % 3
+            );
+            assert!(
+                f >= 0.0 && (f * gap).abs() < 1e-9 * scale * 1e-6,
+                "{model}: node {h}"
+            );
         }
         let arms = g.row_arms();
         assert!(arms[0] < 0.0 && arms[2] > 0.0 && arms[1].abs() < 1e-12);
@@ -195,6 +205,53 @@ fn the_bore_passes_the_outer_ring_at_neither_edge_and_the_ring_balances_its_mome
             my += f * arms[h % 3] * a.sin();
         }
         let total: f64 = st.hat_forces.iter().sum::<f64>() * 0.012;
-        assert!(mx.abs() < 1e-9 * total && my.abs() < 1e-9 * total, "{model}: {mx} {my}");
+        assert!(
+            mx.abs() < 1e-9 * total && my.abs() < 1e-9 * total,
+            "{model}: {mx} {my}"
+        );
+    }
+}
+
+#[test]
+fn the_patch_response_holds_the_ball_plane_and_is_linear() {
+    use strainwave::flexspline::patch::{patch_response, PatchLoad, PatchOver};
+    for model in ["revolution", "semi-momentless"] {
+        let d = preset(
+            "paper-1",
+            &[
+                "numerics.harmonics=64",
+                &format!("flexspline.model={model}"),
+                "flexspline.teeth_rule=none",
+            ],
+        );
+        let load = |force: f64, held: bool| PatchLoad {
+            force,
+            half_arc: 10f64.to_radians(),
+            over: PatchOver::Face,
+            ball_plane_held: held,
+        };
+        let held = patch_response(&d, &load(1000.0, true)).unwrap();
+        let peak = held.samples.iter().fold(0.0f64, |m, s| m.max(s.1.abs()));
+        let zb = d.flexspline.bearing_position_mm * 1e-3;
+        let at_zb = held
+            .samples
+            .iter()
+            .find(|s| (s.0 - zb).abs() < 1e-9)
+            .unwrap()
+            .1;
+        assert!(at_zb.abs() < 1e-9 * peak, "{model}: w(z_b) = {at_zb}");
+        // Inward load, inward front face.
+        assert!(held.samples[0].1 < 0.0);
+        let double = patch_response(&d, &load(2000.0, true)).unwrap();
+        for (a, b) in held.samples.iter().zip(&double.samples) {
+            assert!(
+                (2.0 * a.1 - b.1).abs() < 1e-12 * peak,
+                "{model}: not linear"
+            );
+        }
+        // Holding the ball plane stiffens the front face.
+        let free = patch_response(&d, &load(1000.0, false)).unwrap();
+        assert!(free.front_face_stiffness < held.front_face_stiffness);
+        assert!(patch_response(&d, &load(-1.0, false)).is_err());
     }
 }

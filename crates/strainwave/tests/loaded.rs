@@ -426,7 +426,10 @@ fn a_drive_that_cannot_converge_is_an_answer() {
         base: presets::find("paper-1").unwrap().text.to_string(),
         fixed: REDUCED
             .iter()
-            .chain(&["numerics.generator_positions=2", "numerics.bore_width_hats=1"])
+            .chain(&[
+                "numerics.generator_positions=2",
+                "numerics.bore_width_hats=1",
+            ])
             .map(|s| s.to_string())
             .collect(),
         vary: vec![strainwave::study::Vary::one(

@@ -491,10 +491,12 @@ impl GeneratorModel {
             .iter()
             .enumerate()
             .map(|(n, row)| {
-                row.iter().enumerate().fold((0.0, 0.0), |acc, (l, &(c, s))| {
-                    let u = fs.row_response(n, l).at(zb, fs.length).0;
-                    (acc.0 + c * u, acc.1 + s * u)
-                })
+                row.iter()
+                    .enumerate()
+                    .fold((0.0, 0.0), |acc, (l, &(c, s))| {
+                        let u = fs.row_response(n, l).at(zb, fs.length).0;
+                        (acc.0 + c * u, acc.1 + s * u)
+                    })
             })
             .collect();
         let w = |phi: f64| -> f64 {
@@ -672,7 +674,11 @@ mod tests {
             }
             let min = energy(0.5 * (a + b));
             let k = ring_twist_stiffness(n, r, ei, gj);
-            assert!((4.0 * min / k - 1.0).abs() < 1e-9, "n = {n}: {} vs {k}", 4.0 * min);
+            assert!(
+                (4.0 * min / k - 1.0).abs() < 1e-9,
+                "n = {n}: {} vs {k}",
+                4.0 * min
+            );
         }
     }
 

@@ -562,9 +562,7 @@ impl LoadedModel {
                         (0..fs.rows.len())
                             .map(|l| {
                                 (0..nz)
-                                    .map(|m| {
-                                        mean(m, &|z| conjugate(fs.row_amplitudes(n, l, z), c))
-                                    })
+                                    .map(|m| mean(m, &|z| conjugate(fs.row_amplitudes(n, l, z), c)))
                                     .collect()
                             })
                             .collect()

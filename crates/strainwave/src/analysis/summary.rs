@@ -3,7 +3,6 @@
 //! driving torque against virtual work, and the balances of the flexspline and the
 //! outer ring.
 
-
 use super::loaded::{LoadedModel, LoadedState};
 use crate::kinematics;
 use crate::mesh::gap::Flank;

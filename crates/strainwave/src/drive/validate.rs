@@ -108,7 +108,10 @@ impl Drive {
                 format!("beyond the diaphragm (length_mm = {})", f.length_mm),
             ));
         }
-        length("flexspline.diaphragm_thickness_mm", f.diaphragm_thickness_mm)?;
+        length(
+            "flexspline.diaphragm_thickness_mm",
+            f.diaphragm_thickness_mm,
+        )?;
         length("flexspline.hub_diameter_mm", f.hub_diameter_mm)?;
         if f.diaphragm == Diaphragm::Plate {
             if f.kind != FlexsplineKind::Cup {

@@ -245,7 +245,10 @@ pub fn bore_rows(band: (f64, f64), rows: usize, ball_plane: f64) -> Vec<BoreRow>
     if rows <= 1 {
         let mut q = Vec::new();
         for p in 0..4 {
-            let (lo, hi) = (a + (b - a) * p as f64 / 4.0, a + (b - a) * (p + 1) as f64 / 4.0);
+            let (lo, hi) = (
+                a + (b - a) * p as f64 / 4.0,
+                a + (b - a) * (p + 1) as f64 / 4.0,
+            );
             gauss(lo, hi, &|_| 1.0, &mut q);
         }
         let load = AxialLoad::Uniform {
@@ -603,14 +606,13 @@ impl FlexsplineResponse {
                 *v = self.row_mean(l, &|z| self.responses[n][lp].at(z, self.length).0) / f;
             }
         }
-        for l in 0..rows {
-            for lp in l + 1..rows {
-                let avg = 0.5 * (c[l][lp] + c[lp][l]);
-                c[l][lp] = avg;
-                c[lp][l] = avg;
+        let mut sym = c.clone();
+        for (l, row) in sym.iter_mut().enumerate() {
+            for (lp, v) in row.iter_mut().enumerate() {
+                *v = 0.5 * (c[l][lp] + c[lp][l]);
             }
         }
-        c
+        sym
     }
 
     /// The displacement field for load coefficients `(C_n, S_n)` of each bore row,
