@@ -662,32 +662,19 @@ fn shell_response_json_has_the_issue_keys() {
     );
     let k = v["front_face_stiffness_n_per_mm"].as_f64().unwrap();
     assert!((k - 1000.0 / samples[0]["w_mm"].as_f64().unwrap().abs()).abs() < 1e-6 * k);
-    // A bad arc names the flag.
-    sw().args([
-        "shell-response",
-        "--preset",
-        "paper-1",
-        "--load-n",
-        "1000",
-        "--arc-deg",
-        "120",
-    ])
-    .assert()
-    .failure()
-    .stderr(predicate::str::contains("--arc-deg"));
-    // A plate diaphragm on the semi-momentless shell is refused by key.
-    sw().args([
-        "shell-response",
-        "--preset",
-        "paper-1",
-        "--load-n",
-        "1000",
-        "--arc-deg",
-        "10",
-        "--set",
-        "flexspline.diaphragm=plate",
-    ])
-    .assert()
-    .failure()
-    .stderr(predicate::str::contains("flexspline.diaphragm"));
+    // A bad arc names the flag; a plate diaphragm on the semi-momentless shell is
+    // refused by key.
+    let refused = |extra: &[&str], names: &str| {
+        let mut args = vec!["shell-response", "--preset", "paper-1", "--load-n", "1000"];
+        args.extend(extra);
+        sw().args(&args)
+            .assert()
+            .failure()
+            .stderr(predicate::str::contains(names));
+    };
+    refused(&["--arc-deg", "120"], "--arc-deg");
+    refused(
+        &["--arc-deg", "10", "--set", "flexspline.diaphragm=plate"],
+        "flexspline.diaphragm",
+    );
 }

@@ -61,9 +61,11 @@ impl BandMatrix {
     }
 
     /// Holds DOF i at zero: its row and column are cleared and its diagonal kept
-    /// (positive), so the DOF decouples and solves as zero for a zero right-hand side.
+    /// (made positive), so the DOF decouples and solves as zero for a zero right-hand
+    /// side.
     pub fn hold(&mut self, i: usize) {
-        let diag = self.rows[i][0].abs().max(1.0);
+        let a = self.rows[i][0].abs();
+        let diag = if a > 0.0 { a } else { 1.0 };
         for d in 1..=self.band.min(i) {
             self.rows[i][d] = 0.0;
         }
@@ -88,7 +90,7 @@ impl BandMatrix {
                     s -= l[i][i - k] * l[j][j - k];
                 }
                 if d == 0 {
-                    if s.is_nan() || s <= 1e-14 * self.rows[i][0].abs() {
+                    if s.is_nan() || s <= 1e-13 * self.rows[i][0].abs() {
                         return Err(i);
                     }
                     l[i][0] = s.sqrt();

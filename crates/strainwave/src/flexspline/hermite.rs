@@ -31,6 +31,7 @@
 
 use std::sync::Arc;
 
+use super::band::{BandCholesky, BandMatrix};
 use crate::checks::positive as finite_positive;
 use crate::error::{Error, Result};
 
@@ -429,61 +430,8 @@ impl EndCondition {
     }
 }
 
-/// Banded Cholesky factor of a symmetric positive definite matrix with half-bandwidth
-/// 3: `l[i][d]` is L[i][i − d].
-#[derive(Debug, Clone, PartialEq)]
-struct BandCholesky {
-    l: Vec<[f64; 4]>,
-}
-
+/// Half-bandwidth of the Hermite beam's matrix (two DOFs a node).
 const BAND: usize = 3;
-
-impl BandCholesky {
-    /// Factorises the lower band `a[i][d]` = A[i][i − d]. Returns the index of the first
-    /// pivot that is not clearly positive if the matrix is (numerically) singular.
-    fn factor(a: &[[f64; 4]]) -> std::result::Result<Self, usize> {
-        let n = a.len();
-        let mut l = vec![[0.0; 4]; n];
-        for i in 0..n {
-            for d in (0..=BAND.min(i)).rev() {
-                let j = i - d;
-                let mut s = a[i][d];
-                for k in i.saturating_sub(BAND)..j {
-                    s -= l[i][i - k] * l[j][j - k];
-                }
-                if d == 0 {
-                    if s.is_nan() || s <= 1e-13 * a[i][0].abs() {
-                        return Err(i);
-                    }
-                    l[i][0] = s.sqrt();
-                } else {
-                    l[i][d] = s / l[j][0];
-                }
-            }
-        }
-        Ok(BandCholesky { l })
-    }
-
-    fn solve(&self, b: &mut [f64]) {
-        let n = self.l.len();
-        for i in 0..n {
-            let mut s = b[i];
-            for d in 1..=BAND.min(i) {
-                s -= self.l[i][d] * b[i - d];
-            }
-            b[i] = s / self.l[i][0];
-        }
-        for i in (0..n).rev() {
-            let mut s = b[i];
-            for d in 1..=BAND {
-                if i + d < n {
-                    s -= self.l[i + d][d] * b[i + d];
-                }
-            }
-            b[i] = s / self.l[i][0];
-        }
-    }
-}
 
 /// A linear function a + b z that the supports allow: a mode with no bending energy,
 /// held only by the foundation.
@@ -594,7 +542,7 @@ impl BeamSystem {
             _ => {}
         }
 
-        let mut band = vec![[0.0; 4]; ndof];
+        let mut band = BandMatrix::zeros(ndof, BAND);
         for e in 0..mesh.element_count() {
             let l = mesh.element_length(e);
             let (ei, k) = mesh.coefficients(e);
@@ -602,23 +550,17 @@ impl BeamSystem {
             let kf = foundation_matrix(k, l);
             for r in 0..4 {
                 for c in 0..=r {
-                    band[2 * e + r][r - c] += kb[r][c] + kf[r][c];
+                    band.add(2 * e + r, 2 * e + c, kb[r][c] + kf[r][c]);
                 }
             }
         }
-        for i in 0..ndof {
-            if fixed[i] {
-                // Identity row and column: the DOF decouples and is solved as zero.
-                let diag = band[i][0].abs().max(f64::MIN_POSITIVE);
-                band[i] = [diag, 0.0, 0.0, 0.0];
-                for d in 1..=BAND {
-                    if i + d < ndof {
-                        band[i + d][d] = 0.0;
-                    }
-                }
+        for (i, &fx) in fixed.iter().enumerate() {
+            if fx {
+                // The DOF decouples and is solved as zero.
+                band.hold(i);
             }
         }
-        let factor = BandCholesky::factor(&band).map_err(|_| singular())?;
+        let factor = band.cholesky().map_err(|_| singular())?;
 
         let mut modes = Vec::new();
         for [a, bt] in scaled {
