@@ -108,7 +108,8 @@ pub fn run(a: &Args) -> miette::Result<String> {
             "ball_plane": ball_plane,
             "ball_plane_mm": f.bearing_position_mm,
             "harmonics": res.harmonics,
-            "samples": res.samples.iter().map(|(z, w)| json!({"z_mm": mm(*z), "w_mm": mm(*w)})).collect::<Vec<_>>(),
+            // w unrounded: the responses are micrometres.
+            "samples": res.samples.iter().map(|(z, w)| json!({"z_mm": mm(*z), "w_mm": w * 1e3})).collect::<Vec<_>>(),
             "front_face_stiffness_n_per_mm": stiffness,
             "drive": provenance(&input),
         }));

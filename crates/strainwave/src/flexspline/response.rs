@@ -188,7 +188,7 @@ fn scaled(load: &AxialLoad, k: f64) -> AxialLoad {
     }
 }
 
-/// Resultant ∫ q dz of a uniform or hat load.
+/// Resultant ∫ q dz of a load (a point load's force).
 fn resultant(load: &AxialLoad) -> f64 {
     match load {
         AxialLoad::Uniform {
@@ -202,7 +202,11 @@ fn resultant(load: &AxialLoad) -> f64 {
             intensity,
             ..
         } => 0.5 * intensity * (right - left),
-        _ => 0.0,
+        AxialLoad::Point { force, .. } => *force,
+        AxialLoad::PiecewiseLinear(points) => points
+            .windows(2)
+            .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+            .sum(),
     }
 }
 

@@ -84,6 +84,8 @@ pub struct Segment {
 pub struct Meridian {
     nodes: Vec<(f64, f64)>,
     elements: Vec<Frustum>,
+    /// Leading elements along the axis ([`Self::cylinder_elements`]).
+    cylinder: usize,
 }
 
 /// A global degree of freedom of an end node.
@@ -136,7 +138,15 @@ impl Meridian {
                 "the meridian must stay off the axis",
             ));
         }
-        Ok(Meridian { nodes, elements })
+        let cylinder = elements
+            .iter()
+            .take_while(|e| e.b.1 > e.a.1 && (e.b.0 - e.a.0).abs() < 1e-12)
+            .count();
+        Ok(Meridian {
+            nodes,
+            elements,
+            cylinder,
+        })
     }
 
     /// Node positions (r, z).
@@ -170,10 +180,7 @@ impl Meridian {
     /// Number of leading elements that run along the axis (the cylinder where loads
     /// and outputs are given by z).
     pub fn cylinder_elements(&self) -> usize {
-        self.elements
-            .iter()
-            .take_while(|e| e.b.1 > e.a.1 && (e.b.0 - e.a.0).abs() < 1e-12)
-            .count()
+        self.cylinder
     }
 
     /// The element of the cylinder holding z and ξ there.
@@ -472,6 +479,7 @@ impl RevolutionDeflection {
             meridian: Arc::new(Meridian {
                 nodes: vec![(1.0, 0.0)],
                 elements: Vec::new(),
+                cylinder: 0,
             }),
             dofs: vec![0.0; 4],
         })
