@@ -215,11 +215,15 @@ fn the_bore_passes_the_outer_ring_at_neither_edge_and_the_ring_balances_its_mome
 #[test]
 fn the_patch_response_holds_the_ball_plane_and_is_linear() {
     use strainwave::flexspline::patch::{patch_response, PatchLoad, PatchOver};
+    // Every harmonic a shell along the axis: the semi-momentless harmonics above
+    // numerics.shell_harmonics are felt locally and have no axial extent to hold
+    // (at the default 16 they leave w(z_b) at 1 % of the front face's).
     for model in ["revolution", "semi-momentless"] {
         let d = preset(
             "paper-1",
             &[
                 "numerics.harmonics=64",
+                "numerics.shell_harmonics=64",
                 &format!("flexspline.model={model}"),
                 "flexspline.teeth_rule=none",
             ],

@@ -9,7 +9,10 @@
 //! p_0 = 2pA/π and p_n = (4p/π) sin(nA)/n (n even), all inward. With the ball plane
 //! `held`, the radial displacement there is zero all round: each harmonic gets the
 //! ring line load at z_b that cancels its W_n(z_b) (superposition of the response to a
-//! unit line load there, exact for the linear shell).
+//! unit line load there, exact for the linear shell). The semi-momentless harmonics
+//! above `numerics.shell_harmonics` are felt locally (no axial extent): a line support
+//! cannot hold them, and their W at z_b stays (about 1 % of the front face's for the
+//! paper-1 patch of ±10°).
 
 use std::f64::consts::PI;
 
