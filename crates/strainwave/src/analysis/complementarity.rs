@@ -579,6 +579,33 @@ mod tests {
     }
 
     #[test]
+    fn free_unknowns_the_active_nodes_cannot_tell_apart_are_held() {
+        // Three free unknowns over five nodes: the second column is twice the first on
+        // nodes 0–2, so with only those active it repeats the first and is held; with
+        // node 3 active too it is its own. The third is seen by node 4 only.
+        let coupling = Mat::from_fn(5, 3, |i, k| match (i, k) {
+            (_, 0) => 1.0 + i as f64,
+            (3, 1) => 7.0,
+            (_, 1) => 2.0 * (1.0 + i as f64),
+            (4, 2) => 1.0,
+            _ => 0.0,
+        });
+        let pr = Problem {
+            gap0: vec![0.0; 5],
+            compliance: Mat::identity(5, 5),
+            coupling,
+            load: vec![0.0; 3],
+            laws: vec![Law::Rigid; 5],
+        };
+        assert_eq!(pr.undetermined_free(&[0, 1, 2]), vec![false, true, false]);
+        assert_eq!(
+            pr.undetermined_free(&[0, 1, 2, 3]),
+            vec![false, false, false]
+        );
+        assert_eq!(pr.undetermined_free(&[0, 4]), vec![false, true, false]);
+    }
+
+    #[test]
     fn springs_under_a_punch_match_the_closed_form() {
         for method in [Method::ActiveSet, Method::RestoringForces] {
             let pr = winkler(0.05, Law::Rigid);
