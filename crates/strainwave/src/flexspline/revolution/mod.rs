@@ -169,14 +169,6 @@ impl Meridian {
         STEP * node + dof as usize
     }
 
-    /// The node at axial position z on the leading cylinder (within 1 nm).
-    pub fn node_at(&self, z: f64) -> Option<usize> {
-        self.nodes
-            .iter()
-            .take(self.cylinder_elements() + 1)
-            .position(|p| (p.1 - z).abs() < 1e-9)
-    }
-
     /// Number of leading elements that run along the axis (the cylinder where loads
     /// and outputs are given by z).
     pub fn cylinder_elements(&self) -> usize {
@@ -268,16 +260,6 @@ impl RevolutionHarmonic {
             held,
             factor,
         })
-    }
-
-    /// The harmonic number n.
-    pub fn harmonic(&self) -> usize {
-        self.n
-    }
-
-    /// The meridian.
-    pub fn meridian(&self) -> &Meridian {
-        &self.meridian
     }
 
     /// Consistent load vector c_n ∫ p N r dz of an axial load on the cylinder, per unit
@@ -483,11 +465,6 @@ impl RevolutionDeflection {
             }),
             dofs: vec![0.0; 4],
         })
-    }
-
-    /// The global DOF vector.
-    pub fn dofs(&self) -> &[f64] {
-        &self.dofs
     }
 
     /// Strain energy c_n ∫ ½ εᵀCε r ds, integrated from the strains of the solved
