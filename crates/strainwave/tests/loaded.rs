@@ -73,6 +73,22 @@ fn local_energy_error(d: &Drive) -> f64 {
     lb.mid.driving_torque / lb.balance - 1.0
 }
 
+/// The same on the shell of revolution, whose tooth loads act through two channels
+/// (normal and circumferential) instead of the folded generalised load: at ψ = 0.7°,
+/// where its neighbours stay on one branch (measured +0.08 %; at 1.5° they do not,
+/// docs/loaded.md, "On the new structure").
+#[test]
+fn local_energy_balance_holds_on_the_shell_of_revolution() {
+    let mut d = default_resolution();
+    d.flexspline.model = strainwave::drive::FlexsplineModel::Revolution;
+    let model = LoadedModel::new(&d).unwrap();
+    let lb = model
+        .local_balance(0.7f64.to_radians(), 800.0, 0.01f64.to_radians())
+        .unwrap();
+    let err = lb.mid.driving_torque / lb.balance - 1.0;
+    assert!(err.abs() < 0.005, "revolution at 0.7°: {err:+.5}");
+}
+
 #[test]
 fn local_energy_balance_holds() {
     // The cam's work goes into the output and the stored energy (−0.05 % at 6 face

@@ -1476,6 +1476,38 @@ mod tests {
     use super::*;
 
     #[test]
+    fn folded_channel_loads_are_the_generalised_load_and_do_the_same_work() {
+        // One channel: Q = F_r cos nφ₀ − (F_t/n) sin nφ₀ + M (n²−1)/(nR) sin nφ₀ (and
+        // the sine family), the semi-momentless generalised load; two channels fold
+        // into it as Q_w − Q_v/n. And the work of (F_r, F_t, M) on a cosine-family
+        // displacement W cos nφ, V sin nφ at φ₀ (with θ = (v − ∂w/∂φ)/R) is
+        // Q_w W + Q_v V.
+        let (r, phi, f) = (0.079, 0.37, [3.0, -1.5, 0.02]);
+        for n in [2usize, 3, 17] {
+            let nf = n as f64;
+            let one = harmonic_loads(n, r, phi, f, 1)[0];
+            let [w, v] = harmonic_loads(n, r, phi, f, 2);
+            let (s, c) = (nf * phi).sin_cos();
+            let rot = (nf * nf - 1.0) / (nf * r);
+            let closed = (
+                f[0] * c - f[1] / nf * s + f[2] * rot * s,
+                f[0] * s + f[1] / nf * c - f[2] * rot * c,
+            );
+            for (a, b) in [
+                (one.0, closed.0),
+                (one.1, closed.1),
+                (one.0, w.0 - v.0 / nf),
+            ] {
+                assert!((a - b).abs() < 1e-12, "n = {n}: {a} vs {b}");
+            }
+            let (ww, vv) = (0.7, -0.4);
+            let theta = (vv * s - (-nf * ww * s)) / r;
+            let work = f[0] * ww * c + f[1] * vv * s + f[2] * theta;
+            assert!((work - (w.0 * ww + v.0 * vv)).abs() < 1e-12, "n = {n}");
+        }
+    }
+
+    #[test]
     fn face_hat_quadrature_integrates_the_hats_and_linear_functions() {
         // Σ w = ∫N_m and Σ w z = ∫N_m z exactly (3-point Gauss on linear pieces).
         let nodes = [0.0, 0.006, 0.012, 0.018];
