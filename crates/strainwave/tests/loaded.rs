@@ -495,3 +495,16 @@ fn a_solved_state_is_a_fixed_point() {
         again.rounds
     );
 }
+
+/// On the shell of revolution, paper-1 at ψ = 1.51° has a tooth node whose gradient
+/// creeps towards one branch of its gap: with the polishing weight only ever halved
+/// the cold solve crept at 1/1024 a round and stopped after 100 rounds 2.2 nm off;
+/// with the weight doubled while the pull keeps its side it converges (15 rounds).
+#[test]
+fn a_creeping_node_converges_on_the_shell_of_revolution() {
+    let mut d = default_resolution();
+    d.flexspline.model = strainwave::drive::FlexsplineModel::Revolution;
+    let model = LoadedModel::new(&d).unwrap();
+    let st = model.solve(1.51f64.to_radians(), 800.0, None).unwrap();
+    assert!(st.rounds < 40, "{} rounds", st.rounds);
+}

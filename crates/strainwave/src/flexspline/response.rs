@@ -661,8 +661,9 @@ pub fn accumulate(sums: &mut HarmonicSums, (c, s): (f64, f64), a: Amplitudes) {
 
 /// Accumulates harmonic n of the sums into (w, v, u, ∂w/∂φ): the cosine family
 /// w = W cos nφ, v = V sin nφ, u = U cos nφ and the sine family (turned by π/(2n))
-/// w = W sin nφ, v = −V cos nφ, u = U sin nφ; n = 0 has w and u.
-pub fn add_harmonic_sums(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, phi: f64) {
+/// w = W sin nφ, v = −V cos nφ, u = U sin nφ; n = 0 has w and u. `(sn, cn)` is
+/// (sin nφ, cos nφ), e.g. from [`HarmonicTrig`].
+pub fn add_harmonic_sums(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, (sn, cn): (f64, f64)) {
     let [cw, sw, cv, sv, cu, su] = sums;
     if n == 0 {
         acc[0] += cw;
@@ -670,7 +671,6 @@ pub fn add_harmonic_sums(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, phi: 
         return;
     }
     let nf = n as f64;
-    let (sn, cn) = (nf * phi).sin_cos();
     acc[0] += cw * cn + sw * sn;
     acc[1] += cv * sn - sv * cn;
     acc[2] += cu * cn + su * sn;
@@ -679,17 +679,57 @@ pub fn add_harmonic_sums(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, phi: 
 
 /// ∂/∂φ of [`add_harmonic_sums`]: accumulates (∂w/∂φ, ∂v/∂φ, ∂u/∂φ, ∂²w/∂φ²), so that
 /// [`mid_surface`] of the sums is the slope of the displacement (n = 0 adds nothing).
-pub fn add_harmonic_slope(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, phi: f64) {
+pub fn add_harmonic_slope(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, (sn, cn): (f64, f64)) {
     if n == 0 {
         return;
     }
     let [cw, sw, cv, sv, cu, su] = sums;
     let nf = n as f64;
-    let (sn, cn) = (nf * phi).sin_cos();
     acc[0] += nf * (sw * cn - cw * sn);
     acc[1] += nf * (cv * cn + sv * sn);
     acc[2] += nf * (su * cn - cu * sn);
     acc[3] -= nf * nf * (cw * cn + sw * sn);
+}
+
+/// (sin nφ, cos nφ) for increasing n at one angle φ, by the angle-addition recurrence
+/// from (sin φ, cos φ): one `sin_cos` per angle instead of one per harmonic. Every 32
+/// steps the pair is recomputed directly, so the rounding of the recurrence (about
+/// n·ε) stays below 32 ε.
+pub struct HarmonicTrig {
+    phi: f64,
+    step: (f64, f64),
+    n: usize,
+    value: (f64, f64),
+}
+
+impl HarmonicTrig {
+    /// At angle φ (rad), starting from n = 0.
+    pub fn new(phi: f64) -> Self {
+        HarmonicTrig {
+            phi,
+            step: phi.sin_cos(),
+            n: 0,
+            value: (0.0, 1.0),
+        }
+    }
+
+    /// (sin nφ, cos nφ); n must not decrease between calls.
+    pub fn at(&mut self, n: usize) -> (f64, f64) {
+        if n < self.n || n - self.n > 4 {
+            self.n = n;
+            self.value = (n as f64 * self.phi).sin_cos();
+        }
+        while self.n < n {
+            self.n += 1;
+            if self.n % 32 == 0 {
+                self.value = (self.n as f64 * self.phi).sin_cos();
+            } else {
+                let ((s, c), (s1, c1)) = (self.value, self.step);
+                self.value = (s * c1 + c * s1, c * c1 - s * s1);
+            }
+        }
+        self.value
+    }
 }
 
 /// The mid-surface displacement from accumulated (w, v, u, ∂w/∂φ): the rotation is
@@ -708,6 +748,7 @@ impl DisplacementField for FlexsplineField<'_> {
         let fs = self.response;
         let r = fs.radius;
         let mut acc = [0.0; 4];
+        let mut trig = HarmonicTrig::new(phi);
         for (n, row) in self.coefficients.iter().enumerate() {
             let mut sums = [0.0; 6];
             for (l, &cs) in row.iter().enumerate() {
@@ -716,7 +757,7 @@ impl DisplacementField for FlexsplineField<'_> {
                 }
             }
             if sums != [0.0; 6] {
-                add_harmonic_sums(&mut acc, n, sums, phi);
+                add_harmonic_sums(&mut acc, n, sums, trig.at(n));
             }
         }
         mid_surface(acc, r)

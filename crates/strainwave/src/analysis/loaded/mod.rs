@@ -75,16 +75,15 @@ use super::generator::{hat_factor, GeneratorModel};
 use crate::drive::Drive;
 use crate::error::{Error, Result};
 use crate::flexspline::hermite::AxialLoad;
-use crate::flexspline::response::{
-    accumulate, add_harmonic_slope, add_harmonic_sums, mid_surface, FlexsplineField, HarmonicSums,
-    Response,
-};
-use crate::flexspline::revolution::{Amplitudes, Channel, RevolutionDeflection};
+use crate::flexspline::response::Response;
+use crate::flexspline::revolution::{Amplitudes, Channel};
 use crate::geometry::DriveGeometry;
 use crate::kinematics;
 use crate::mesh::field::{DisplacementField, MidSurface};
 use crate::mesh::gap::{Flank, MeshSetup};
 use crate::mesh::pose::ToothPose;
+use field::Cached;
+pub use field::LoadedField;
 
 /// Flanks whose reference gap is below this join the problem at once (m).
 const CANDIDATE_GAP: f64 = 0.02e-3;
@@ -190,6 +189,9 @@ pub(crate) struct Linear {
     /// Relative change from the last direction to the fresh gradient at the last
     /// blend (∞ before the first).
     turn: f64,
+    /// The fresh direction minus the blended one at the last blend (zero before the
+    /// first): the side of the blend the fresh gradient was on.
+    pull: [f64; 4],
 }
 
 impl Linear {
@@ -206,15 +208,23 @@ impl Linear {
 
     /// `self` moved towards `fresh` by its damping w: direction and torque arm
     /// blended, gap and angle `fresh`'s. The damping (from 1) is halved whenever
-    /// the fresh gradient is not at least 10 % closer than the last time, down to
-    /// [`MIN_DAMPING`]: a node whose gradient flips between two branches (a contact
-    /// point that jumps, where the gap has a kink) settles on a blend of the two, a
-    /// direction in the gap's subdifferential, instead of cycling.
+    /// the fresh gradient has crossed to the other side of the blend (the pull
+    /// `fresh − self` turned by more than 90°), down to [`MIN_DAMPING`]: a node whose
+    /// gradient flips between two branches (a contact point that jumps, where the gap
+    /// has a kink) settles on a blend of the two, a direction in the gap's
+    /// subdifferential, instead of cycling. It is doubled, up to 1, when the pull
+    /// keeps its side but is not at least 10 % smaller than the last time: the blend
+    /// creeps towards one branch, and a small weight would take thousands of rounds
+    /// (paper-1 at X_b = 4.34, ψ = 1.51° on the shell of revolution crept at 1/1024).
     fn blend(&self, fresh: &Linear, scales: (f64, f64)) -> Linear {
         let (o, n) = (self.direction(scales), fresh.direction(scales));
-        let turn = norm4(sub4(n, o)) / norm4(o).max(f64::MIN_POSITIVE);
-        let damping = if turn > 0.9 * self.turn {
+        let pull = sub4(n, o);
+        let turn = norm4(pull) / norm4(o).max(f64::MIN_POSITIVE);
+        let side: f64 = pull.iter().zip(self.pull).map(|(a, b)| a * b).sum();
+        let damping = if side < 0.0 {
             (self.damping / 2.0).max(MIN_DAMPING)
+        } else if side > 0.0 && turn > 0.9 * self.turn {
+            (self.damping * 2.0).min(1.0)
         } else {
             self.damping
         };
@@ -227,6 +237,7 @@ impl Linear {
             windup: self.windup + damping * (fresh.windup - self.windup),
             damping,
             turn,
+            pull,
             ..*fresh
         }
     }
@@ -762,6 +773,7 @@ impl LoadedModel {
             angle: from_major,
             damping: 1.0,
             turn: f64::INFINITY,
+            pull: [0.0; 4],
         })
     }
 
@@ -1226,15 +1238,7 @@ impl LoadedModel {
             }
         }
         let rim = theta + self.torsion * torque_teeth;
-        (
-            LoadedField {
-                combined: combine(self, &bore, &teeth),
-                model: self,
-                bore,
-                teeth,
-            },
-            rim,
-        )
+        (LoadedField::new(self, bore, teeth), rim)
     }
 
     /// The local energy balance at generator angle ψ (rad) under output torque
@@ -1337,378 +1341,6 @@ impl LoadedModel {
     }
 }
 
-/// A displacement field that remembers the points it was asked for: within one
-/// linearisation round the same tooth sections are evaluated many times (both flanks,
-/// the finite differences, the quadrature of neighbouring hats), and the field checked
-/// after a solve is the reference of the next round.
-struct Cached<'a> {
-    inner: LoadedField<'a>,
-    memo: std::cell::RefCell<std::collections::HashMap<(u64, u64), MidSurface>>,
-}
-
-impl<'a> Cached<'a> {
-    fn new(inner: LoadedField<'a>) -> Self {
-        Cached {
-            inner,
-            memo: Default::default(),
-        }
-    }
-}
-
-impl DisplacementField for Cached<'_> {
-    fn slope(&self, phi: f64, z: f64) -> MidSurface {
-        self.inner.slope(phi, z)
-    }
-
-    fn at(&self, phi: f64, z: f64) -> MidSurface {
-        let key = (phi.to_bits(), z.to_bits());
-        if let Some(d) = self.memo.borrow().get(&key) {
-            return *d;
-        }
-        let d = self.inner.at(phi, z);
-        self.memo.borrow_mut().insert(key, d);
-        d
-    }
-}
-
-/// The flexspline's displacement field under bore and tooth loads.
-pub struct LoadedField<'a> {
-    model: &'a LoadedModel,
-    bore: FlexsplineField<'a>,
-    /// Tooth load coefficients per harmonic, channel and face hat, already scaled by
-    /// 1/(πR).
-    teeth: Vec<Vec<Vec<(f64, f64)>>>,
-    /// Per harmonic, when all its responses are shell-of-revolution deflections on one
-    /// meridian: the cosine- and sine-family deflections of all loads summed, so that
-    /// the field costs one evaluation per family and harmonic.
-    combined: Vec<Option<[RevolutionDeflection; 2]>>,
-}
-
-/// The [`LoadedField::combined`] deflections of bore and tooth loads.
-fn combine(
-    model: &LoadedModel,
-    bore: &FlexsplineField,
-    teeth: &[Vec<Vec<(f64, f64)>>],
-) -> Vec<Option<[RevolutionDeflection; 2]>> {
-    let fs = &model.generator.flexspline;
-    teeth
-        .iter()
-        .enumerate()
-        .map(|(n, rows)| {
-            let mut parts: Vec<((f64, f64), &RevolutionDeflection)> = Vec::new();
-            for (l, &cs) in bore.coefficients()[n].iter().enumerate() {
-                let Response::Revolution(unit) = fs.row_response(n, l) else {
-                    return None;
-                };
-                parts.push((cs, unit));
-            }
-            for (row, resp) in rows.iter().zip(&model.face_responses[n]) {
-                for (&cs, r) in row.iter().zip(resp) {
-                    let Response::Revolution(d) = r else {
-                        return None;
-                    };
-                    if cs != (0.0, 0.0) {
-                        parts.push((cs, d));
-                    }
-                }
-            }
-            Some([
-                RevolutionDeflection::combination(parts.iter().map(|((c, _), d)| (*c, *d))),
-                RevolutionDeflection::combination(parts.iter().map(|((_, s), d)| (*s, *d))),
-            ])
-        })
-        .collect()
-}
-
-impl LoadedField<'_> {
-    /// The per-harmonic amplitude sums ([`HarmonicSums`]) of bore and tooth loads at
-    /// z, for each harmonic with a load.
-    fn sums(&self, z: f64) -> impl Iterator<Item = (usize, HarmonicSums)> + '_ {
-        let fs = &self.model.generator.flexspline;
-        self.teeth.iter().enumerate().filter_map(move |(n, rows)| {
-            if let Some([c, s]) = &self.combined[n] {
-                let (a, b) = (c.at(z), s.at(z));
-                let sums = [a.w, b.w, a.v, b.v, a.u, b.u];
-                return (sums != [0.0; 6]).then_some((n, sums));
-            }
-            let mut sums = [0.0; 6];
-            for (l, &bc) in self.bore.coefficients()[n].iter().enumerate() {
-                if bc != (0.0, 0.0) {
-                    accumulate(&mut sums, bc, fs.row_amplitudes(n, l, z));
-                }
-            }
-            for (row, resp) in rows.iter().zip(&self.model.face_responses[n]) {
-                for (&cs, r) in row.iter().zip(resp) {
-                    if cs != (0.0, 0.0) {
-                        accumulate(&mut sums, cs, r.amplitudes(n, z, fs.length, fs.radius));
-                    }
-                }
-            }
-            (sums != [0.0; 6]).then_some((n, sums))
-        })
-    }
-}
-
-impl DisplacementField for LoadedField<'_> {
-    /// Bore and tooth loads summed per harmonic, then one harmonic term each.
-    fn at(&self, phi: f64, z: f64) -> MidSurface {
-        let r = self.model.geometry.mid_radius;
-        let mut acc = [0.0; 4];
-        for (n, sums) in self.sums(z) {
-            add_harmonic_sums(&mut acc, n, sums, phi);
-        }
-        mid_surface(acc, r)
-    }
-
-    /// In closed form, harmonic by harmonic.
-    fn slope(&self, phi: f64, z: f64) -> MidSurface {
-        let r = self.model.geometry.mid_radius;
-        let mut acc = [0.0; 4];
-        for (n, sums) in self.sums(z) {
-            add_harmonic_slope(&mut acc, n, sums, phi);
-        }
-        mid_surface(acc, r)
-    }
-}
-
+mod field;
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn folded_channel_loads_are_the_generalised_load_and_do_the_same_work() {
-        // One channel: Q = F_r cos nφ₀ − (F_t/n) sin nφ₀ + M (n²−1)/(nR) sin nφ₀ (and
-        // the sine family), the semi-momentless generalised load; two channels fold
-        // into it as Q_w − Q_v/n. And the work of (F_r, F_t, M) on a cosine-family
-        // displacement W cos nφ, V sin nφ at φ₀ (with θ = (v − ∂w/∂φ)/R) is
-        // Q_w W + Q_v V.
-        let (r, phi, f) = (0.079, 0.37, [3.0, -1.5, 0.02]);
-        for n in [2usize, 3, 17] {
-            let nf = n as f64;
-            let one = harmonic_loads(n, r, phi, f, 1)[0];
-            let [w, v] = harmonic_loads(n, r, phi, f, 2);
-            let (s, c) = (nf * phi).sin_cos();
-            let rot = (nf * nf - 1.0) / (nf * r);
-            let closed = (
-                f[0] * c - f[1] / nf * s + f[2] * rot * s,
-                f[0] * s + f[1] / nf * c - f[2] * rot * c,
-            );
-            for (a, b) in [
-                (one.0, closed.0),
-                (one.1, closed.1),
-                (one.0, w.0 - v.0 / nf),
-            ] {
-                assert!((a - b).abs() < 1e-12, "n = {n}: {a} vs {b}");
-            }
-            let (ww, vv) = (0.7, -0.4);
-            let theta = (vv * s - (-nf * ww * s)) / r;
-            let work = f[0] * ww * c + f[1] * vv * s + f[2] * theta;
-            assert!((work - (w.0 * ww + v.0 * vv)).abs() < 1e-12, "n = {n}");
-        }
-    }
-
-    #[test]
-    fn face_hat_quadrature_integrates_the_hats_and_linear_functions() {
-        // Σ w = ∫N_m and Σ w z = ∫N_m z exactly (3-point Gauss on linear pieces).
-        let nodes = [0.0, 0.006, 0.012, 0.018];
-        for (m, weight) in [0.003, 0.006, 0.006, 0.003].into_iter().enumerate() {
-            let q = hat_quadrature(&nodes, m);
-            let sw: f64 = q.iter().map(|(_, w)| w).sum();
-            assert!((sw - weight).abs() < 1e-15, "hat {m}: {sw}");
-            let zw: f64 = q.iter().map(|(z, w)| z * w).sum();
-            // ∫N_m z dz = z_m ∫N_m + the end correction ∓Δ²/6 for the half hats.
-            let dz = 0.006;
-            let want = nodes[m] * weight
-                + match m {
-                    0 => dz * dz / 6.0,
-                    3 => -dz * dz / 6.0,
-                    _ => 0.0,
-                };
-            assert!((zw - want).abs() < 1e-15, "hat {m}: {zw} {want}");
-        }
-    }
-
-    #[test]
-    fn closed_form_slope_of_the_loaded_field_matches_finite_differences() {
-        let d = crate::presets::find("paper-1")
-            .unwrap()
-            .load(&[
-                "numerics.harmonics=48".into(),
-                "numerics.bore_hats=48".into(),
-                "gears.shift_circular=4.34".into(),
-            ])
-            .unwrap()
-            .drive;
-        let model = LoadedModel::new(&d).unwrap();
-        let st = model.solve(0.3f64.to_radians(), 800.0, None).unwrap();
-        let field = model.deformation(&st);
-        // Central differences err by h²/6 f‴: at h = 10⁻⁵ that was 2·10⁻⁶ relative for the
-        // load of 8 face hats (it falls 25-fold at this h, so it is the difference's error).
-        let h = 2e-6;
-        for (phi, z) in [(0.1, 0.0), (0.9, 0.012), (2.0, 0.03), (-1.2, 0.021)] {
-            let s = field.slope(phi, z);
-            let (a, b) = (field.at(phi + h, z), field.at(phi - h, z));
-            let fd = [
-                (a.w - b.w) / (2.0 * h),
-                (a.v - b.v) / (2.0 * h),
-                (a.u - b.u) / (2.0 * h),
-                (a.rotation - b.rotation) / (2.0 * h),
-            ];
-            for (x, y) in [s.w, s.v, s.u, s.rotation].iter().zip(fd) {
-                assert!(
-                    (x - y).abs() < 1e-6 * y.abs().max(1e-6),
-                    "φ = {phi}, z = {z}: {x} {y}"
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn contact_gap_is_the_flank_gap_in_mesh_and_the_radial_clearance_out_of_it() {
-        let d = crate::presets::find("paper-1")
-            .unwrap()
-            .load(&["numerics.harmonics=64".into()])
-            .unwrap()
-            .drive;
-        let geometry = DriveGeometry::new(&d);
-        let field = crate::mesh::interference::ring_field(&d, &geometry).unwrap();
-        let setup = MeshSetup {
-            geometry: &geometry,
-            flexspline_turn: 0.0,
-            windup: 0.0,
-            psi: 0.0,
-            samples: 24,
-        };
-        let zg = geometry.flexspline.z as usize;
-        let mut previous: Option<f64> = None;
-        let mut largest_step: f64 = 0.0;
-        for k in 0..=zg / 4 {
-            let (pose, _) = setup.pose(k, 0.0, &field);
-            let g = setup.contact_gap(&pose, Flank::Working);
-            match setup.flank_gap(&pose, Flank::Working) {
-                // Deep in mesh the radial clearance is strongly negative: the flank gap.
-                // (Less the rounding of the flank/tip-corner switch, at most a
-                // quarter of its width.)
-                Some(f) if f < 0.0 => assert!(
-                    g >= f - 0.25 * crate::mesh::gap::CONTACT_SMOOTHING - 1e-12,
-                    "tooth {k}: {g} {f}"
-                ),
-                Some(_) => {}
-                // Out of mesh: a positive radial clearance instead of nothing.
-                None => assert!(g > 0.0, "tooth {k}: {g}"),
-            }
-            if let Some(p) = previous {
-                largest_step = largest_step.max((g - p).abs());
-            }
-            previous = Some(g);
-        }
-        // No jump between neighbouring teeth larger than the flank gap's own change
-        // per tooth near the edge of the mesh (a few tenths of a millimetre).
-        assert!(largest_step < 0.5e-3, "{largest_step}");
-    }
-
-    /// The frozen-probe gradient against central differences of the full search, at
-    /// every tooth, both flanks and three axial stations of `field`. Returns the number
-    /// of sections in mesh (gap below ten rounding widths) and the number where the
-    /// searched gap is not differentiable on the scale of the linearisation's steps.
-    ///
-    /// The searched gap is not continuous everywhere: at a few sections it jumps by a
-    /// fraction of a micrometre within ± one step (≈ 0.3 µm seen, from the discrete
-    /// choices of the search: which samples are local minima, which bracket wins). A
-    /// central difference straddling such a jump is no derivative, and disagrees with
-    /// the one at a tenth of the step; there the reference is the full search's
-    /// difference at a tenth of the step.
-    fn probe_matches_search(
-        setup: &MeshSetup,
-        field: &dyn DisplacementField,
-        b: f64,
-    ) -> (usize, usize) {
-        let r = setup.geometry.mid_radius;
-        let width = crate::mesh::gap::CONTACT_SMOOTHING;
-        let close = |x: f64, y: f64| (x - y).abs() <= 1e-4 * y.abs() || (x - y).abs() <= 1e-9;
-        let (mut in_mesh, mut jumps) = (0, 0);
-        for k in 0..setup.geometry.flexspline.z as usize {
-            let (center, from_major) = setup.tooth_angles(k);
-            for z in [0.0, 0.37 * b, b] {
-                let d = field.at(from_major, z);
-                let slope = field.slope(from_major, z);
-                for flank in Flank::BOTH {
-                    let pose = ToothPose::new(center, r, &d);
-                    let probe = setup.contact_gap_probe(&pose, flank, width);
-                    let full = setup.contact_gap_smoothed(&pose, flank, width);
-                    assert_eq!(probe.value().to_bits(), full.to_bits(), "tooth {k}");
-                    assert_eq!(probe.eval(&pose).to_bits(), full.to_bits(), "tooth {k}");
-                    if full < 10.0 * width {
-                        in_mesh += 1;
-                    }
-                    let frozen = pose_gradient(center, r, d, slope, GAP_STEPS, &|p| probe.eval(p));
-                    let search = |(hw, hg): (f64, f64)| {
-                        pose_gradient(center, r, d, slope, (hw, hg), &|p| {
-                            setup.contact_gap_smoothed(p, flank, width)
-                        })
-                    };
-                    let mut searched = search(GAP_STEPS);
-                    if frozen.iter().zip(searched).any(|(&x, y)| !close(x, y)) {
-                        let finer = search((GAP_STEPS.0 / 10.0, GAP_STEPS.1 / 10.0));
-                        if searched.iter().zip(finer).any(|(&x, y)| !close(x, y)) {
-                            jumps += 1;
-                            searched = finer;
-                        }
-                    }
-                    for (i, (x, y)) in frozen.iter().zip(searched).enumerate() {
-                        assert!(
-                            close(*x, y),
-                            "tooth {k}, z = {z}, {flank:?}, component {i}: \
-                             frozen {x:e}, searched {y:e}, gap {full:e}"
-                        );
-                    }
-                }
-            }
-        }
-        (in_mesh, jumps)
-    }
-
-    #[test]
-    fn frozen_gap_probe_gives_the_searched_gradient() {
-        let d = crate::presets::find("paper-1")
-            .unwrap()
-            .load(&["numerics.harmonics=64".into()])
-            .unwrap()
-            .drive;
-        let b = d.flexspline.face_width_mm * 1e-3;
-        let geometry = DriveGeometry::new(&d);
-        let ring = crate::mesh::interference::ring_field(&d, &geometry).unwrap();
-        for (psi, windup) in [(0.0, 0.0), (0.3, 2e-4), (-1.1, -1e-4)] {
-            let setup = MeshSetup {
-                geometry: &geometry,
-                flexspline_turn: kinematics::flexspline_turn(&d, psi),
-                windup,
-                psi,
-                samples: d.numerics.flank_samples.max(2) as usize,
-            };
-            let (in_mesh, jumps) = probe_matches_search(&setup, &ring, b);
-            assert!(in_mesh > 20, "ψ = {psi}: {in_mesh} sections in mesh");
-            assert!(
-                jumps * 20 < in_mesh,
-                "ψ = {psi}: {jumps} jumps, {in_mesh} in mesh"
-            );
-        }
-        // And on a loaded field, where the loaded flanks sit at the rounding band. With
-        // the bore pressure uniform across the bearing width: with three rows (the
-        // default) one section of this state (tooth 72 at the back face) has a frozen
-        // ∂g/∂w 3.6e-4 off the searched one, above this check's 1e-4 (docs/loaded.md).
-        let mut d = d;
-        d.numerics.bore_width_hats = 1;
-        let model = LoadedModel::new(&d).unwrap();
-        let psi = 1.5f64.to_radians();
-        let st = model.solve(psi, 800.0, None).unwrap();
-        let field = model.deformation(&st);
-        let setup = model.setup(psi, st.rim_windup);
-        let (in_mesh, jumps) = probe_matches_search(&setup, &field, b);
-        assert!(in_mesh > 20, "loaded: {in_mesh} sections in mesh");
-        assert!(
-            jumps * 20 < in_mesh,
-            "loaded: {jumps} jumps, {in_mesh} in mesh"
-        );
-    }
-}
+mod tests;

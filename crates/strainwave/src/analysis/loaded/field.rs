@@ -1,0 +1,184 @@
+//! The flexspline's displacement field under the bore and tooth loads of a loaded
+//! state: the per-harmonic responses summed once per face station, then evaluated at
+//! any angle (MODEL.md §3, the Fourier series of the shell).
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use super::LoadedModel;
+use crate::flexspline::response::{
+    accumulate, add_harmonic_slope, add_harmonic_sums, mid_surface, FlexsplineField, HarmonicSums,
+    HarmonicTrig, Response,
+};
+use crate::flexspline::revolution::RevolutionDeflection;
+use crate::mesh::field::{DisplacementField, MidSurface};
+
+/// A displacement field that remembers the points it was asked for: within one
+/// linearisation round the same tooth sections are evaluated many times (both flanks,
+/// the finite differences, the quadrature of neighbouring hats), and the field checked
+/// after a solve is the reference of the next round.
+pub(super) struct Cached<'a> {
+    inner: LoadedField<'a>,
+    memo: std::cell::RefCell<std::collections::HashMap<(u64, u64), MidSurface>>,
+}
+
+impl<'a> Cached<'a> {
+    pub(super) fn new(inner: LoadedField<'a>) -> Self {
+        Cached {
+            inner,
+            memo: Default::default(),
+        }
+    }
+}
+
+impl DisplacementField for Cached<'_> {
+    fn slope(&self, phi: f64, z: f64) -> MidSurface {
+        self.inner.slope(phi, z)
+    }
+
+    fn at(&self, phi: f64, z: f64) -> MidSurface {
+        let key = (phi.to_bits(), z.to_bits());
+        if let Some(d) = self.memo.borrow().get(&key) {
+            return *d;
+        }
+        let d = self.inner.at(phi, z);
+        self.memo.borrow_mut().insert(key, d);
+        d
+    }
+}
+
+/// The harmonics with a load at one face station and their amplitude sums there.
+type StationSums = Rc<[(usize, HarmonicSums)]>;
+
+/// The flexspline's displacement field under bore and tooth loads.
+pub struct LoadedField<'a> {
+    model: &'a LoadedModel,
+    bore: FlexsplineField<'a>,
+    /// Tooth load coefficients per harmonic, channel and face hat, already scaled by
+    /// 1/(πR).
+    teeth: Vec<Vec<Vec<(f64, f64)>>>,
+    /// Per harmonic, when all its responses are shell-of-revolution deflections on one
+    /// meridian: the cosine- and sine-family deflections of all loads summed, so that
+    /// the field costs one evaluation per family and harmonic.
+    combined: Vec<Option<[RevolutionDeflection; 2]>>,
+    /// The harmonic sums at each face station asked for so far (keyed by the bits of
+    /// z): a field is evaluated at a few stations (the face nodes and their hat
+    /// quadrature) but at hundreds of angles, and the sums do not depend on the angle.
+    stations: RefCell<Vec<(u64, StationSums)>>,
+}
+
+/// The [`LoadedField::combined`] deflections of bore and tooth loads.
+fn combine(
+    model: &LoadedModel,
+    bore: &FlexsplineField,
+    teeth: &[Vec<Vec<(f64, f64)>>],
+) -> Vec<Option<[RevolutionDeflection; 2]>> {
+    let fs = &model.generator.flexspline;
+    teeth
+        .iter()
+        .enumerate()
+        .map(|(n, rows)| {
+            let mut parts: Vec<((f64, f64), &RevolutionDeflection)> = Vec::new();
+            for (l, &cs) in bore.coefficients()[n].iter().enumerate() {
+                let Response::Revolution(unit) = fs.row_response(n, l) else {
+                    return None;
+                };
+                parts.push((cs, unit));
+            }
+            for (row, resp) in rows.iter().zip(&model.face_responses[n]) {
+                for (&cs, r) in row.iter().zip(resp) {
+                    let Response::Revolution(d) = r else {
+                        return None;
+                    };
+                    if cs != (0.0, 0.0) {
+                        parts.push((cs, d));
+                    }
+                }
+            }
+            Some([
+                RevolutionDeflection::combination(parts.iter().map(|((c, _), d)| (*c, *d))),
+                RevolutionDeflection::combination(parts.iter().map(|((_, s), d)| (*s, *d))),
+            ])
+        })
+        .collect()
+}
+
+impl<'a> LoadedField<'a> {
+    /// The field of bore loads `bore` and tooth load coefficients `teeth` (per
+    /// harmonic, channel and face hat, scaled by 1/(πR)).
+    pub(super) fn new(
+        model: &'a LoadedModel,
+        bore: FlexsplineField<'a>,
+        teeth: Vec<Vec<Vec<(f64, f64)>>>,
+    ) -> Self {
+        LoadedField {
+            combined: combine(model, &bore, &teeth),
+            model,
+            bore,
+            teeth,
+            stations: RefCell::new(Vec::new()),
+        }
+    }
+
+    /// The per-harmonic amplitude sums at face station z, from the memo or computed.
+    fn sums(&self, z: f64) -> StationSums {
+        let key = z.to_bits();
+        if let Some((_, s)) = self.stations.borrow().iter().find(|(k, _)| *k == key) {
+            return s.clone();
+        }
+        let sums: StationSums = self.sums_at(z).collect();
+        self.stations.borrow_mut().push((key, sums.clone()));
+        sums
+    }
+
+    /// The per-harmonic amplitude sums ([`HarmonicSums`]) of bore and tooth loads at
+    /// z, for each harmonic with a load.
+    fn sums_at(&self, z: f64) -> impl Iterator<Item = (usize, HarmonicSums)> + '_ {
+        let fs = &self.model.generator.flexspline;
+        self.teeth.iter().enumerate().filter_map(move |(n, rows)| {
+            if let Some([c, s]) = &self.combined[n] {
+                let (a, b) = (c.at(z), s.at(z));
+                let sums = [a.w, b.w, a.v, b.v, a.u, b.u];
+                return (sums != [0.0; 6]).then_some((n, sums));
+            }
+            let mut sums = [0.0; 6];
+            for (l, &bc) in self.bore.coefficients()[n].iter().enumerate() {
+                if bc != (0.0, 0.0) {
+                    accumulate(&mut sums, bc, fs.row_amplitudes(n, l, z));
+                }
+            }
+            for (row, resp) in rows.iter().zip(&self.model.face_responses[n]) {
+                for (&cs, r) in row.iter().zip(resp) {
+                    if cs != (0.0, 0.0) {
+                        accumulate(&mut sums, cs, r.amplitudes(n, z, fs.length, fs.radius));
+                    }
+                }
+            }
+            (sums != [0.0; 6]).then_some((n, sums))
+        })
+    }
+}
+
+impl DisplacementField for LoadedField<'_> {
+    /// Bore and tooth loads summed per harmonic, then one harmonic term each.
+    fn at(&self, phi: f64, z: f64) -> MidSurface {
+        let r = self.model.geometry.mid_radius;
+        let mut acc = [0.0; 4];
+        let mut trig = HarmonicTrig::new(phi);
+        for &(n, sums) in self.sums(z).iter() {
+            add_harmonic_sums(&mut acc, n, sums, trig.at(n));
+        }
+        mid_surface(acc, r)
+    }
+
+    /// In closed form, harmonic by harmonic.
+    fn slope(&self, phi: f64, z: f64) -> MidSurface {
+        let r = self.model.geometry.mid_radius;
+        let mut acc = [0.0; 4];
+        let mut trig = HarmonicTrig::new(phi);
+        for &(n, sums) in self.sums(z).iter() {
+            add_harmonic_slope(&mut acc, n, sums, trig.at(n));
+        }
+        mid_surface(acc, r)
+    }
+}
