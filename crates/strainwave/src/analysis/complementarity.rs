@@ -195,24 +195,31 @@ impl Problem {
             .collect()
     }
 
-    /// Gaps s for forces given through node unknowns y (active nodes) and t.
+    /// Gaps s for forces given through node unknowns y (active nodes) and t:
+    /// s = g₀ + C f + B t (+ each active node's own approach), the columns of C and
+    /// B added where the force or the free unknown is not zero (most nodes carry none).
     fn gaps(&self, f: &[f64], t: &[f64], y: &[f64], active: &[bool]) -> Vec<f64> {
-        let n = self.len();
-        (0..n)
-            .map(|i| {
-                let mut s = self.gap0[i];
-                for (j, fj) in f.iter().enumerate() {
-                    s += self.compliance[(i, j)] * fj;
+        let mut s = self.gap0.clone();
+        for (j, &fj) in f.iter().enumerate() {
+            if fj != 0.0 {
+                for (si, c) in s.iter_mut().zip(self.compliance.col_as_slice(j)) {
+                    *si += c * fj;
                 }
-                for (k, tk) in t.iter().enumerate() {
-                    s += self.coupling[(i, k)] * tk;
+            }
+        }
+        for (k, &tk) in t.iter().enumerate() {
+            if tk != 0.0 {
+                for (si, b) in s.iter_mut().zip(self.coupling.col_as_slice(k)) {
+                    *si += b * tk;
                 }
-                if active[i] {
-                    s += self.laws[i].approach(y[i]).0;
-                }
-                s
-            })
-            .collect()
+            }
+        }
+        for (i, si) in s.iter_mut().enumerate() {
+            if active[i] {
+                *si += self.laws[i].approach(y[i]).0;
+            }
+        }
+        s
     }
 
     /// Solves the active nodes' equations by Newton's method. `y` holds the node
@@ -257,10 +264,13 @@ impl Problem {
             }
             last = norm;
             let mut jac = Mat::<f64>::zeros(na + m, na + m);
-            for (a, &i) in idx.iter().enumerate() {
-                for (b, &j) in idx.iter().enumerate() {
-                    jac[(a, b)] = self.compliance[(i, j)] * self.laws[j].force(y[j]).1;
+            for (b, &j) in idx.iter().enumerate() {
+                let (column, slope) = (self.compliance.col_as_slice(j), self.laws[j].force(y[j]).1);
+                for (row, &i) in jac.col_as_slice_mut(b)[..na].iter_mut().zip(&idx) {
+                    *row = column[i] * slope;
                 }
+            }
+            for (a, &i) in idx.iter().enumerate() {
                 jac[(a, a)] += self.laws[i].approach(y[i]).1;
                 for k in 0..m {
                     if !undetermined[k] {

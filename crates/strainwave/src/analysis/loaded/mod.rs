@@ -816,7 +816,6 @@ impl LoadedModel {
         let nt = nodes.len();
         let n = nb + nh + nt;
         let r = self.geometry.mid_radius;
-        let nz = self.face_nodes.len();
         let harmonics = g.harmonics();
         // Harmonic loads of each tooth node (unit force along ∇g), per channel.
         let ch = self.channels;
@@ -834,25 +833,9 @@ impl LoadedModel {
                 c[(i, j)] = base[(i, j)];
             }
         }
+        self.node_node_compliance(&mut c, nb + nh, nodes, lin, &q);
         for a in 0..nt {
             let ma = nodes[a].hat;
-            for bb in a..nt {
-                let mb = nodes[bb].hat;
-                let mut sum = 0.0;
-                for (k, (qa, qb)) in q[a].iter().zip(&q[bb]).enumerate() {
-                    let g = &self.face_influence[k];
-                    let mut s = 0.0;
-                    for (ca, qa) in qa[..ch].iter().enumerate() {
-                        for (cb, qb) in qb[..ch].iter().enumerate() {
-                            s += (qa.0 * qb.0 + qa.1 * qb.1) * g[ca * ch + cb][ma * nz + mb];
-                        }
-                    }
-                    sum += s * kappa(k, r);
-                }
-                sum += self.torsion * lin[a].windup * lin[bb].windup;
-                c[(nb + nh + a, nb + nh + bb)] = sum;
-                c[(nb + nh + bb, nb + nh + a)] = sum;
-            }
             // Tooth node a's weights per bore row and harmonic, then one dot product
             // per bore node.
             let wa: Vec<Vec<(f64, f64)>> = (0..rows)
@@ -883,6 +866,81 @@ impl LoadedModel {
             }
         }
         c
+    }
+
+    /// The node–node block of the contact compliance, written into `c` from row and
+    /// column `offset`: for tooth nodes a, b on face hats m_a, m_b,
+    ///
+    /// C_ab = Σ_k κ_k Σ_{c,c'} (q^c_{a,k} · q^{c'}_{b,k}) G_k[c,c'](m_a, m_b)
+    ///        + c_θ (∂g_a/∂θ)(∂g_b/∂θ),
+    ///
+    /// q^c_{a,k} the (cosine, sine) harmonic loads of a unit force along ∇g_a in
+    /// channel c, G_k the face influence of harmonic k, κ_k = 1/(πR) (2πR at k = 0)
+    /// and c_θ the wall's torsion compliance. Grouped by face hat, each pair of hats is
+    /// one matrix product P_ma (G P_mb)ᵀ over the stacked index (k, c, cos/sin), so the
+    /// O(n² K) sum runs as a GEMM (at the papers' interference some 800 nodes are in
+    /// contact and the pairwise loop took most of an analysis).
+    fn node_node_compliance(
+        &self,
+        c: &mut Mat<f64>,
+        offset: usize,
+        nodes: &[ToothNode],
+        lin: &[Linear],
+        q: &[Vec<[(f64, f64); 2]>],
+    ) {
+        use faer::linalg::matmul::matmul;
+        use faer::{Accum, Par};
+        let nz = self.face_nodes.len();
+        let ch = self.channels;
+        let r = self.geometry.mid_radius;
+        let width = q.first().map_or(0, |qa| qa.len()) * ch * 2;
+        // Column (k, c, p) of the stacked index: p = 0 the cosine, 1 the sine part.
+        let split = |col: usize| (col / (2 * ch), (col / 2) % ch, col % 2);
+        let part = |v: (f64, f64), p: usize| if p == 0 { v.0 } else { v.1 };
+        let groups: Vec<Vec<usize>> = (0..nz)
+            .map(|m| (0..nodes.len()).filter(|&a| nodes[a].hat == m).collect())
+            .collect();
+        let loads: Vec<Mat<f64>> = groups
+            .iter()
+            .map(|g| {
+                Mat::from_fn(g.len(), width, |i, col| {
+                    let (k, cc, p) = split(col);
+                    part(q[g[i]][k][cc], p)
+                })
+            })
+            .collect();
+        for ma in 0..nz {
+            for mb in ma..nz {
+                let (ga, gb) = (&groups[ma], &groups[mb]);
+                if ga.is_empty() || gb.is_empty() {
+                    continue;
+                }
+                let weighted = Mat::from_fn(gb.len(), width, |j, col| {
+                    let (k, ca, p) = split(col);
+                    let g = &self.face_influence[k];
+                    let sum: f64 = (0..ch)
+                        .map(|cb| g[ca * ch + cb][ma * nz + mb] * part(q[gb[j]][k][cb], p))
+                        .sum();
+                    sum * kappa(k, r)
+                });
+                let mut block = Mat::<f64>::zeros(ga.len(), gb.len());
+                matmul(
+                    block.as_mut(),
+                    Accum::Replace,
+                    loads[ma].as_ref(),
+                    weighted.transpose(),
+                    1.0,
+                    Par::Seq,
+                );
+                for (i, &a) in ga.iter().enumerate() {
+                    for (j, &b) in gb.iter().enumerate() {
+                        let v = block[(i, j)] + self.torsion * lin[a].windup * lin[b].windup;
+                        c[(offset + a, offset + b)] = v;
+                        c[(offset + b, offset + a)] = v;
+                    }
+                }
+            }
+        }
     }
 
     /// Solves the loaded drive at generator angle `psi` (rad) under output torque
