@@ -151,6 +151,10 @@ pub struct LoadedModel {
     /// period that the lattice of generator positions does not average out
     /// (docs/loaded.md, "The energy budget"); for energy checks.
     pub material_hats: bool,
+    /// Whether the search for flanks entering contact skips the flanks that cannot
+    /// have closed since they were last searched ([`FlankScreen`]); off only to check
+    /// that the skipping changes nothing.
+    pub screen_flanks: bool,
     /// [`hat_trig`] of the hats on the wave (offset 0), built once.
     wave_hat_trig: Vec<Vec<(f64, f64)>>,
     /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default
@@ -269,6 +273,51 @@ fn direction_change(
             Some(norm4(sub4(n, o)) / norm4(o).max(f64::MIN_POSITIVE))
         })
         .fold(0.0, f64::max)
+}
+
+/// What the flank search of one solve last found at each (tooth, flank, face hat):
+/// the gap g₀ and the tooth's pose. A tooth is rigid, so between two poses no point of
+/// it moves by more than δ = |Δroot| + |Δ(γ + c)| ρ, c the centre-line angle and ρ the
+/// largest distance of a tooth point from its mid-surface root point; the gap is a
+/// normal distance to the other flank, which moves by at most as much (MODEL.md §3).
+/// A flank with g₀ − 2δ ≥ limit cannot be below the limit and is not searched again
+/// (the factor 2 covers the rounding of the switch between flank points and tip
+/// corner). Within one solve the rounds change the poses by micrometres at most, and
+/// all but the flanks near contact are skipped.
+struct FlankScreen {
+    /// Per slot (tooth · 2 + flank) · face hats + hat: g₀, root point, γ + c.
+    last: Vec<Option<(f64, [f64; 2], f64)>>,
+    /// ρ, m.
+    reach: f64,
+}
+
+impl FlankScreen {
+    fn new(geometry: &DriveGeometry) -> Self {
+        let fs = &geometry.flexspline;
+        FlankScreen {
+            last: Vec::new(),
+            reach: (fs.tip_radius - geometry.mid_radius).abs()
+                + fs.tip_radius * fs.angular_pitch() / 2.0,
+        }
+    }
+
+    /// Whether the flank in `slot`, now at `pose`, is surely not below `limit` (never
+    /// for a flank not searched yet, or whose gap was not finite).
+    fn clear_of(&self, slot: usize, pose: &ToothPose, limit: f64) -> bool {
+        let Some(Some((gap, root, turn))) = self.last.get(slot) else {
+            return false;
+        };
+        let moved = (pose.root[0] - root[0]).hypot(pose.root[1] - root[1])
+            + (pose.rotation + pose.center_angle - turn).abs() * self.reach;
+        gap.is_finite() && gap - 2.0 * moved >= limit
+    }
+
+    fn record(&mut self, slot: usize, pose: &ToothPose, gap: f64) {
+        if self.last.len() <= slot {
+            self.last.resize(slot + 1, None);
+        }
+        self.last[slot] = Some((gap, pose.root, pose.rotation + pose.center_angle));
+    }
 }
 
 /// The loaded drive at one generator angle.
@@ -610,6 +659,7 @@ impl LoadedModel {
             max_rounds: 100,
             contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
             material_hats: false,
+            screen_flanks: true,
             wave_hat_trig: hat_trig(&generator, 0.0),
             generator,
         })
@@ -713,25 +763,37 @@ impl LoadedModel {
     }
 
     /// Flanks not yet in `nodes` whose contact gap at a face node is below `limit`.
+    /// The flanks that `screen` shows cannot have closed to `limit` since their last
+    /// search are not searched again.
     fn flanks_below(
         &self,
         setup: &MeshSetup,
         field: &dyn DisplacementField,
         nodes: &[ToothNode],
         limit: f64,
+        screen: &mut FlankScreen,
     ) -> Vec<ToothNode> {
+        let nz = self.face_nodes.len();
         let mut out = Vec::new();
         for k in 0..self.geometry.flexspline.z as usize {
-            for flank in Flank::BOTH {
+            for (f, flank) in Flank::BOTH.into_iter().enumerate() {
                 for (m, &z) in self.face_nodes.iter().enumerate() {
                     let node = ToothNode {
                         tooth: k,
                         flank,
                         hat: m,
                     };
-                    if !nodes.contains(&node)
-                        && self.gap_of(setup, &setup.pose(k, z, field).0, flank) < limit
-                    {
+                    if nodes.contains(&node) {
+                        continue;
+                    }
+                    let pose = setup.pose(k, z, field).0;
+                    let slot = (k * 2 + f) * nz + m;
+                    if self.screen_flanks && screen.clear_of(slot, &pose, limit) {
+                        continue;
+                    }
+                    let gap = self.gap_of(setup, &pose, flank);
+                    screen.record(slot, &pose, gap);
+                    if gap < limit {
                         out.push(node);
                     }
                 }
@@ -1019,6 +1081,7 @@ impl LoadedModel {
         let mut assembled: Option<(Vec<ToothNode>, Mat<f64>)> = None;
         // The field checked after a solve, when the next round starts from that state.
         let mut carried: Option<(Cached, f64)> = None;
+        let mut screen = FlankScreen::new(&self.geometry);
         for round in 1..=self.max_rounds {
             let (field, rim) = match carried.take() {
                 Some(c) => c,
@@ -1036,7 +1099,7 @@ impl LoadedModel {
             let setup = self.setup(psi, rim);
             // Candidates: current nodes plus every flank whose gap is small.
             if round == 1 || nodes.is_empty() {
-                let fresh = self.flanks_below(&setup, &field, &nodes, CANDIDATE_GAP);
+                let fresh = self.flanks_below(&setup, &field, &nodes, CANDIDATE_GAP, &mut screen);
                 for node in fresh {
                     nodes.push(node);
                     forces.push(0.0);
@@ -1146,7 +1209,7 @@ impl LoadedModel {
                 }
             }
             // Flanks that the new pose brings into overlap join.
-            let fresh = self.flanks_below(&setup, &field, &nodes, 0.0);
+            let fresh = self.flanks_below(&setup, &field, &nodes, 0.0, &mut screen);
             let joined = fresh.len();
             let settled = err < LINEAR_TOL && joined == 0;
             // The directions must be the gradients of the state they act in, or the

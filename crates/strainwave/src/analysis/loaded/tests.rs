@@ -239,3 +239,28 @@ fn frozen_gap_probe_gives_the_searched_gradient() {
         "loaded: {jumps} jumps, {in_mesh} in mesh"
     );
 }
+
+/// The flank screen only skips searches whose answer it knows: with and without it
+/// a cold solve and a warm step to the next angle give the same states, bit for bit
+/// (paper-1 at X_b = 4.34, reduced harmonics; and a quarter of the interference,
+/// where more flanks come and go between rounds).
+#[test]
+fn the_flank_screen_changes_nothing() {
+    for shift in ["gears.shift_circular=4.34", "gears.shift_circular=4.2"] {
+        let sets = [shift.to_string(), "numerics.harmonics=64".to_string()];
+        let d = crate::presets::find("paper-1")
+            .unwrap()
+            .load(&sets)
+            .unwrap()
+            .drive;
+        let mut model = LoadedModel::new(&d).unwrap();
+        let run = |model: &LoadedModel| {
+            let a = model.solve(0.3f64.to_radians(), 800.0, None).unwrap();
+            let b = model.solve(0.9f64.to_radians(), 800.0, Some(&a)).unwrap();
+            [a, b].map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.rounds))
+        };
+        let screened = run(&model);
+        model.screen_flanks = false;
+        assert_eq!(screened, run(&model), "{shift}");
+    }
+}
