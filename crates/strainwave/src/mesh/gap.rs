@@ -24,7 +24,7 @@ use crate::geometry::DriveGeometry;
 /// With the cam turning counter-clockwise and a positive output torque, the
 /// circular spline bears on the flank that faces +φ, whichever member is fixed:
 /// that is the working flank.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Flank {
     /// The +φ flank.
     Working,

@@ -3,6 +3,7 @@
 //! any angle (MODEL.md §3, the Fourier series of the shell).
 
 use std::cell::RefCell;
+use std::collections::HashMap;
 use std::rc::Rc;
 
 use super::LoadedModel;
@@ -12,22 +13,67 @@ use crate::flexspline::response::{
 };
 use crate::flexspline::revolution::RevolutionDeflection;
 use crate::mesh::field::{DisplacementField, MidSurface};
+use crate::mesh::gap::Flank;
 
 /// A displacement field that remembers the points it was asked for: within one
 /// linearisation round the same tooth sections are evaluated many times (both flanks,
 /// the finite differences, the quadrature of neighbouring hats), and the field checked
-/// after a solve is the reference of the next round.
+/// after a solve is the reference of the next round. It also remembers the contact
+/// gaps and gap linearisations of tooth sections in it (the hats of neighbouring face
+/// nodes share their quadrature points, and chord rounds ask again for the gaps the
+/// check of the last solve found); those depend on the mesh setup as well, which is
+/// the same wherever one field is used (the setup follows from the field's rim
+/// windup).
 pub(super) struct Cached<'a> {
     inner: LoadedField<'a>,
-    memo: std::cell::RefCell<std::collections::HashMap<(u64, u64), MidSurface>>,
+    memo: RefCell<HashMap<(u64, u64), MidSurface>>,
+    gaps: RefCell<HashMap<Section, f64>>,
+    points: RefCell<HashMap<Section, [f64; 5]>>,
 }
+
+/// A tooth section: tooth, flank and the bits of the face station z.
+type Section = (usize, Flank, u64);
 
 impl<'a> Cached<'a> {
     pub(super) fn new(inner: LoadedField<'a>) -> Self {
         Cached {
             inner,
             memo: Default::default(),
+            gaps: Default::default(),
+            points: Default::default(),
         }
+    }
+
+    /// The contact gap of tooth `tooth`'s `flank` at station z, from the memo or
+    /// `compute`.
+    pub(super) fn gap(
+        &self,
+        (tooth, flank, z): (usize, Flank, f64),
+        compute: impl FnOnce() -> f64,
+    ) -> f64 {
+        let key = (tooth, flank, z.to_bits());
+        if let Some(&g) = self.gaps.borrow().get(&key) {
+            return g;
+        }
+        let g = compute();
+        self.gaps.borrow_mut().insert(key, g);
+        g
+    }
+
+    /// The gap linearisation [g, ∂g/∂w, ∂g/∂v, ∂g/∂γ, ∂g/∂θ] of a tooth section, from
+    /// the memo or `compute`.
+    pub(super) fn point(
+        &self,
+        (tooth, flank, z): (usize, Flank, f64),
+        compute: impl FnOnce() -> [f64; 5],
+    ) -> [f64; 5] {
+        let key = (tooth, flank, z.to_bits());
+        if let Some(&p) = self.points.borrow().get(&key) {
+            return p;
+        }
+        let p = compute();
+        self.points.borrow_mut().insert(key, p);
+        p
     }
 }
 

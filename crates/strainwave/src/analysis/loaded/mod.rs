@@ -736,16 +736,15 @@ impl LoadedModel {
 
     /// Exact contact gap of a node ([`MeshSetup::contact_gap`], hat-weighted over its
     /// face hat).
-    fn node_gap(
-        &self,
-        setup: &MeshSetup,
-        field: &dyn DisplacementField,
-        node: ToothNode,
-    ) -> Option<f64> {
+    fn node_gap(&self, setup: &MeshSetup, field: &Cached, node: ToothNode) -> Option<f64> {
         let m = node.hat;
         let sum: f64 = hat_quadrature(&self.face_nodes, m)
             .iter()
-            .map(|&(z, w)| w * self.gap_of(setup, &setup.pose(node.tooth, z, field).0, node.flank))
+            .map(|&(z, w)| {
+                w * field.gap((node.tooth, node.flank, z), || {
+                    self.gap_of(setup, &setup.pose(node.tooth, z, field).0, node.flank)
+                })
+            })
             .sum();
         Some(sum / self.face_weights[m])
     }
@@ -813,16 +812,13 @@ impl LoadedModel {
     /// with the minimising flank point and the branches found there frozen
     /// ([`crate::mesh::gap::GapProbe`]): by the envelope theorem that is the gap's
     /// derivative, and it spares eight searches per quadrature point.
-    fn linearise(
-        &self,
-        setup: &MeshSetup,
-        field: &dyn DisplacementField,
-        node: ToothNode,
-    ) -> Option<Linear> {
+    fn linearise(&self, setup: &MeshSetup, field: &Cached, node: ToothNode) -> Option<Linear> {
         let from_major = setup.tooth_angles(node.tooth).1;
         let mut sum = [0.0; 5];
         for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
-            let point = self.point_linearisation(setup, field, node, z);
+            let point = field.point((node.tooth, node.flank, z), || {
+                self.point_linearisation(setup, field, node, z)
+            });
             for (acc, x) in sum.iter_mut().zip(point) {
                 *acc += k * x;
             }
