@@ -117,6 +117,7 @@ MESHES = {
     "coarse": Mesh("coarse", 4.0, 18, 1, 1),
     "main": Mesh("main", 2.0, 36, 2, 2),
     "fine-around": Mesh("fine-around", 2.0, 72, 2, 2),
+    "fine": Mesh("fine", 1.0, 72, 2, 2),
 }
 
 
@@ -192,8 +193,9 @@ class Cup(sr.Model):
 
 
 class Assembly:
-    def __init__(self, mesh: Mesh, rust: Rust):
+    def __init__(self, mesh: Mesh, rust: Rust, patch: tuple[float, float] = (PATCH_DZ, PATCH_DPHI)):
         self.mesh, self.rust = mesh, rust
+        self.patch_dz, self.patch_dphi = patch
         case = sr.Case("assembled", length=L, zb=ZB, arc_deg=10.0, over="face", ball="free")
         spec = sr.MeshSpec(dz=mesh.dz, nphi=mesh.nphi, nh1=mesh.nh1)
         m = Cup(case, spec, sr.DEFAULT_HUB, sr.DEFAULT_TPLATE, 1.0)
@@ -205,7 +207,8 @@ class Assembly:
         zz = sr.divisions([Z0_RING, ZB - PATCH_DZ, ZB, ZB + PATCH_DZ, Z1_RING], mesh.dz)
         rq, zq = sr.quad_lines(rr), sr.quad_lines(zz)
         self.ring_elems: list[list[int]] = []
-        self.ring_outer: list[int] = []  # element indices (in ring_elems) on r = 77.5
+        # faces parametrised (phi, z) in shape8 order: (element index, nodes, phi0, phi1, z0, z1)
+        self.ring_outer: list[tuple[int, list[int], float, float, float, float]] = []
         self.ring_inner: list[tuple[int, list[int], float, float, float, float]] = []
         for cz in range(len(zz) - 1):
             for ca in range(len(rr) - 1):
@@ -227,33 +230,47 @@ class Assembly:
                             n[(0, 0, 1)], n[(2, 0, 1)], n[(2, 2, 1)], n[(0, 2, 1)]]
                     idx = len(self.ring_elems)
                     self.ring_elems.append(conn)
+
+                    def face(i):
+                        return [n[(i, 0, 0)], n[(i, 2, 0)], n[(i, 2, 2)], n[(i, 0, 2)],
+                                n[(i, 1, 0)], n[(i, 2, 1)], n[(i, 1, 2)], n[(i, 0, 1)]]
+                    ext = (self.phis[j0], self.phis[j0 + 2], zz[cz], zz[cz + 1])
                     if ca == len(rr) - 2:
-                        self.ring_outer.append(idx)
+                        self.ring_outer.append((idx, face(2), *ext))
                     if ca == 0:
-                        # the inner face r = 74.5, parametrised (phi, z), shape8 order
-                        face = [n[(0, 0, 0)], n[(0, 2, 0)], n[(0, 2, 2)], n[(0, 0, 2)],
-                                n[(0, 1, 0)], n[(0, 2, 1)], n[(0, 1, 2)], n[(0, 0, 1)]]
-                        self.ring_inner.append((idx, face, self.phis[j0], self.phis[j0 + 2],
-                                                zz[cz], zz[cz + 1]))
+                        self.ring_inner.append((idx, face(0), *ext))
         self.ring_nodes = set(m.cyl) - self.flex_nodes
-        # bore faces: the rim's innermost elements
-        self.bore_faces = [i for i, conn in enumerate(m.elsets["RIM"])
-                           if abs(m.cyl[conn[0]][0] - R_BORE) < TOL]
-        # balls
-        self.balls = []  # (theta_deg, share, ground, ref, weights)
+        # the bore nodes that coincide with the ring's outer-face nodes
+        at: dict[tuple, int] = {}
+        for nid in self.flex_nodes:
+            r, p, z = m.cyl[nid]
+            if abs(r - R_BORE) < TOL:
+                at[(round(p, 9), round(z, 6))] = nid
+        # contact points: 3 x 3 Gauss points on every ring-outer / bore face pair
+        self.cpoints = []  # (ring nodes, bore nodes, shape values, area, phi, z, face index)
+        for fi, (_, fr, u0, u1, v0, v1) in enumerate(self.ring_outer):
+            fb = [at[(round(m.cyl[q][1], 9), round(m.cyl[q][2], 6))] for q in fr]
+            for gx, wx in GAUSS3:
+                for gy, wy in GAUSS3:
+                    area = wx * wy * 0.25 * (u1 - u0) * (v1 - v0) * R_BORE
+                    ph, z = 0.5 * (u0 + u1) + 0.5 * (u1 - u0) * gx, 0.5 * (v0 + v1) + 0.5 * (v1 - v0) * gy
+                    self.cpoints.append((fr, fb, sr.shape8(gx, gy), area, ph, z, fi))
+        # balls: an auxiliary node each (no *TRANSFORM), tied to the patch's mean u_r
+        self.balls = []  # (theta_deg, share, aux node, weights)
         for j in range(N_BALLS // 4 + 1):
             th = 15.0 * j
             share = 0.5 if j in (0, N_BALLS // 4) else 1.0
-            g = m.node(("ground", j), R_IN, math.radians(th), ZB)
-            rf = m.node(("ref", j), R_IN, math.radians(th), ZB)
-            self.balls.append((th, share, g, rf, self.patch_weights(th)))
+            aux = m.node(("ball", j), R_IN, math.radians(th), ZB)
+            self.balls.append((th, share, aux, self.patch_weights(th)))
+        self.caux = [m.node(("cp", i), R_BORE, c[4], c[5]) for i, c in enumerate(self.cpoints)]
+        self.aux_nodes = {b[2] for b in self.balls} | set(self.caux)
 
     def patch_weights(self, th: float) -> dict[int, float]:
         """Consistent nodal weights (summing to 1) of a uniform radial pressure over
-        |z - z_b| <= PATCH_DZ, |phi - theta| <= PATCH_DPHI (clipped to the quarter)."""
-        p0 = max(0.0, math.radians(th - PATCH_DPHI))
-        p1 = min(PI / 2, math.radians(th + PATCH_DPHI))
-        z0, z1 = ZB - PATCH_DZ, ZB + PATCH_DZ
+        |z - z_b| <= patch_dz, |phi - theta| <= patch_dphi (clipped to the quarter)."""
+        p0 = max(0.0, math.radians(th - self.patch_dphi))
+        p1 = min(PI / 2, math.radians(th + self.patch_dphi))
+        z0, z1 = ZB - self.patch_dz, ZB + self.patch_dz
         w: dict[int, float] = {}
         for _, face, u0, u1, v0, v1 in self.ring_inner:
             a0, a1 = max(u0, p0), min(u1, p1)
@@ -273,21 +290,31 @@ class Assembly:
         return {n: v / tot for n, v in w.items() if abs(v / tot) > 1e-12}
 
 
-def spring_table(share: float) -> list[tuple[float, float]]:
-    """(force, elongation) pairs: the elongation is delta = u_ground - u_ring (radial),
-    the force K delta^1.5 (times the share) for delta >= 0, zero below."""
-    pts = [(0.0, -1.0), (0.0, 0.0)]
-    d = 1e-6
-    while d < 2.0:
-        pts.append((share * K_BALL * d ** 1.5, d))
-        d *= 1.05
-    return pts
+GAUSS3 = [(-math.sqrt(0.6), 5.0 / 9.0), (0.0, 8.0 / 9.0), (math.sqrt(0.6), 5.0 / 9.0)]
 
 
-def write_deck(a: Assembly, path: Path, nlgeom: bool) -> dict[str, list[int]]:
+def _equation(terms: list[tuple[int, int, float]]) -> list[str]:
+    out = [str(len(terms))]
+    for s in range(0, len(terms), 4):
+        out.append(", ".join(f"{n}, {d}, {c:.12g}" for n, d, c in terms[s:s + 4]))
+    return out
+
+
+# the supports and the local DOFs (1 r, 2 phi, 3 z) they fix
+SUPPORTS = {"FSYM0": (2,), "FSYM90": (2,), "RSYM0": (2,), "RSYM90": (2,), "ROUND": (1, 2),
+            "ZFIX": (3,), "RZFIX": (3,)}
+
+
+def write_deck(a: Assembly, path: Path, k_balls: list[float], active: set[int],
+               contact: str = "penalty") -> dict[str, list[int]]:
+    """One linear solve: ball j is a linear spring of stiffness k_balls[j] (N/mm, the
+    quarter's share) from the patch's mean u_r to a ground moved by the cam, written as
+    a SPRING1 on an auxiliary node plus the force k g on it; the ring <-> bore contact is
+    a penalty at the active Gauss points (contact="penalty"), or ccx's own
+    surface-to-surface contact (contact="ccx", then the step is nonlinear)."""
     m = a.m
     out = [f"** strainwave assembled wave generator + flexspline, {a.mesh.label}, "
-           f"cam of `{a.rust.model}`"]
+           f"cam of `{a.rust.model}`, contact {contact}"]
     out.append("*NODE, NSET=NALL")
     for nid in sorted(m.cyl):
         r, p, z = m.cyl[nid]
@@ -304,22 +331,28 @@ def write_deck(a: Assembly, path: Path, nlgeom: bool) -> dict[str, list[int]]:
             out.append(f"{eid}, " + ", ".join(map(str, conn[:10])) + ",")
             out.append(", ".join(map(str, conn[10:])))
 
-    for name, conns in m.elsets.items():
-        elems(name, conns)
-    elems("RING", a.ring_elems)
-    out.append("*ELEMENT, TYPE=SPRING2, ELSET=BFULL")
-    half = []
-    for th, share, g, rf, _ in a.balls:
+    for name in m.elsets:
+        elems(name, m.elsets[name])
+    elems("RING", [e[:] for e in a.ring_elems])
+    springs: list[tuple[str, int, float]] = []  # (elset, node, k)
+    for j, (th, share, aux, _) in enumerate(a.balls):
+        if k_balls[j] > 0:
+            springs.append((f"BALL{j}", aux, k_balls[j]))
+    cp_used = sorted(active) if contact == "penalty" else []
+    for name, node, k in springs:
         eid += 1
-        if share < 1.0:
-            half.append((eid, g, rf))
-        else:
-            out.append(f"{eid}, {g}, {rf}")
-    out.append("*ELEMENT, TYPE=SPRING2, ELSET=BHALF")
-    out += [f"{e}, {g}, {rf}" for e, g, rf in half]
+        out.append(f"*ELEMENT, TYPE=SPRING1, ELSET={name}")
+        out.append(f"{eid}, {node}")
+    if cp_used:
+        out.append("*ELEMENT, TYPE=SPRING1, ELSET=CPEN")
+        for i in cp_used:
+            eid += 1
+            out.append(f"{eid}, {a.caux[i]}")
 
     cyl = m.cyl
     flex, ring = a.flex_nodes, a.ring_nodes
+    patch = sorted({n for b in a.balls for n in b[3]})
+    face_nodes = sorted({n for c in a.cpoints for n in c[0] + c[1]})
     sets: dict[str, list[int]] = {
         "GEN0": sorted(n for n in flex if abs(cyl[n][1]) < TOL and abs(cyl[n][0] - R) < TOL),
         "FSYM0": sorted(n for n in flex if abs(cyl[n][1]) < TOL),
@@ -331,33 +364,19 @@ def write_deck(a: Assembly, path: Path, nlgeom: bool) -> dict[str, list[int]]:
                        and abs(cyl[n][0] - R) < TOL),
         "RZFIX": sorted(n for n in ring if abs(cyl[n][2] - ZB) < TOL and abs(cyl[n][1]) < TOL
                         and abs(cyl[n][0] - R_BORE) < TOL),
-        "GROUND": [b[2] for b in a.balls],
-        "REF": [b[3] for b in a.balls],
-        "ROWS": sorted(n for n in flex | ring if abs(cyl[n][0] - R_BORE) < TOL
-                       and any(abs(cyl[n][2] - z) < TOL for z in ROWS)),
+        "PATCH": patch,
+        "FACES": face_nodes,
+        "AUX": sorted(a.aux_nodes),
     }
+    a.sets = sets
     for k, v in sets.items():
         out.append(f"*NSET, NSET={k}")
         out.append(sr._lines(v))
-    # (r, phi, z) at every node of the solids; the balls' ground and reference nodes get
-    # a rectangular system with x radial at theta_j instead: ccx 2.20 mishandles SPRING2
-    # on nodes in a cylindrical *TRANSFORM (NaN at 90 deg, see the docs page)
-    ball_nodes = {b[2] for b in a.balls} | {b[3] for b in a.balls}
+    # (r, phi, z) at every node of the solids; the auxiliary nodes stay global
     out.append("*NSET, NSET=NCYL")
-    out.append(sr._lines(sorted(set(cyl) - ball_nodes)))
+    out.append(sr._lines(sorted(set(cyl) - a.aux_nodes)))
     out.append("*TRANSFORM, NSET=NCYL, TYPE=C")
     out.append("0., 0., 0., 0., 0., 1.")
-    for j, (th, share, g, rf, _) in enumerate(a.balls):
-        c, s_ = math.cos(math.radians(th)), math.sin(math.radians(th))
-        out.append(f"*NSET, NSET=BALL{j}")
-        out.append(f"{g}, {rf}")
-        out.append(f"*TRANSFORM, NSET=BALL{j}, TYPE=R")
-        out.append(f"{c:.15g}, {s_:.15g}, 0., {-s_:.15g}, {c:.15g}, 0.")
-    # contact surfaces: ring outer faces S4 (slave), bore faces S6 (master)
-    out.append("*SURFACE, NAME=SRING, TYPE=ELEMENT")
-    out += [f"{first['RING'] + i}, S4" for i in a.ring_outer]
-    out.append("*SURFACE, NAME=SBORE, TYPE=ELEMENT")
-    out += [f"{first['RIM'] + i}, S6" for i in a.bore_faces]
     out.append("*MATERIAL, NAME=FS")
     out.append("*ELASTIC")
     out.append(f"{E_FS:.6g}, {NU_FS:.6g}")
@@ -367,42 +386,72 @@ def write_deck(a: Assembly, path: Path, nlgeom: bool) -> dict[str, list[int]]:
     for name in m.elsets:
         out.append(f"*SOLID SECTION, ELSET={name}, MATERIAL=FS")
     out.append("*SOLID SECTION, ELSET=RING, MATERIAL=BR")
-    for name, share in (("BFULL", 1.0), ("BHALF", 0.5)):
-        out.append(f"*SPRING, ELSET={name}, NONLINEAR")
-        out.append("1, 1")
-        out += [f"{f:.10e}, {d:.10e}" for f, d in spring_table(share)]
-    out.append("*SURFACE INTERACTION, NAME=SI")
-    out.append("*SURFACE BEHAVIOR, PRESSURE-OVERCLOSURE=LINEAR")
-    out.append(f"{PENALTY:.6g}, {SIGMA_INF:.6g}")
-    out.append("*CONTACT PAIR, INTERACTION=SI, TYPE=SURFACE TO SURFACE")
-    out.append("SRING, SBORE")
-    # the ball patches: u_r(ref) = sum w_i u_r(i)
+    for name, node, k in springs:
+        out.append(f"*SPRING, ELSET={name}")
+        out.append("1")
+        out.append(f"{k:.12g}")
+    if cp_used:
+        out.append("*SPRING, ELSET=CPEN")
+        out.append("1")
+        out.append("1.")
+    if contact == "ccx":
+        out.append("*SURFACE, NAME=SRING, TYPE=ELEMENT")
+        out += [f"{first['RING'] + f[0]}, S4" for f in a.ring_outer]
+        bore = [i for i, conn in enumerate(m.elsets["RIM"])
+                if abs(m.cyl[conn[0]][0] - R_BORE) < TOL]
+        out.append("*SURFACE, NAME=SBORE, TYPE=ELEMENT")
+        out += [f"{first['RIM'] + i}, S6" for i in bore]
+        out.append("*SURFACE INTERACTION, NAME=SI")
+        out.append("*SURFACE BEHAVIOR, PRESSURE-OVERCLOSURE=LINEAR")
+        out.append(f"{PENALTY:.6g}, {SIGMA_INF:.6g}")
+        out.append("*CONTACT PAIR, INTERACTION=SI, TYPE=SURFACE TO SURFACE")
+        out.append("SRING, SBORE")
     out.append("*EQUATION")
-    for th, share, g, rf, w in a.balls:
-        terms = [(rf, 1, 1.0)] + [(n, 1, -v) for n, v in sorted(w.items())]
-        out.append(str(len(terms)))
-        for s in range(0, len(terms), 4):
-            out.append(", ".join(f"{n}, {d}, {c:.12g}" for n, d, c in terms[s:s + 4]))
+    # balls: u_x(aux) = sum w_i u_r(i) over the patch
+    for j, (th, share, aux, w) in enumerate(a.balls):
+        if k_balls[j] > 0:
+            out += _equation([(aux, 1, 1.0)] + [(n, 1, -v) for n, v in sorted(w.items())])
+    # contact points: u_x(aux) = s (gap), gap = sum N_i (u_r(bore_i) - u_r(ring_i)),
+    # s = sqrt(penalty * area), so the unit spring stores penalty * area * gap^2 / 2
+    for i in cp_used:
+        fr, fb, nn, area, _, _, _ = a.cpoints[i]
+        sc = math.sqrt(PENALTY * area)
+        terms = [(a.caux[i], 1, 1.0)]
+        terms += [(q, 1, -sc * v) for q, v in zip(fb, nn) if abs(v) > 1e-14]
+        terms += [(q, 1, sc * v) for q, v in zip(fr, nn) if abs(v) > 1e-14]
+        out += _equation(terms)
     out.append("*BOUNDARY")
     out += ["FSYM0, 2, 2", "FSYM90, 2, 2", "RSYM0, 2, 2", "RSYM90, 2, 2",
-            "ROUND, 1, 2", "ZFIX, 3, 3", "RZFIX, 3, 3", "GROUND, 1, 3", "REF, 2, 3"]
-    out.append("*STEP" + (", NLGEOM" if nlgeom else "") + ", INC=1000")
-    out.append("*STATIC")
-    out.append("0.25, 1., 1e-5, 0.5")
-    out.append("*BOUNDARY")
-    for th, share, g, rf, w in a.balls:
-        out.append(f"{g}, 1, 1, {a.rust.cam(th):.12g}")
-    out.append("*NODE PRINT, NSET=GEN0, GLOBAL=YES")
-    out.append("U")
-    out.append("*NODE PRINT, NSET=ROWS, GLOBAL=YES")
-    out.append("U")
-    out.append("*NODE PRINT, NSET=REF, GLOBAL=YES")
-    out.append("U")
-    for k in ("GROUND", "FSYM0", "FSYM90", "RSYM0", "RSYM90", "ROUND", "ZFIX", "RZFIX"):
-        out.append(f"*NODE PRINT, NSET={k}, GLOBAL=YES, TOTALS=YES")
-        out.append("RF")
-    out.append("*CONTACT PRINT")
-    out.append("CDIS, CSTR")
+            "ROUND, 1, 2", "ZFIX, 3, 3", "RZFIX, 3, 3", "AUX, 2, 3"]
+    used = {node for _, node, _ in springs} | {a.caux[i] for i in cp_used}
+    idle = sorted(a.aux_nodes - used)
+    if idle:
+        out.append("*NSET, NSET=IDLE")
+        out.append(sr._lines(idle))
+        out.append("*BOUNDARY")
+        out.append("IDLE, 1, 1")
+    if contact == "ccx":
+        out.append("*STEP, INC=1000")
+        out.append("*STATIC")
+        out.append("0.25, 1., 1e-5, 0.5")
+    else:
+        out.append("*STEP")
+        out.append("*STATIC")
+    if springs:
+        out.append("*CLOAD")
+        for j, (th, share, aux, _) in enumerate(a.balls):
+            if k_balls[j] > 0:
+                out.append(f"{aux}, 1, {k_balls[j] * a.rust.cam(th):.12g}")
+    for k in ("GEN0", "PATCH", "FACES", "AUX"):
+        out.append(f"*NODE PRINT, NSET={k}, GLOBAL=YES")
+        out.append("U")
+    out.append("*NSET, NSET=SUPP")
+    out.append(sr._lines(sorted(set().union(*(sets[k] for k in SUPPORTS)))))
+    out.append("*NODE PRINT, NSET=SUPP, GLOBAL=YES")
+    out.append("RF")
+    if contact == "ccx":
+        out.append("*CONTACT PRINT")
+        out.append("CSTR")
     out.append("*END STEP")
     path.write_text("\n".join(out) + "\n")
     return sets
@@ -413,15 +462,15 @@ def write_deck(a: Assembly, path: Path, nlgeom: bool) -> dict[str, list[int]]:
 # --------------------------------------------------------------------------------------
 def read_last(path: Path) -> dict[tuple[str, str], list[list[float]]]:
     """The blocks of the last increment of a .dat: (kind, set) -> rows of numbers.
-    kind: displacements | forces | contact stress | relative contact displacement."""
+    kind: displacements | forces | total force | contact stress."""
     blocks: dict[tuple[str, str], list[list[float]]] = {}
     cur = None
     for line in path.read_text().splitlines():
         st = line.strip()
         if not st:
             continue
-        mo = re.match(r"(displacements|forces|total force|contact stress|relative contact "
-                      r"displacement) \(.*?\) for (?:set (\S+)|all contact elements)", st)
+        mo = re.match(r"(displacements|forces|total force|contact stress) \(.*?\) for "
+                      r"(?:set (\S+)|all contact elements)", st)
         if mo:
             key = (mo.group(1), mo.group(2) or "contact")
             blocks[key] = []
@@ -439,22 +488,21 @@ def read_last(path: Path) -> dict[tuple[str, str], list[list[float]]]:
 class Result:
     mesh: Mesh
     model: str  # the Rust model whose cam was used
-    seconds: float
+    seconds: float  # ccx seconds, all passes
     reused: bool
     n_nodes: int
     n_elem: int
-    increments: int
-    iterations: int
+    passes: int
+    history: list[dict]  # per pass: changed contact points, largest ball-law mismatch
     w: list[tuple[float, float]]  # (z, w) on phi = 0, mid-surface
-    balls: list[dict]  # theta, share, delta (mm), P from the law (full ball), P from ccx
-    gap: dict[float, list[tuple[float, float]]]  # row z -> (phi deg, bore u_r - ring u_r)
+    balls: list[dict]  # theta, share, k, delta (mm), P = k delta / share (full ball), law
     press: dict[float, list[tuple[float, float]]]  # row z -> (phi deg, mean face pressure)
-    line_load: list[tuple[float, float]]  # (phi deg, N per mm of the bore's arc)
-    contact_x: float  # x resultant of the contact pressure on the ring (quarter)
-    balls_x: float  # x resultant of the ball forces on the ring (quarter)
-    ring_axial: float  # axial reaction at the ring's one u_z node
-    diaphragm: tuple[float, float, float]  # reactions of the round section (x, y, z)
+    statics: dict[str, tuple[float, float, float]]
     max_pen: float  # largest penetration (mm)
+    converged: bool
+    patch: tuple[float, float]
+    cp_state: list = field(default_factory=list)  # (phi, z, active) per contact point
+    ccx_check: "dict | None" = None  # ccx's own contact with the converged springs
 
     def w_at(self, z: float) -> float:
         return sr.Result.w_at(self, z)  # type: ignore[arg-type]
@@ -466,121 +514,207 @@ class Result:
     def ball(self, th: float) -> dict:
         return next(b for b in self.balls if abs(b["theta"] - th) < 1e-9)
 
-    def lift_off(self, z: float, thresh: float = 1e-5) -> list[tuple[float, float]]:
-        """phi intervals (deg, within the quarter) where the gap exceeds thresh mm; ends
-        at the first and last lifted node."""
-        out, start, prev = [], None, None
-        for p, g in self.gap[z]:
-            if g > thresh:
-                if start is None:
-                    start = p
-                prev = p
-            elif start is not None:
-                out.append((start, prev))
-                start = None
-        if start is not None:
-            out.append((start, prev))
-        return out
+
+MAX_PASSES = 40
+BALL_TOL = 1e-3  # the ball loads: |k delta - K delta^1.5| / largest load, and their change
 
 
-def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool) -> Result:
-    a = Assembly(mesh, rust)
-    job = f"asm_{mesh.name}_{rust.model}"
-    inp = workdir / f"{job}.inp"
-    new = workdir / f"{job}.new"
-    write_deck(a, new, nlgeom=False)
+def initial_stiffness(a: Assembly) -> list[float]:
+    """A starting guess from the Rust model's loads: k = share K^(2/3) P^(1/3), the
+    secant stiffness at the model's approach; unloaded balls start without a spring."""
+    ks = []
+    for th, share, _, _ in a.balls:
+        p = a.rust.ball_load(th)
+        ks.append(share * K_BALL ** (2 / 3) * p ** (1 / 3) if p > 0 else 0.0)
+    return ks
+
+
+def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
+          patch: tuple[float, float] = (PATCH_DZ, PATCH_DPHI), tag: str = "",
+          ccx_contact_check: bool = False, start: "Result | None" = None,
+          budget: float = float("inf")) -> Result:
+    """The fixed point: each pass is a linear ccx solve with the balls' secant springs
+    and the contact points of the last pass active; then k_j = share K^(2/3) P_j^(1/3)
+    (the secant of the law at the approach that P_j needs, which is the stiff-spring
+    limit of the fixed point and converges in a few passes), a point is active where
+    the gap closed. Stops when the active set is unchanged and k delta matches the law
+    to BALL_TOL of the largest load. `start`: a converged result (another mesh or cam)
+    whose springs and contact state (nearest point) start the iteration; otherwise the
+    Rust model's loads and a fully closed contact."""
+    a = Assembly(mesh, rust, patch)
+    cyl = a.m.cyl
+    job0 = f"asm_{mesh.name}_{rust.model}{tag}"
+    if start is None:
+        ks = initial_stiffness(a)
+        active = set(range(len(a.cpoints)))
+    else:
+        ks = [b["k"] for b in start.balls]
+        active = set()
+        for i, c in enumerate(a.cpoints):
+            near = min(start.cp_state,
+                       key=lambda q: (R_BORE * (q[0] - c[4])) ** 2 + (q[1] - c[5]) ** 2)
+            if near[2]:
+                active.add(i)
+    history = []
+    total, all_reused = 0.0, True
+    converged = False
+    for it in range(1, MAX_PASSES + 1):
+        job = f"{job0}_p{it:02d}"
+        dt, reused = _run(a, workdir, job, ks, active, reuse)
+        total += dt
+        all_reused &= reused
+        blk = read_last(workdir / f"{job}.dat")
+        ev = evaluate(a, blk, ks, active)
+        pmax = max(max(b["p"] for b in ev["balls"]), 1e-9)
+        mism = max(abs(b["p"] - b["law"]) for b in ev["balls"]) / pmax
+        new_active = {i for i, g in enumerate(ev["gaps"]) if g < 0.0}
+        changed = len(new_active ^ active)
+        history.append({"pass": it, "changed": changed, "mismatch": mism, "seconds": dt,
+                        "loads": [b["p"] for b in ev["balls"]]})
+        print(f"    pass {it}: {dt:.0f} s{' (reused)' if reused else ''}, contact points "
+              f"changed {changed}, ball-law mismatch {100 * mism:.3f} %", file=sys.stderr,
+              flush=True)
+        if changed == 0 and mism <= BALL_TOL:
+            converged = True
+            break
+        new_ks = []
+        for (th, share, _, _), b, k in zip(a.balls, ev["balls"], ks):
+            if b["delta"] <= 0:
+                new_ks.append(0.0)
+            elif k <= 0 or b["p"] <= 0:
+                new_ks.append(share * K_BALL * b["delta"] ** 0.5)
+            else:
+                new_ks.append(share * K_BALL ** (2 / 3) * b["p"] ** (1 / 3))
+        ks, active = new_ks, new_active
+        if total > budget:
+            print(f"    stopped: {total:.0f} ccx seconds > the budget {budget:.0f}",
+                  file=sys.stderr, flush=True)
+            break
+    if ccx_contact_check:
+        # ccx's own contact with the converged ball springs: checks the penalty contact
+        job = f"{job0}_ccxcontact"
+        dt, reused = _run(a, workdir, job, ks, active, reuse, contact="ccx")
+        blk = read_last(workdir / f"{job}.dat")
+        evc = evaluate(a, blk, ks, set())
+        evc["seconds"], evc["reused"] = dt, reused
+        evc["contact_x"] = _ccx_contact_resultant(a, blk)
+        history.append({"ccx_contact": evc})
+    res = Result(mesh, rust.model, total, all_reused, len(cyl) - len(a.aux_nodes),
+                 sum(len(v) for v in a.m.elsets.values()) + len(a.ring_elems),
+                 len([h for h in history if "pass" in h]), history, ev["w"], ev["balls"],
+                 ev["press"], ev["statics"], ev["max_pen"], converged, patch)
+    res.cp_state = [(c[4], c[5], i in active) for i, c in enumerate(a.cpoints)]
+    res.ccx_check = next((h["ccx_contact"] for h in history if "ccx_contact" in h), None)
+    return res
+
+
+def _run(a: Assembly, workdir: Path, job: str, ks, active, reuse: bool,
+         contact: str = "penalty") -> tuple[float, bool]:
+    inp, new = workdir / f"{job}.inp", workdir / f"{job}.new"
+    write_deck(a, new, ks, active, contact)
     log, secs = workdir / f"{job}.log", workdir / f"{job}.seconds"
     if (reuse and inp.exists() and inp.read_text() == new.read_text() and log.exists()
             and "Job finished" in log.read_text() and secs.exists()):
         new.unlink()
-        dt, reused = float(secs.read_text()), True
-    else:
-        new.replace(inp)
-        dt, reused = sr.run_ccx(job, workdir), False
-        secs.write_text(f"{dt:.1f}\n")
-    blk = read_last(workdir / f"{job}.dat")
-    cyl = a.m.cyl
-    # iterations from the .sta
-    incs, iters = 0, 0
-    sta = workdir / f"{job}.sta"
-    if sta.exists():
-        for line in sta.read_text().splitlines():
-            v = line.split()
-            if len(v) == 7 and v[0].isdigit():
-                incs += 1
-                iters += int(v[3])
+        return float(secs.read_text()), True
+    new.replace(inp)
+    dt = sr.run_ccx(job, workdir)
+    secs.write_text(f"{dt:.1f}\n")
+    return dt, False
 
-    def disp(setname: str) -> dict[int, tuple]:
-        return {int(r[0]): tuple(r[1:4]) for r in blk[("displacements", setname)]}
 
-    def radial(nid: int, u: tuple) -> float:
-        p = cyl[nid][1]
-        return u[0] * math.cos(p) + u[1] * math.sin(p)
-
-    u0 = disp("GEN0")
-    w = sorted((cyl[n][2], radial(n, u)) for n, u in u0.items())
-    # balls: delta from the displacements, the force from the law and from ccx's RF
-    uref = disp("REF")
-    rf_ground = {int(r[0]): r[1:4] for r in blk[("forces", "GROUND")]}
-    balls, bx = [], 0.0
-    for th, share, g, rf, _ in a.balls:
-        delta = rust.cam(th) - radial(rf, uref[rf])
-        p_law = K_BALL * max(delta, 0.0) ** 1.5
-        # ccx prints the ground node's reaction in its local (r, phi, z) system
-        p_ccx = rf_ground[g][0] / share
-        balls.append({"theta": th, "share": share, "delta": delta, "p_law": p_law,
-                      "p_ccx": p_ccx})
-        bx += share * p_ccx * math.cos(math.radians(th))
-    # gap between coincident bore and ring nodes on the rows
-    urow = disp("ROWS")
-    pairs: dict[tuple, dict[str, float]] = {}
-    for n, u in urow.items():
-        r, p, z = cyl[n]
-        key = (round(math.degrees(p), 6), round(z, 6))
-        pairs.setdefault(key, {})["ring" if n in a.ring_nodes else "bore"] = radial(n, u)
-    gap: dict[float, list] = {z: [] for z in ROWS}
-    for (p, z), d in sorted(pairs.items()):
-        if "ring" in d and "bore" in d:
-            gap[z].append((p, d["bore"] - d["ring"]))
-    # contact pressure per slave face (mean over its points)
+def _ccx_contact_resultant(a: Assembly, blk) -> float:
+    """x resultant (N) of ccx's contact pressure on the ring's outer faces, from the
+    element pressures of *CONTACT PRINT (mean over the slave face's points)."""
     first_ring = sum(len(v) for v in a.m.elsets.values()) + 1
     face_p: dict[int, list[float]] = {}
     for row in blk.get(("contact stress", "contact"), []):
         if len(row) >= 3:
             face_p.setdefault(int(row[0]), []).append(row[2])
-    max_pen = 0.0
-    for row in blk.get(("relative contact displacement", "contact"), []):
-        if len(row) >= 3:
-            max_pen = max(max_pen, -row[2])
-    press: dict[float, list] = {z: [] for z in ROWS}
-    cols: dict[float, float] = {}
     cx = 0.0
-    for idx in a.ring_outer:
-        conn = a.ring_elems[idx]
+    for idx, _, p0, p1, z0, z1 in a.ring_outer:
         pv = face_p.get(first_ring + idx)
         pm = sum(pv) / len(pv) if pv else 0.0
-        p0, p1 = cyl[conn[0]][1], cyl[conn[3]][1]
-        z0, z1 = cyl[conn[0]][2], cyl[conn[4]][2]
-        pc = 0.5 * (p0 + p1)
-        cols[round(math.degrees(pc), 6)] = cols.get(round(math.degrees(pc), 6), 0.0) + pm * (z1 - z0)
-        # the resultant on the ring: inward pressure on its outer face
         cx -= pm * R_BORE * (math.sin(p1) - math.sin(p0)) * (z1 - z0)
+    return cx
+
+
+def evaluate(a: Assembly, blk, ks: list[float], active: set[int]) -> dict:
+    cyl = a.m.cyl
+
+    def disp(setname: str) -> dict[int, tuple]:
+        return {int(r[0]): tuple(r[1:4]) for r in blk[("displacements", setname)]}
+
+    def ur(nid: int, u: tuple) -> float:
+        p = cyl[nid][1]
+        return u[0] * math.cos(p) + u[1] * math.sin(p)
+
+    w = sorted((cyl[n][2], ur(n, u)) for n, u in disp("GEN0").items())
+    up = {n: ur(n, u) for n, u in disp("PATCH").items()}
+    uaux = {n: u[0] for n, u in disp("AUX").items()}
+    balls = []
+    fb = [0.0, 0.0]
+    for (th, share, aux, wts), k in zip(a.balls, ks):
+        # the patch's mean u_r: the auxiliary node's x where the equation is active (7
+        # digits of itself), from the patch nodes otherwise
+        u_ref = uaux[aux] if k > 0 else sum(v * up[n] for n, v in wts.items())
+        delta = a.rust.cam(th) - u_ref
+        pq = k * delta  # the force the quarter's ring receives from this ball
+        balls.append({"theta": th, "share": share, "k": k, "delta": delta,
+                      "p": pq / share + 0.0, "law": K_BALL * max(delta, 0.0) ** 1.5})
+        for n, v in wts.items():  # on the ring: radial at each patch node
+            fb[0] += pq * v * math.cos(cyl[n][1])
+            fb[1] += pq * v * math.sin(cyl[n][1])
+    uf = {n: ur(n, u) for n, u in disp("FACES").items()}
+    gaps, fc = [], [0.0, 0.0]
+    pts_p: dict[int, list[float]] = {}
+    max_pen = 0.0
+    for i, (fr, fbn, nn, area, ph, z, fi) in enumerate(a.cpoints):
+        if i in active:  # the auxiliary node holds sqrt(penalty area) gap, 7 digits of it
+            g = uaux[a.caux[i]] / math.sqrt(PENALTY * area)
+        else:
+            g = sum(v * (uf[q] - uf[r]) for q, r, v in zip(fbn, fr, nn))
+        gaps.append(g)
+        p = PENALTY * (-g) if i in active else 0.0  # compressive pressure, MPa
+        if i in active:
+            max_pen = max(max_pen, -g)
+        pts_p.setdefault(fi, []).append(p)
+        fc[0] -= p * area * math.cos(ph)  # on the ring: inward
+        fc[1] -= p * area * math.sin(ph)
+    press: dict[float, list] = {z: [] for z in ROWS}
+    for fi, (_, _, p0, p1, z0, z1) in enumerate(a.ring_outer):
+        pm = sum(pts_p[fi]) / len(pts_p[fi])
         for z in ROWS:
             if z0 - TOL <= z <= z1 + TOL:
-                press[z].append((math.degrees(pc), pm))
+                press[z].append((math.degrees(0.5 * (p0 + p1)), pm))
     for z in ROWS:  # faces on both sides of a row boundary: average them
         merged: dict[float, list[float]] = {}
         for p, v in press[z]:
             merged.setdefault(round(p, 6), []).append(v)
         press[z] = sorted((p, sum(v) / len(v)) for p, v in merged.items())
-    line_load = sorted(cols.items())
-    rz = [r for r in blk[("forces", "RZFIX")]]
-    rd = [r for r in blk[("forces", "ROUND")]]
-    dia = tuple(sum(r[k] for r in rd) for k in (1, 2, 3))
-    return Result(mesh, rust.model, dt, reused, len(cyl),
-                  sum(len(v) for v in a.m.elsets.values()) + len(a.ring_elems),
-                  incs, iters, w, balls, gap, press, line_load, cx, bx,
-                  sum(r[3] for r in rz), dia, max_pen)
+
+    # support reactions: each node's RF (global) resolved on (r, phi, z), only the DOFs
+    # its supports fix (the others carry the equations' forces), summed per part
+    fixed: dict[int, set[int]] = {}
+    for k, dofs in SUPPORTS.items():
+        for n in a.sets[k]:
+            fixed.setdefault(n, set()).update(dofs)
+    sup = {"ring": [0.0, 0.0, 0.0], "flexspline": [0.0, 0.0, 0.0]}
+    for row in blk[("forces", "SUPP")]:
+        n = int(row[0])
+        c, s_ = math.cos(cyl[n][1]), math.sin(cyl[n][1])
+        loc = (row[1] * c + row[2] * s_, -row[1] * s_ + row[2] * c, row[3])
+        keep = [loc[d - 1] if d in fixed[n] else 0.0 for d in (1, 2, 3)]
+        part = sup["ring" if n in a.ring_nodes else "flexspline"]
+        part[0] += keep[0] * c - keep[1] * s_
+        part[1] += keep[0] * s_ + keep[1] * c
+        part[2] += keep[2]
+    statics = {"balls on ring": (fb[0], fb[1], 0.0), "contact on ring": (fc[0], fc[1], 0.0),
+               "ring supports": tuple(sup["ring"]),
+               "contact on flexspline": (-fc[0], -fc[1], 0.0),
+               "flexspline supports": tuple(sup["flexspline"])}
+    return {"w": w, "balls": balls, "gaps": gaps, "press": press, "statics": statics,
+            "max_pen": max_pen}
 
 
 # --------------------------------------------------------------------------------------
@@ -620,15 +754,32 @@ def face_lift(res: Result, z: float) -> list[tuple[float, float]]:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--workdir")
-    ap.add_argument("--no-doc", action="store_true")
-    ap.add_argument("--strainwave")
-    ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--meshes", default="coarse,main",
-                    help="comma-separated meshes to solve (coarse, main, fine-around)")
-    ap.add_argument("--reuse", action="store_true", help="with --workdir: reuse a "
-                    "finished ccx result whose deck is unchanged")
+    ap = argparse.ArgumentParser(
+        description=__doc__.split("\n")[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="Meshes: " + "; ".join(f"{m.name}: {m.label}" for m in MESHES.values()))
+    ap.add_argument("--workdir", help="keep decks and ccx output here (default: a "
+                    "temporary directory, removed afterwards); finished solves whose deck "
+                    "is unchanged are reused")
+    ap.add_argument("--no-reuse", action="store_true", help="solve again even if a "
+                    "finished solve of the identical deck is in --workdir")
+    ap.add_argument("--no-doc", action="store_true",
+                    help="do not rewrite docs/validation-assembled.md")
+    ap.add_argument("--strainwave", help="the strainwave binary (default "
+                    "target/release/strainwave)")
+    ap.add_argument("--mesh", "--meshes", dest="meshes", default="coarse,main,fine",
+                    help="comma-separated meshes, coarse to fine (default coarse,main,fine)")
+    ap.add_argument("--quick", action="store_true", help="the coarse mesh only, no "
+                    "side studies")
+    ap.add_argument("--sm-mesh", default="main", help="mesh of the FE run with the "
+                    "semi-momentless model's cam ('none' to skip; default main)")
+    ap.add_argument("--patch-mesh", default="main", help="mesh of the ball-patch size "
+                    "study ('none' to skip; default main)")
+    ap.add_argument("--ccx-contact-mesh", default="coarse", help="mesh of the cross-check "
+                    "with ccx's own contact ('none' to skip; default coarse)")
+    ap.add_argument("--budget", type=float, default=2400.0, help="stop a mesh's fixed "
+                    "point after this many ccx seconds (reported as not converged; "
+                    "default 2400)")
     opts = ap.parse_args()
     if shutil.which("ccx") is None:
         print("error: CalculiX `ccx` not found (apt-get install calculix-ccx)", file=sys.stderr)
@@ -636,8 +787,15 @@ def main() -> int:
     repo = Path(__file__).resolve().parents[2]
     exe = opts.strainwave or str(repo / "target" / "release" / "strainwave")
     if not Path(exe).exists():
-        print(f"error: {exe} not found (cargo build --release)", file=sys.stderr)
+        print(f"error: {exe} not found (cargo build --release -p strainwave-cli)",
+              file=sys.stderr)
         return 2
+    if opts.quick:
+        opts.meshes, opts.sm_mesh, opts.patch_mesh = "coarse", "none", "none"
+    names = [x for x in opts.meshes.split(",") if x]
+    for n in names:
+        if n not in MESHES:
+            ap.error(f"unknown mesh {n} (choose from {', '.join(MESHES)})")
     if opts.workdir:
         workdir = Path(opts.workdir).resolve()
         workdir.mkdir(parents=True, exist_ok=True)
@@ -645,17 +803,36 @@ def main() -> int:
     else:
         workdir = Path(tempfile.mkdtemp(prefix="strainwave-assembled-ccx-"))
         cleanup = True
+    reuse = not opts.no_reuse
     t0 = time.perf_counter()
     rust = {m: run_rust(exe, m) for m in MODELS}
     results: dict[str, Result] = {}
+    side: dict[str, Result] = {}
     missing: list[str] = []
     try:
-        for name in [x for x in opts.meshes.split(",") if x]:
-            print(f"  solving {name} ...", file=sys.stderr, flush=True)
+        prev = None
+        for name in names:
+            print(f"  solving {name} (cam of revolution) ...", file=sys.stderr, flush=True)
             try:
-                results[name] = solve(MESHES[name], rust["revolution"], workdir, opts.reuse)
+                results[name] = solve(MESHES[name], rust["revolution"], workdir, reuse,
+                                      ccx_contact_check=(name == opts.ccx_contact_mesh),
+                                      start=prev, budget=opts.budget)
+                prev = results[name]
             except (RuntimeError, KeyError, OSError) as exc:
                 missing.append(f"mesh {name}: {str(exc).splitlines()[0]}")
+                continue
+            if name == opts.sm_mesh:
+                print(f"  solving {name} (cam of semi-momentless) ...", file=sys.stderr,
+                      flush=True)
+                side["sm"] = solve(MESHES[name], rust["semi-momentless"], workdir, reuse,
+                                   start=results[name], budget=opts.budget)
+            if name == opts.patch_mesh:
+                for key, patch in PATCH_STUDY.items():
+                    print(f"  solving {name} with the patch {key} ...", file=sys.stderr,
+                          flush=True)
+                    side[key] = solve(MESHES[name], rust["revolution"], workdir, reuse,
+                                      patch=patch, tag=f"_patch{key}", start=results[name],
+                                      budget=opts.budget)
     finally:
         if cleanup:
             shutil.rmtree(workdir, ignore_errors=True)
@@ -663,9 +840,9 @@ def main() -> int:
     if not results:
         print("no FE result", file=sys.stderr)
         return 1
-    best = results.get("main") or results.get("coarse") or next(iter(results.values()))
+    best = results[list(results)[-1]]
     warnings: list[str] = []
-    text = render(results, best, rust, t_total, missing, warnings)
+    text = render(results, best, side, rust, t_total, missing, warnings)
     print(text)
     if not opts.no_doc:
         (repo / "docs" / "validation-assembled.md").write_text(text)
@@ -675,43 +852,62 @@ def main() -> int:
     return 1 if warnings else 0
 
 
-def render(results, best: Result, rust, t_total, missing, warnings) -> str:
+# the ball-patch study: (half-width in z mm, half-angle deg)
+PATCH_STUDY = {"small": (1.0, 1.25), "large": (4.0, 5.0)}
+
+
+def vec(v) -> str:
+    return "(" + ", ".join(f"{x:.2f}" for x in v[:2]) + ")"
+
+
+def render(results, best: Result, side, rust, t_total, missing, warnings) -> str:
     rev, sm = rust["revolution"], rust["semi-momentless"]
+    fe_sm = side.get("sm")
     scale = sm.amplitude / rev.amplitude
-    thetas = [b["theta"] for b in best.balls]
+    loaded = [b for b in best.balls if b["p"] > 0.05 * max(x["p"] for x in best.balls)]
+
+    def rel(x, ref):
+        return sr.pct(x, ref, 1) if abs(ref) > 1e-9 else ("0 = 0" if abs(x) < 1e-9 else "-")
     # readings table
     rows = []
 
-    def line(label, fe, r_rev, r_sm, fmt="{:.4f}"):
-        def rel(x, ref):
-            return sr.pct(x, ref, 1) if abs(ref) > 1e-9 else ("0 = 0" if abs(x) < 1e-9 else "-")
+    def line(label, fe, r_rev, fe2, r_sm, fmt="{:.4f}"):
         rows.append([label, fmt.format(fe), fmt.format(r_rev), rel(r_rev, fe),
-                     fmt.format(r_sm), rel(r_sm, fe * scale)])
-    line("w(z = 0), φ = 0, mm", best.w0, rev.w(0.0), sm.w(0.0))
-    line("w(z_b = 15), φ = 0, mm", best.w_at(ZB), rev.w(ZB), sm.w(ZB))
-    line("w(z = 30), φ = 0, mm", best.w_at(30.0), rev.w(30.0), sm.w(30.0))
+                     fmt.format(fe2), fmt.format(r_sm), rel(r_sm, fe2)])
+    sm_fe = fe_sm if fe_sm is not None else None
+    for lab, z in (("w(z = 0), φ = 0, mm", 0.0), (f"w(z_b = {ZB:g}), φ = 0, mm", ZB),
+                   ("w(z = 30), φ = 0, mm", 30.0)):
+        line(lab, best.w_at(z), rev.w(z), sm_fe.w_at(z) if sm_fe else best.w_at(z) * scale,
+             sm.w(z))
     for b in best.balls:
-        line(f"ball at {b['theta']:g}°, N (law of δ)", b["p_law"], rev.ball_load(b["theta"]),
-             sm.ball_load(b["theta"]), "{:.1f}")
-    t_main = sr.fmt_table(["reading", f"FE ({best.mesh.name})", "revolution", "rev vs FE",
-                           "semi-momentless", "s-m vs FE×A ratio"], rows)
-    # acceptance
+        th = b["theta"]
+        line(f"ball at {th:g}°, N", b["p"], rev.ball_load(th),
+             sm_fe.ball(th)["p"] if sm_fe else b["p"] * scale, sm.ball_load(th), "{:.1f}")
+    sm_head = (f"FE, s-m cam ({fe_sm.mesh.name})" if fe_sm else "FE × A ratio (scaled, no run)")
+    t_main = sr.fmt_table(["reading", f"FE, revolution cam ({best.mesh.name})", "revolution",
+                           "rev vs FE", sm_head, "semi-momentless", "s-m vs FE"], rows)
+    # acceptance (revolution model against FE on the finest mesh)
     dw = rev.w(0.0) / best.w0 - 1
-    pmax = max(best.balls, key=lambda b: b["p_law"])
-    big = [b for b in best.balls if b["p_law"] > 0.05 * pmax["p_law"]]
-    dp = max(abs(rev.ball_load(b["theta"]) / b["p_law"] - 1) for b in big)
-    ok = abs(dw) <= ACCEPT and dp <= ACCEPT
+    devs = {b["theta"]: rev.ball_load(b["theta"]) / b["p"] - 1 for b in loaded}
+    dp_th = max(devs, key=lambda t: abs(devs[t]))
+    dp = devs[dp_th]
+    zero_ok = all(rev.ball_load(b["theta"]) == 0.0 for b in best.balls if b["p"] <= 0.0)
+    ok_w, ok_p = abs(dw) <= ACCEPT, abs(dp) <= ACCEPT and zero_ok
+    ok = ok_w and ok_p
     if not ok:
-        warnings.append(f"acceptance (5 %): revolution w(front) {100 * dw:+.1f} %, "
-                        f"largest ball-load deviation {100 * dp:.0f} %")
+        warnings.append(f"acceptance (5 %): revolution w(front) {100 * dw:+.2f} %, largest "
+                        f"ball-load deviation {100 * dp:+.1f} % (ball at {dp_th:g}°)")
+    if not all(r.converged for r in list(results.values()) + list(side.values())):
+        warnings.append("a fixed point did not converge (see the convergence table)")
     # balls detail
     brow = []
     for b in best.balls:
         brow.append([f"{b['theta']:g}", f"{b['share']:g}", f"{1000 * rev.cam(b['theta']):.1f}",
-                     f"{1000 * b['delta']:.2f}", f"{b['p_law']:.1f}", f"{b['p_ccx']:.1f}"])
+                     f"{1000 * b['delta']:.3f}", f"{b['k']:.1f}", f"{b['p']:.1f}",
+                     f"{b['law']:.1f}", f"{rev.ball_load(b['theta']):.1f}"])
     t_balls = sr.fmt_table(["θ deg", "share in the quarter", "cam A f(θ) µm",
-                            "δ = A f − u_r(ref) µm", "P = K δ^1.5 N (full ball)",
-                            "ccx RF at the ground / share N"], brow)
+                            "δ = A f − u_r(patch) µm", "k (quarter) N/mm",
+                            "P = k δ / share N", "K δ^1.5 N", "revolution N"], brow)
     # lift-off
     lrow = []
     for z in ROWS:
@@ -723,61 +919,158 @@ def render(results, best: Result, rust, t_total, missing, warnings) -> str:
     t_lift = sr.fmt_table(["row z mm", "FE: faces with zero contact pressure, φ deg",
                            "revolution", "semi-momentless"], lrow)
     # convergence
+    thetas = [b["theta"] for b in best.balls if b["p"] > 0 or rev.ball_load(b["theta"]) > 0]
     crow = []
     for name, r in results.items():
-        pm = max(r.balls, key=lambda b: b["p_law"])
         crow.append([name, r.mesh.label, str(r.n_nodes), f"{r.w0:.5f}", f"{r.w_at(ZB):.5f}",
-                     f"{pm['p_law']:.1f} at {pm['theta']:g}°", f"{r.increments}/{r.iterations}",
-                     f"{r.seconds:.0f}" + (" (reused)" if r.reused else "")])
-    t_conv = sr.fmt_table(["mesh", "sizes", "nodes", "w(0) mm", "w(z_b) mm",
-                           "largest ball load N", "increments/iterations", "ccx s"], crow)
-    stat = (f"Σ ball forces on the ring along x (quarter): {best.balls_x:.1f} N "
-            f"(from ccx's ground reactions); x resultant of the contact pressure on the "
-            f"ring, integrated from the face pressures: {best.contact_x:.1f} N; "
-            f"round-section reactions (x, y, z): "
-            f"{', '.join(f'{v:.1f}' for v in best.diaphragm)} N; axial reaction at the "
-            f"ring's u_z node: {best.ring_axial:.2f} N; largest penetration "
-            f"{1000 * best.max_pen:.4f} µm.")
-    miss = "\n".join(f"* {m}" for m in missing) or "* none"
+                     f"{r.w_at(30.0):.5f}"] + [f"{r.ball(t)['p']:.1f}" for t in thetas]
+                    + [f"{r.passes}" + ("" if r.converged else " (not converged)"),
+                       f"{r.seconds:.0f}" + (" (reused)" if r.reused else "")])
+    t_conv = sr.fmt_table(["mesh", "sizes", "nodes", "w(0) mm", f"w({ZB:g}) mm", "w(30) mm"]
+                          + [f"P({t:g}°) N" for t in thetas]
+                          + ["passes", "ccx s (all passes)"], crow)
+    names = list(results)
+    conv_note = ""
+    if len(names) >= 2:
+        a_, b_ = results[names[-2]], results[names[-1]]
+        dmax = max(abs(b_.ball(t)["p"] / a_.ball(t)["p"] - 1) for t in thetas
+                   if a_.ball(t)["p"] > 0.05 * max(x["p"] for x in a_.balls))
+        conv_note = (f"From {names[-2]} to {names[-1]}: w(0) changes "
+                     f"{100 * (b_.w0 / a_.w0 - 1):+.3f} %, the loaded balls' loads by up to "
+                     f"{100 * dmax:.2f} %.")
+    # statics
+    st = best.statics
+    ring_res = [sum(st[k][i] for k in ("balls on ring", "contact on ring", "ring supports"))
+                for i in range(3)]
+    fs_res = [sum(st[k][i] for k in ("contact on flexspline", "flexspline supports"))
+              for i in range(3)]
+    fb = st["balls on ring"]
+    ring_rel = max(abs(x) for x in ring_res[:2]) / max(abs(fb[0]), abs(fb[1]))
+    if ring_rel > 0.01:
+        warnings.append(f"the ring's statics do not close: residual {vec(ring_res)} N")
+    t_stat = sr.fmt_table(["force on the part (quarter), N", "x", "y"],
+                          [[k, f"{v[0]:.2f}", f"{v[1]:.2f}"] for k, v in st.items()]
+                          + [["ring: sum", f"{ring_res[0]:.3f}", f"{ring_res[1]:.3f}"],
+                             ["flexspline: sum", f"{fs_res[0]:.3f}", f"{fs_res[1]:.3f}"]])
+    # ccx contact cross-check
+    cc = next((r.ccx_check for r in results.values() if r.ccx_check), None)
+    if cc is not None:
+        rc = next(r for r in results.values() if r.ccx_check)
+        ccrow = [["w(0) mm", f"{rc.w0:.5f}", f"{cc['w'][0][1]:.5f}",
+                  rel(cc["w"][0][1], rc.w0)]]
+        for b, bc in zip(rc.balls, cc["balls"]):
+            ccrow.append([f"ball at {b['theta']:g}° (k δ), N", f"{b['p']:.1f}", f"{bc['p']:.1f}",
+                          rel(bc["p"], b["p"])])
+        t_cc = (f"Mesh {rc.mesh.name}, the converged springs k_j held fixed, ccx's "
+                f"surface-to-surface penalty contact ({PENALTY:g} N/mm³) instead of ours "
+                f"(nonlinear ccx run, {cc['seconds']:.0f} s"
+                f"{' reused' if cc['reused'] else ''}):\n\n"
+                + sr.fmt_table(["reading", "our contact (active set)", "ccx contact",
+                                "difference"], ccrow)
+                + f"\n\nx resultant of ccx's printed contact stress on the ring (the first "
+                  f"version's statics readout): {cc['contact_x']:.1f} N; of ours on the "
+                  f"same mesh: {rc.statics['contact on ring'][0]:.1f} N.")
+    else:
+        t_cc = "(not run)"
+    # patch study
+    prow = []
+    base_p = results.get(next((r.mesh.name for k, r in side.items() if k in PATCH_STUDY),
+                              best.mesh.name))
+    for key, r in [("as above", base_p)] + [(k, side[k]) for k in PATCH_STUDY if k in side]:
+        if r is None:
+            continue
+        prow.append([f"{key}: ±{r.patch[0]:g} mm × ±{r.patch[1]:g}°", f"{r.w0:.5f}"]
+                    + [f"{r.ball(t)['p']:.1f}" for t in thetas])
+    t_patch = (sr.fmt_table(["patch (mesh " + (base_p.mesh.name if base_p else "-") + ")",
+                             "w(0) mm"] + [f"P({t:g}°) N" for t in thetas], prow)
+               if len(prow) > 1 else "(not run)")
+    hist = "; ".join(f"{h['pass']}: {h['changed']} / {100 * h['mismatch']:.2f} %"
+                     for h in best.history if "pass" in h)
+    miss = "\n".join(f"* {m}" for m in missing)
+    verdict = (f"**{'met' if ok else 'not met'}**: w(front) of the shell of revolution "
+               f"{100 * dw:+.2f} % ({'within' if ok_w else 'outside'} 5 %), ball loads "
+               f"{', '.join(f'{t:g}° {100 * v:+.1f} %' for t, v in devs.items())} "
+               f"({'all within' if ok_p else 'not all within'} 5 %; balls FE finds unloaded are "
+               f"{'unloaded' if zero_ok else 'not all unloaded'} in the model too)")
+    sm_note = (f"The semi-momentless column is compared with an FE run on the {fe_sm.mesh.name} "
+               f"mesh with that model's own cam (A = {sm.amplitude} mm, "
+               f"{100 * (scale - 1):+.2f} % of the revolution model's)."
+               if fe_sm else
+               f"The semi-momentless column is compared with FE × {scale:.4f} (its cam's A "
+               f"ratio), an approximation, not a run.")
     return f"""# CalculiX check of the assembled, unloaded wave generator and flexspline
 
-Written by `validation/calculix/assembled.py` from its last run (ccx 2.20). Wall time
-of that run: {t_total:.0f} s (ccx times per mesh below; a reused result is a finished
-solve of the identical deck in `--workdir`).
+Written by `validation/calculix/assembled.py` from its last run (ccx 2.20, Python
+standard library). Wall time of that run: {t_total:.0f} s (ccx seconds per mesh below; a
+reused solve is a finished solve of the identical deck in `--workdir`).
 
-> **Status: incomplete, and the FE ball loads are not yet trustworthy.** See
-> "What is missing" at the end. Acceptance (front-face w and ball loads of the shell
-> of revolution within {100 * ACCEPT:.0f} % of FE): **{'met' if ok else 'not met'}** on this run
-> (w(front) {100 * dw:+.1f} %, largest ball-load deviation {100 * dp:.0f} %).
+Acceptance (issue 12, 4b: front-face w and the ball loads within 5 % of FE, on the
+finest mesh solved, {best.mesh.name}): {verdict}.
+
+## What was wrong with the first version, and how we know
+
+The first version's ball forces disagreed with themselves (the law at the FE approach
+70/293/868/267 N at 0/15/30/45° against ccx's spring reactions 187/366/733/273 N) and
+its ring statics did not close (Σ ball forces along x 1274.7 N against −6818.7 N from
+the contact). `validation/calculix/spring_checks.py` reproduces the causes with
+two-node decks (ccx 2.20):
+
+1. A prescribed displacement does not reach the free DOFs through a SPRING2: the node
+   behind the spring stays at 0 and its free DOF prints the unbalanced spring force as
+   a "reaction". The first version moved the balls' ground nodes by the cam through
+   such springs; what the ring received was not what the springs printed.
+2. SPRING2 `1, 1` acts along global x even on nodes in a rectangular `*TRANSFORM`
+   (at 30° the force is k u_x along x; at 90° it carries nothing): the per-ball
+   transforms did not orient the springs, and the "radial" readout was global x.
+3. The nonlinear table P = K δ^1.5 gives +18 % at δ = 0.01 mm after a one-iteration
+   "convergence" (zero tangent at δ = 0).
+
+The statics check itself was also incomplete: the x balance of a quarter ring must
+include the hoop force at the φ = 90° cut (the reaction of the symmetry plane; at
+φ = 0 the cut carries y), which it left out; its contact resultant (p R (sin φ1 − sin φ0)
+Δz per face, inward on the ring) had the right normal and area. Now both parts' statics
+are closed with every force: balls, contact, symmetry-plane and end reactions (below).
 
 ## The model
 
 * Rust: `strainwave deform --preset paper-1 --set flexspline.teeth_rule=none --set
   flexspline.model=revolution|semi-momentless --step-deg 1 --json`. Cam amplitude
   A = {rev.amplitude} mm (revolution), {sm.amplitude} mm (semi-momentless); the normalised
-  shape f is the same for both (four-force cam).
+  shape f is the same for both (four-force cam). Seconds: {rev.seconds:.1f} and {sm.seconds:.1f}.
 * FE flexspline: the cup of `shell_response.py` (imported), C3D20R quarter, symmetry
-  planes φ = 0, 90°, round-section end, E = {E_FS:g} MPa. Extra axial break points at
-  z = 3, 13, 15, 17, 27 so that the ring's and the bore's nodes coincide.
+  planes φ = 0, 90°, round-section end, E = {E_FS:g} MPa, ν = {NU_FS}. Extra axial break
+  points at z = 3, 13, 15, 17, 27 so that the ring's and the bore's nodes coincide.
 * FE outer ring: solid r ∈ [{R_IN}, {R_BORE}] mm, z ∈ [{Z0_RING:g}, {Z1_RING:g}] mm, C3D20R,
   E = {E_BR:g} MPa; **the groove is not modelled**. Held only by the balls, the contact
-  and one u_z node.
-* Contact ring ↔ bore: ccx surface-to-surface penalty, frictionless, linear
-  pressure-overclosure {PENALTY:g} N/mm³ (σ∞ = {SIGMA_INF:g} MPa), zero initial gap.
-* Balls at 0°, 15°, …, 90° (0° and 90° with half the law): nonlinear SPRING2, radial,
-  P = K δ^1.5 for δ ≥ 0, 0 below, K = {K_SI:g} N/m^1.5 = {K_BALL:.5g} N/mm^1.5, tabulated at
-  5 % steps of δ from 1 nm to 2 mm. Ground node displaced radially by the cam's A f(θ_j)
-  (the revolution model's cam for all FE runs), reference node tied by an `*EQUATION` to
-  the ring's inner surface over z_b ± {PATCH_DZ:g} mm, θ_j ± {PATCH_DPHI:g}° with the weights of a
-  uniform pressure (a distributing coupling written out).
-* One `*STATIC` step, NLGEOM off, the cam displacement ramped (ccx's contact is
-  nevertheless evaluated in the deformed configuration).
+  and one u_z node (and the symmetry planes).
+* Balls at 0°, 15°, …, 90° (those on the symmetry planes with half the law and half a
+  patch): P = K δ^1.5 for δ > 0, 0 otherwise, K = {K_SI:g} N/m^1.5 = {K_BALL:.5g} N/mm^1.5,
+  δ = A f(θ_j) − ū_r, ū_r the ring's mean radial displacement over the patch
+  z_b ± {PATCH_DZ:g} mm, θ_j ± {PATCH_DPHI:g}° (consistent weights of a uniform pressure, an
+  `*EQUATION` to an auxiliary node, so the ball force reaches the ring as a uniform
+  pressure on the patch). Each pass the ball is a **linear** spring (SPRING1 on the
+  auxiliary node) of secant stiffness k_j = share K δ_j^½, and the cam enters as the
+  force k_j A f(θ_j) on that node (a spring to a ground moved by the cam, written
+  exactly, which avoids finding 1). The ball force is then k_j δ_j, read from the
+  auxiliary node's displacement. The revolution model's cam for all runs except the
+  semi-momentless one.
+* Contact ring ↔ bore: frictionless, unilateral, zero initial gap; a penalty of
+  {PENALTY:g} N/mm³ at the 3 × 3 Gauss points of each pair of coincident faces (an
+  `*EQUATION` puts √(penalty · area) × gap on an auxiliary node with a unit SPRING1), active
+  where the gap closed on the last pass. Each pass is one linear ccx solve.
+* The fixed point (Python): after each pass k_j ← share K^(2/3) P_j^(1/3) (the secant
+  at the approach that the load P_j needs; the balls are stiff against the structure,
+  δ ≈ 1–2 % of the cam's displacement, so P_j hardly depends on k_j and this
+  converges fast), k_j = 0 where δ_j ≤ 0, and the active set is the points with a
+  closed gap. Converged when the active set does not change and |k δ − K δ^1.5| ≤
+  {100 * BALL_TOL:g} % of the largest load. Start: the Rust model's loads and a closed
+  contact on the first mesh, the previous mesh's solution on the next ones.
+  History on the {best.mesh.name} mesh (pass: contact points changed / law mismatch): {hist}.
+* The first version's ccx surface-to-surface contact is kept as a cross-check (below).
 
 ## FE against the Rust model
 
-The semi-momentless model's cam is {100 * (scale - 1):+.2f} % of the revolution model's; its column
-is compared with FE × that ratio (the FE response is close to linear in A, since the
-balls' approach is ~1 % of the displacements), which is an approximation, not a run.
+{sm_note}
 
 {t_main}
 
@@ -785,44 +1078,50 @@ Balls (FE, {best.mesh.name} mesh):
 
 {t_balls}
 
-Lift-off (within the quarter):
+Lift-off (within the quarter; FE: faces whose mean pressure over the 3 × 3 points is
+zero):
 
 {t_lift}
 
-Statics ({best.mesh.name} mesh): {stat}
+Statics ({best.mesh.name} mesh; reactions resolved on each node's fixed DOFs only; the
+largest penetration {1000 * best.max_pen:.4f} µm):
+
+{t_stat}
 
 ## Mesh convergence
 
 {t_conv}
 
-## What is missing
+{conv_note}
+
+## Cross-check of the contact with ccx's own
+
+{t_cc}
+
+## Sensitivity to the ball patch
+
+The ball force is spread over a patch of the raceway; the ring's local compliance
+under it adds to the Hertz approach (the model has the Hertz law only):
+
+{t_patch}
+
+## What is left
 
 {miss}
-* **The ball-spring readout disagrees with itself.** ccx 2.20 applies SPRING2 in the local
-  system of a cylindrical `*TRANSFORM`, but in a two-node test it gives NaN for a node at
-  φ = 90° and prints the ground reaction as the global x component only. The script now
-  puts the ball nodes in per-ball rectangular transforms; on the run that produced this
-  page the force from the law at the computed δ and ccx's reaction should agree — compare the
-  last two columns of the ball table: where they differ, the ball loads are not
-  validated.
-* The main mesh (and a finer one) did not finish within the time available (each
-  Newton iteration of the contact problem takes minutes on the main mesh); only the
-  meshes listed above were solved, so convergence is **not** demonstrated.
-* No FE run with the semi-momentless model's cam (scaled instead).
-* Pressure across the width: the lift-off rows use element faces (their centres), not
-  the model's hat rows exactly.
+* The groove is not modelled (solid 3 mm ring, raceway at r = {R_IN} mm).
+* No teeth (bare rim on both sides), no friction, NLGEOM off; the FE contact is a
+  penalty, so it has a ~0.01 µm penetration.
+* The lift-off rows use element faces (mean of their points), not the model's hat rows.
 
-## Likely causes of differences (to be weighed once the runs are complete)
+## Likely causes of the remaining differences
 
-* The groove is not modelled: the solid ring 24 × 3 mm is a little stiffer in bending
-  about its own axis than the beam with the groove's section, and its raceway is at
-  r = {R_IN} mm.
-* The ball patch: the force enters over ±{PATCH_DZ:g} mm × ±{PATCH_DPHI:g}°; the local
-  compliance of the ring's 3 mm wall under the patch adds to the Hertz approach, which
-  lowers the loads of the most compressed balls.
+* The groove: the solid ring 24 × 3 mm is not the beam with the groove's section of
+  the model; its bending stiffness about its own axis and the raceway radius differ.
+* The ball patch: the local compliance of the ring's wall under the patch adds to the
+  Hertz approach (see the patch study: the loads move with the patch size, so the
+  ball loads are only as well defined as the patch).
 * Solid ring vs curved beam: the FE section deforms across the width (the bore rows
   see it), the model's section only translates and twists.
-* Teeth absent on both sides (bare rim), so that is not a cause here.
 """
 
 
