@@ -8,7 +8,7 @@ What
     model (`flexspline.model=revolution` and `semi-momentless`). Readings: the
     flexspline's radial displacement w on the major axis (phi = 0) at the front face
     z = 0, at the ball plane z_b = 15 mm and along z; each ball's load; where the outer
-    ring lifts off the flexspline bore (three rows across the ring's width); statics.
+    ring lifts off the flexspline bore (rows across the ring's width); statics.
 
 How
     * Flexspline: the cup of `shell_response.py` (imported from it: mesh, helpers),
@@ -17,39 +17,48 @@ How
       0 <= phi <= 90 deg with symmetry planes, every node in a cylindrical *TRANSFORM.
     * Outer ring: a solid ring r in [74.5, 77.5] mm (the groove is not modelled),
       z in [3, 27] mm, C3D20R, same quarter; its nodes coincide with the bore's.
-    * Ring <-> bore: frictionless unilateral contact, ccx surface-to-surface penalty
-      (linear pressure-overclosure, stiff), zero initial gap.
-    * Balls: at 15 deg j, the quarter holds 0, 15, ..., 90 deg (the two on the
-      symmetry planes carry half). Each is a nonlinear SPRING2 in the radial direction:
-      P = K delta^1.5 for delta >= 0, 0 for delta < 0 (K = 1.115e10 N/m^1.5, tabulated),
-      between a ground node whose radial displacement is the cam's A f(theta_j) (A and f
-      from the Rust JSON, `cam_amplitude_mm`, `cam_profile`) and a reference node tied by
-      an *EQUATION (a distributing coupling written out) to the ring's inner surface: its
-      radial displacement is the mean over a patch z_b +- 2 mm, theta_j +- 2.5 deg with
-      the weights of a uniform pressure (consistent nodal weights on the quadratic
-      faces), so the ball force reaches the ring as a uniform radial pressure on it.
-    * The ring has no other support: the symmetry planes remove its rigid modes except
-      the axial one, removed at one node (its reaction is checked to be ~0).
-    * One nonlinear static step (NLGEOM off), the cam displacement ramped.
-    * Mesh convergence: the main mesh and a coarse one (every size doubled), and, unless
-      --quick, a finer one around (1.25 deg).
+    * Balls: at 15 deg; the quarter holds 0, 15, ..., 90 deg (the two on the symmetry
+      planes carry half the law on half a patch). P = K delta^1.5 for delta > 0,
+      K = 1.115e10 N/m^1.5, delta = A f(theta_j) - (the ring's mean u_r over a patch
+      z_b +- 2 mm, theta_j +- 2.5 deg, consistent weights of a uniform pressure, an
+      *EQUATION to an auxiliary node). A and f from the Rust JSON (`cam_amplitude_mm`,
+      `cam_profile`).
+    * Every ccx run is LINEAR. Each ball is a linear spring (SPRING1 on its auxiliary
+      node, which has no *TRANSFORM) of secant stiffness k_j; the cam's displacement
+      enters as the force k_j A f on that node (exactly a spring to a ground moved by
+      the cam). The ball force is k_j delta_j. Why not SPRING2 with a moved ground node
+      and a nonlinear table: see `spring_checks.py` (ccx 2.20 does not carry a
+      prescribed displacement through SPRING2, ignores *TRANSFORM for it, and its
+      nonlinear table is off by 18 %).
+    * Ring <-> bore: frictionless, unilateral, zero initial gap, a penalty at the 3 x 3
+      Gauss points of each pair of coincident faces (an *EQUATION puts
+      sqrt(penalty area) gap on an auxiliary node with a unit SPRING1), active where
+      the gap closed on the last pass.
+    * The fixed point, in Python: after each pass k_j <- share K^(2/3) P_j^(1/3),
+      0 where delta_j <= 0, and the active set from the gaps; until the set is settled
+      and |k delta - K delta^1.5| <= 0.1 % of the largest load. A finer mesh starts from
+      the previous mesh's solution.
+    * Checks: the statics of the ring and of the flexspline with every force (balls,
+      contact, symmetry-plane and end reactions); ccx's own surface-to-surface contact
+      with the converged springs (coarse mesh); a run with the semi-momentless model's
+      cam; the cage at 7.5 deg (no ball on a symmetry plane); the ball-patch size.
+    * Meshes: coarse, main (every size halved), fine (dz and the angle halved again).
 
 Usage
-    python3 validation/calculix/assembled.py [--workdir DIR] [--no-doc]
-        [--strainwave PATH] [--quick]
+    python3 validation/calculix/assembled.py [--workdir DIR] [--mesh coarse,main,fine]
+        [--no-doc] [--no-reuse] [--quick] [--strainwave PATH] [--budget S] ...
+    (--help lists all options)
 
-    --workdir DIR      keep the decks and ccx output in DIR (default: a temporary
-                       directory, removed afterwards; validation/calculix/out/ is
-                       git-ignored for this use)
-    --no-doc           do not rewrite docs/validation-assembled.md
-    --strainwave PATH  the strainwave binary (default target/release/strainwave)
-    --quick            the main mesh (cam of the revolution model) and the coarse mesh
-                       only
+    --workdir DIR      keep the decks and ccx output in DIR and reuse finished solves
+                       whose deck is unchanged (default: a temporary directory,
+                       removed afterwards; validation/calculix/out/ is git-ignored)
+    --mesh LIST        the meshes, coarse to fine
+    --quick            the coarse mesh only, no side studies
 
     Needs Python 3 (standard library only), CalculiX `ccx` (Debian: apt-get install
-    calculix-ccx) and the strainwave binary. ccx runs with OMP_NUM_THREADS=1 under
-    `nice -n 10`. The wall time of the last run is on the docs page (a main-mesh solve
-    takes a few minutes).
+    calculix-ccx) and the strainwave binary (cargo build --release -p strainwave-cli).
+    ccx runs with OMP_NUM_THREADS=1 under `nice -n 10`. The ccx seconds per mesh are on
+    the docs page.
     Exit status: 0 all checks passed and the acceptance (front-face w and the ball
     loads of the shell of revolution within 5 % of FE) holds; 1 a check or the
     acceptance failed (printed as warnings); 2 ccx or the strainwave binary missing.
@@ -130,6 +139,7 @@ class Rust:
     seconds: float
     data: dict
     args: list[str]
+    cage: float = 0.0
 
     @property
     def amplitude(self) -> float:
@@ -169,15 +179,17 @@ class Rust:
         return []
 
 
-def run_rust(exe: str, model: str) -> Rust:
+def run_rust(exe: str, model: str, cage: float = 0.0) -> Rust:
     args = [exe, "deform", "--preset", "paper-1", "--set", "flexspline.teeth_rule=none",
             "--set", f"flexspline.model={model}", "--step-deg", "1", "--json"]
+    if cage:
+        args += ["--cage-angle-deg", f"{cage:g}"]
     t0 = time.perf_counter()
     proc = subprocess.run(args, capture_output=True, text=True, timeout=600)
     dt = time.perf_counter() - t0
     if proc.returncode != 0:
         raise RuntimeError(f"strainwave failed: {' '.join(args)}\n{proc.stderr[-2000:]}")
-    return Rust(model, dt, json.loads(proc.stdout), args[1:])
+    return Rust(model, dt, json.loads(proc.stdout), args[1:], cage)
 
 
 # --------------------------------------------------------------------------------------
@@ -257,9 +269,14 @@ class Assembly:
                     self.cpoints.append((fr, fb, sr.shape8(gx, gy), area, ph, z, fi))
         # balls: an auxiliary node each (no *TRANSFORM), tied to the patch's mean u_r
         self.balls = []  # (theta_deg, share, aux node, weights)
+        # the balls in the quarter (cage angle: ball 0's angle from the major axis, as
+        # `--cage-angle-deg`); one on a symmetry plane carries half the law
+        cage = rust.cage % 15.0
         for j in range(N_BALLS // 4 + 1):
-            th = 15.0 * j
-            share = 0.5 if j in (0, N_BALLS // 4) else 1.0
+            th = cage + 15.0 * j
+            if th > 90.0 + 1e-9:
+                break
+            share = 0.5 if (abs(th) < 1e-9 or abs(th - 90.0) < 1e-9) else 1.0
             aux = m.node(("ball", j), R_IN, math.radians(th), ZB)
             self.balls.append((th, share, aux, self.patch_weights(th)))
         self.caux = [m.node(("cp", i), R_BORE, c[4], c[5]) for i, c in enumerate(self.cpoints)]
@@ -516,6 +533,7 @@ class Result:
 
 
 MAX_PASSES = 40
+FLIP_TOL = 1e-4  # contact points still flipping carry at most this share of the contact force
 BALL_TOL = 1e-3  # the ball loads: |k delta - K delta^1.5| / largest load, and their change
 
 
@@ -537,8 +555,10 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
     and the contact points of the last pass active; then k_j = share K^(2/3) P_j^(1/3)
     (the secant of the law at the approach that P_j needs, which is the stiff-spring
     limit of the fixed point and converges in a few passes), a point is active where
-    the gap closed. Stops when the active set is unchanged and k delta matches the law
-    to BALL_TOL of the largest load. `start`: a converged result (another mesh or cam)
+    the gap closed. Stops when the active set is unchanged (or the points that still
+    flip, typically one point at a contact edge whose gap is ~0, would carry or drop at
+    most FLIP_TOL of the contact force) and k delta matches the law to BALL_TOL of the
+    largest load. `start`: a converged result (another mesh or cam)
     whose springs and contact state (nearest point) start the iteration; otherwise the
     Rust model's loads and a fully closed contact."""
     a = Assembly(mesh, rust, patch)
@@ -548,7 +568,8 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
         ks = initial_stiffness(a)
         active = set(range(len(a.cpoints)))
     else:
-        ks = [b["k"] for b in start.balls]
+        same = [b["theta"] for b in start.balls] == [b[0] for b in a.balls]
+        ks = [b["k"] for b in start.balls] if same else initial_stiffness(a)
         active = set()
         for i, c in enumerate(a.cpoints):
             near = min(start.cp_state,
@@ -568,13 +589,18 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
         pmax = max(max(b["p"] for b in ev["balls"]), 1e-9)
         mism = max(abs(b["p"] - b["law"]) for b in ev["balls"]) / pmax
         new_active = {i for i, g in enumerate(ev["gaps"]) if g < 0.0}
-        changed = len(new_active ^ active)
+        flips = new_active ^ active
+        changed = len(flips)
+        # the force the flipping points would carry or drop, against the whole contact
+        f_flip = sum(PENALTY * abs(ev["gaps"][i]) * a.cpoints[i][3] for i in flips)
+        f_all = sum(PENALTY * max(-ev["gaps"][i], 0.0) * a.cpoints[i][3] for i in active)
         history.append({"pass": it, "changed": changed, "mismatch": mism, "seconds": dt,
+                        "flip": f_flip / max(f_all, 1e-9),
                         "loads": [b["p"] for b in ev["balls"]]})
         print(f"    pass {it}: {dt:.0f} s{' (reused)' if reused else ''}, contact points "
-              f"changed {changed}, ball-law mismatch {100 * mism:.3f} %", file=sys.stderr,
-              flush=True)
-        if changed == 0 and mism <= BALL_TOL:
+              f"changed {changed} ({100 * f_flip / max(f_all, 1e-9):.4f} % of the contact "
+              f"force), ball-law mismatch {100 * mism:.3f} %", file=sys.stderr, flush=True)
+        if (changed == 0 or f_flip <= FLIP_TOL * f_all) and mism <= BALL_TOL:
             converged = True
             break
         new_ks = []
@@ -598,6 +624,9 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
         evc = evaluate(a, blk, ks, set())
         evc["seconds"], evc["reused"] = dt, reused
         evc["contact_x"] = _ccx_contact_resultant(a, blk)
+        # the contact resultant on the ring that its statics imply: -(balls + supports)
+        evc["contact_x_statics"] = -(evc["statics"]["balls on ring"][0]
+                                     + evc["statics"]["ring supports"][0])
         history.append({"ccx_contact": evc})
     res = Result(mesh, rust.model, total, all_reused, len(cyl) - len(a.aux_nodes),
                  sum(len(v) for v in a.m.elsets.values()) + len(a.ring_elems),
@@ -777,6 +806,9 @@ def main() -> int:
                     "study ('none' to skip; default main)")
     ap.add_argument("--ccx-contact-mesh", default="coarse", help="mesh of the cross-check "
                     "with ccx's own contact ('none' to skip; default coarse)")
+    ap.add_argument("--cage-meshes", default="coarse,main", help="meshes of the check "
+                    "with the cage at 7.5° (no ball on a symmetry plane; 'none' to skip; "
+                    "default coarse,main)")
     ap.add_argument("--budget", type=float, default=2400.0, help="stop a mesh's fixed "
                     "point after this many ccx seconds (reported as not converged; "
                     "default 2400)")
@@ -792,6 +824,7 @@ def main() -> int:
         return 2
     if opts.quick:
         opts.meshes, opts.sm_mesh, opts.patch_mesh = "coarse", "none", "none"
+        opts.cage_meshes = "none"
     names = [x for x in opts.meshes.split(",") if x]
     for n in names:
         if n not in MESHES:
@@ -833,6 +866,17 @@ def main() -> int:
                     side[key] = solve(MESHES[name], rust["revolution"], workdir, reuse,
                                       patch=patch, tag=f"_patch{key}", start=results[name],
                                       budget=opts.budget)
+        cage_names = [n for n in opts.cage_meshes.split(",") if n in results]
+        if cage_names:
+            rust["cage"] = run_rust(exe, "revolution", CAGE)
+            rust["cage-sm"] = run_rust(exe, "semi-momentless", CAGE)
+            prev = None
+            for name in cage_names:
+                print(f"  solving {name} with the cage at {CAGE:g}° ...", file=sys.stderr,
+                      flush=True)
+                prev = side[f"cage-{name}"] = solve(
+                    MESHES[name], rust["cage"], workdir, reuse, tag=f"_cage{CAGE:g}",
+                    start=prev or results[name], budget=opts.budget)
     finally:
         if cleanup:
             shutil.rmtree(workdir, ignore_errors=True)
@@ -852,6 +896,7 @@ def main() -> int:
     return 1 if warnings else 0
 
 
+CAGE = 7.5  # the cage angle of the check without balls on the symmetry planes
 # the ball-patch study: (half-width in z mm, half-angle deg)
 PATCH_STUDY = {"small": (1.0, 1.25), "large": (4.0, 5.0)}
 
@@ -967,9 +1012,14 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
                 f"{' reused' if cc['reused'] else ''}):\n\n"
                 + sr.fmt_table(["reading", "our contact (active set)", "ccx contact",
                                 "difference"], ccrow)
-                + f"\n\nx resultant of ccx's printed contact stress on the ring (the first "
-                  f"version's statics readout): {cc['contact_x']:.1f} N; of ours on the "
-                  f"same mesh: {rc.statics['contact on ring'][0]:.1f} N.")
+                + f"\n\nThe x resultant of ccx's contact on the ring: from the ring's statics "
+                  f"(−(balls + symmetry-plane reactions)) {cc['contact_x_statics']:.1f} N, "
+                  f"ours {rc.statics['contact on ring'][0]:.1f} N; integrated from ccx's "
+                  f"printed contact stress as the first version did (mean of the printed "
+                  f"points × face area) {cc['contact_x']:.1f} N. The printed points and "
+                  f"their weights are not those of a face integral (ccx subdivides the "
+                  f"quadratic slave faces and prints only points in contact, without "
+                  f"weights), so that readout, not the model, was wrong by this factor.")
     else:
         t_cc = "(not run)"
     # patch study
@@ -984,6 +1034,31 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
     t_patch = (sr.fmt_table(["patch (mesh " + (base_p.mesh.name if base_p else "-") + ")",
                              "w(0) mm"] + [f"P({t:g}°) N" for t in thetas], prow)
                if len(prow) > 1 else "(not run)")
+    cage_rows = []
+    cage_res = [(k, r) for k, r in side.items() if k.startswith("cage-")]
+    for k, r in cage_res:
+        cr, cs = rust["cage"], rust["cage-sm"]
+        for lab, z in (("w(z = 0)", 0.0), (f"w(z_b = {ZB:g})", ZB), ("w(z = 30)", 30.0)):
+            cage_rows.append([r.mesh.name, f"{lab}, φ = 0, mm", f"{r.w_at(z):.4f}",
+                              f"{cr.w(z):.4f}", rel(cr.w(z), r.w_at(z)), f"{cs.w(z):.4f}"])
+        for b in r.balls:
+            th = b["theta"]
+            cage_rows.append([r.mesh.name, f"ball at {th:g}°, N", f"{b['p']:.1f}",
+                              f"{cr.ball_load(th):.1f}", rel(cr.ball_load(th), b["p"]),
+                              f"{cs.ball_load(th):.1f}"])
+    if cage_res:
+        rlast = cage_res[-1][1]
+        cl = [b for b in rlast.balls if b["p"] > 0.05 * max(x["p"] for x in rlast.balls)]
+        cdev = max((rust["cage"].ball_load(b["theta"]) / b["p"] - 1 for b in cl), key=abs)
+        t_cage = (sr.fmt_table(["mesh", "reading", "FE (revolution cam)", "revolution",
+                                "rev vs FE", "semi-momentless (model only)"], cage_rows)
+                  + f"\n\nLargest ball-load deviation of the revolution model here "
+                    f"({rlast.mesh.name}): {100 * cdev:+.1f} %; w(0) "
+                    f"{100 * (rust['cage'].w(0.0) / rlast.w0 - 1):+.2f} %. Passes / ccx s: "
+                  + ", ".join(f"{r.mesh.name} {r.passes} / {r.seconds:.0f}" for _, r in cage_res)
+                  + ".")
+    else:
+        t_cage = "(not run)"
     hist = "; ".join(f"{h['pass']}: {h['changed']} / {100 * h['mismatch']:.2f} %"
                      for h in best.history if "pass" in h)
     miss = "\n".join(f"* {m}" for m in missing)
@@ -1062,8 +1137,10 @@ are closed with every force: balls, contact, symmetry-plane and end reactions (b
   at the approach that the load P_j needs; the balls are stiff against the structure,
   δ ≈ 1–2 % of the cam's displacement, so P_j hardly depends on k_j and this
   converges fast), k_j = 0 where δ_j ≤ 0, and the active set is the points with a
-  closed gap. Converged when the active set does not change and |k δ − K δ^1.5| ≤
-  {100 * BALL_TOL:g} % of the largest load. Start: the Rust model's loads and a closed
+  closed gap. Converged when the active set does not change (or the points that still
+  flip would carry or drop ≤ {100 * FLIP_TOL:g} % of the contact force: a point at a contact
+  edge with a gap ~0 can flip for ever) and |k δ − K δ^1.5| ≤ {100 * BALL_TOL:g} % of the
+  largest load. Start: the Rust model's loads and a closed
   contact on the first mesh, the previous mesh's solution on the next ones.
   History on the {best.mesh.name} mesh (pass: contact points changed / law mismatch): {hist}.
 * The first version's ccx surface-to-surface contact is kept as a cross-check (below).
@@ -1097,6 +1174,14 @@ largest penetration {1000 * best.max_pen:.4f} µm):
 ## Cross-check of the contact with ccx's own
 
 {t_cc}
+
+## The cage at {CAGE:g}°: no ball on a symmetry plane
+
+With ball 0 at {CAGE:g}° from the major axis (`--cage-angle-deg {CAGE:g}`) the quarter holds six
+whole balls and none with half the law, which checks the half-ball shares of the main
+runs from the other side:
+
+{t_cage}
 
 ## Sensitivity to the ball patch
 
