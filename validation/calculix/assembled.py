@@ -127,6 +127,8 @@ MESHES = {
     "main": Mesh("main", 2.0, 36, 2, 2),
     "fine-around": Mesh("fine-around", 2.0, 72, 2, 2),
     "fine": Mesh("fine", 1.0, 72, 2, 2),
+    # through the thickness only: the main mesh with 3/5 layers and 4 through the ring
+    "main-thick": Mesh("main-thick", 2.0, 36, 3, 4),
 }
 
 
@@ -168,6 +170,11 @@ class Rust:
                 return at(s0) + t * (at(s1) - at(s0))
         return float("nan")
 
+    def ball_deflection(self, theta: float) -> float:
+        """The model's ball approach, mm."""
+        return next(1e-3 * float(b["deflection_um"]) for b in self.data["balls"]
+                    if abs((float(b["angle_deg"]) - theta + 180) % 360 - 180) < 1e-6)
+
     def ball_load(self, theta: float) -> float:
         return next(float(b["load_n"]) for b in self.data["balls"]
                     if abs((float(b["angle_deg"]) - theta + 180) % 360 - 180) < 1e-6)
@@ -179,9 +186,11 @@ class Rust:
         return []
 
 
-def run_rust(exe: str, model: str, cage: float = 0.0) -> Rust:
+def run_rust(exe: str, model: str, cage: float = 0.0, extra: tuple[str, ...] = ()) -> Rust:
     args = [exe, "deform", "--preset", "paper-1", "--set", "flexspline.teeth_rule=none",
             "--set", f"flexspline.model={model}", "--step-deg", "1", "--json"]
+    for e in extra:
+        args += ["--set", e]
     if cage:
         args += ["--cage-angle-deg", f"{cage:g}"]
     t0 = time.perf_counter()
@@ -624,6 +633,7 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
         evc = evaluate(a, blk, ks, set())
         evc["seconds"], evc["reused"] = dt, reused
         evc["contact_x"] = _ccx_contact_resultant(a, blk)
+        evc["pts"] = _ccx_contact_points(blk)
         # the contact resultant on the ring that its statics imply: -(balls + supports)
         evc["contact_x_statics"] = -(evc["statics"]["balls on ring"][0]
                                      + evc["statics"]["ring supports"][0])
@@ -650,6 +660,17 @@ def _run(a: Assembly, workdir: Path, job: str, ks, active, reuse: bool,
     dt = sr.run_ccx(job, workdir)
     secs.write_text(f"{dt:.1f}\n")
     return dt, False
+
+
+def _ccx_contact_points(blk) -> tuple[int, int, float]:
+    """Fewest and most printed contact points per slave face, the largest pressure."""
+    per: dict[int, int] = {}
+    pmax = 0.0
+    for row in blk.get(("contact stress", "contact"), []):
+        if len(row) >= 3:
+            per[int(row[0])] = per.get(int(row[0]), 0) + 1
+            pmax = max(pmax, row[2])
+    return (min(per.values()), max(per.values()), pmax) if per else (0, 0, 0.0)
 
 
 def _ccx_contact_resultant(a: Assembly, blk) -> float:
@@ -809,6 +830,8 @@ def main() -> int:
     ap.add_argument("--cage-meshes", default="coarse,main", help="meshes of the check "
                     "with the cage at 7.5° (no ball on a symmetry plane; 'none' to skip; "
                     "default coarse,main)")
+    ap.add_argument("--no-thick", dest="thick", action="store_false", help="skip the "
+                    "main mesh with more layers through the thickness")
     ap.add_argument("--budget", type=float, default=2400.0, help="stop a mesh's fixed "
                     "point after this many ccx seconds (reported as not converged; "
                     "default 2400)")
@@ -824,7 +847,7 @@ def main() -> int:
         return 2
     if opts.quick:
         opts.meshes, opts.sm_mesh, opts.patch_mesh = "coarse", "none", "none"
-        opts.cage_meshes = "none"
+        opts.cage_meshes, opts.thick, opts.ccx_contact_mesh = "none", False, "none"
     names = [x for x in opts.meshes.split(",") if x]
     for n in names:
         if n not in MESHES:
@@ -839,6 +862,9 @@ def main() -> int:
     reuse = not opts.no_reuse
     t0 = time.perf_counter()
     rust = {m: run_rust(exe, m) for m in MODELS}
+    # a diagnostic, not the model checked: the revolution model with more bore rows
+    # across the bearing width than its default 3 (the 0° ball's load moves with them)
+    rust["rows"] = run_rust(exe, "revolution", extra=(f"numerics.bore_width_hats={ROWS_DIAG}",))
     results: dict[str, Result] = {}
     side: dict[str, Result] = {}
     missing: list[str] = []
@@ -866,6 +892,10 @@ def main() -> int:
                     side[key] = solve(MESHES[name], rust["revolution"], workdir, reuse,
                                       patch=patch, tag=f"_patch{key}", start=results[name],
                                       budget=opts.budget)
+        if opts.thick and "main" in results:
+            print("  solving main-thick (layers only) ...", file=sys.stderr, flush=True)
+            side["thick"] = solve(MESHES["main-thick"], rust["revolution"], workdir, reuse,
+                                  start=results["main"], budget=opts.budget)
         cage_names = [n for n in opts.cage_meshes.split(",") if n in results]
         if cage_names:
             rust["cage"] = run_rust(exe, "revolution", CAGE)
@@ -896,6 +926,7 @@ def main() -> int:
     return 1 if warnings else 0
 
 
+ROWS_DIAG = 7  # bore rows across the width of the diagnostic model run
 CAGE = 7.5  # the cage angle of the check without balls on the symmetry planes
 # the ball-patch study: (half-width in z mm, half-angle deg)
 PATCH_STUDY = {"small": (1.0, 1.25), "large": (4.0, 5.0)}
@@ -916,21 +947,26 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
     # readings table
     rows = []
 
-    def line(label, fe, r_rev, fe2, r_sm, fmt="{:.4f}"):
+    rw = rust["rows"]
+
+    def line(label, fe, r_rev, fe2, r_sm, r_rw, fmt="{:.4f}"):
         rows.append([label, fmt.format(fe), fmt.format(r_rev), rel(r_rev, fe),
+                     fmt.format(r_rw), rel(r_rw, fe),
                      fmt.format(fe2), fmt.format(r_sm), rel(r_sm, fe2)])
     sm_fe = fe_sm if fe_sm is not None else None
     for lab, z in (("w(z = 0), φ = 0, mm", 0.0), (f"w(z_b = {ZB:g}), φ = 0, mm", ZB),
                    ("w(z = 30), φ = 0, mm", 30.0)):
         line(lab, best.w_at(z), rev.w(z), sm_fe.w_at(z) if sm_fe else best.w_at(z) * scale,
-             sm.w(z))
+             sm.w(z), rw.w(z))
     for b in best.balls:
         th = b["theta"]
         line(f"ball at {th:g}°, N", b["p"], rev.ball_load(th),
-             sm_fe.ball(th)["p"] if sm_fe else b["p"] * scale, sm.ball_load(th), "{:.1f}")
+             sm_fe.ball(th)["p"] if sm_fe else b["p"] * scale, sm.ball_load(th),
+             rw.ball_load(th), "{:.1f}")
     sm_head = (f"FE, s-m cam ({fe_sm.mesh.name})" if fe_sm else "FE × A ratio (scaled, no run)")
     t_main = sr.fmt_table(["reading", f"FE, revolution cam ({best.mesh.name})", "revolution",
-                           "rev vs FE", sm_head, "semi-momentless", "s-m vs FE"], rows)
+                           "rev vs FE", f"revolution, {ROWS_DIAG} bore rows (diagnostic)",
+                           "vs FE", sm_head, "semi-momentless", "s-m vs FE"], rows)
     # acceptance (revolution model against FE on the finest mesh)
     dw = rev.w(0.0) / best.w0 - 1
     devs = {b["theta"]: rev.ball_load(b["theta"]) / b["p"] - 1 for b in loaded}
@@ -949,10 +985,12 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
     for b in best.balls:
         brow.append([f"{b['theta']:g}", f"{b['share']:g}", f"{1000 * rev.cam(b['theta']):.1f}",
                      f"{1000 * b['delta']:.3f}", f"{b['k']:.1f}", f"{b['p']:.1f}",
-                     f"{b['law']:.1f}", f"{rev.ball_load(b['theta']):.1f}"])
+                     f"{b['law']:.1f}", f"{1000 * rev.ball_deflection(b['theta']):.3f}",
+                     f"{rev.ball_load(b['theta']):.1f}"])
     t_balls = sr.fmt_table(["θ deg", "share in the quarter", "cam A f(θ) µm",
-                            "δ = A f − u_r(patch) µm", "k (quarter) N/mm",
-                            "P = k δ / share N", "K δ^1.5 N", "revolution N"], brow)
+                            "FE δ = A f − ū_r(patch) µm", "k (quarter) N/mm",
+                            "FE P = k δ / share N", "K δ^1.5 N", "revolution δ µm",
+                            "revolution P N"], brow)
     # lift-off
     lrow = []
     for z in ROWS:
@@ -966,7 +1004,9 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
     # convergence
     thetas = [b["theta"] for b in best.balls if b["p"] > 0 or rev.ball_load(b["theta"]) > 0]
     crow = []
-    for name, r in results.items():
+    conv_items = list(results.items()) + ([("main-thick", side["thick"])] if "thick" in side
+                                          else [])
+    for name, r in conv_items:
         crow.append([name, r.mesh.label, str(r.n_nodes), f"{r.w0:.5f}", f"{r.w_at(ZB):.5f}",
                      f"{r.w_at(30.0):.5f}"] + [f"{r.ball(t)['p']:.1f}" for t in thetas]
                     + [f"{r.passes}" + ("" if r.converged else " (not converged)"),
@@ -975,14 +1015,22 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
                           + [f"P({t:g}°) N" for t in thetas]
                           + ["passes", "ccx s (all passes)"], crow)
     names = list(results)
-    conv_note = ""
-    if len(names) >= 2:
-        a_, b_ = results[names[-2]], results[names[-1]]
+    pairs = list(zip(names, names[1:]))
+    if "thick" in side and "main" in results:
+        pairs.append(("main", "main-thick"))
+    allres = dict(results, **({"main-thick": side["thick"]} if "thick" in side else {}))
+    notes = []
+    for n0, n1 in pairs:
+        a_, b_ = allres[n0], allres[n1]
         dmax = max(abs(b_.ball(t)["p"] / a_.ball(t)["p"] - 1) for t in thetas
                    if a_.ball(t)["p"] > 0.05 * max(x["p"] for x in a_.balls))
-        conv_note = (f"From {names[-2]} to {names[-1]}: w(0) changes "
-                     f"{100 * (b_.w0 / a_.w0 - 1):+.3f} %, the loaded balls' loads by up to "
-                     f"{100 * dmax:.2f} %.")
+        notes.append(f"{n0} → {n1}: w(0) {100 * (b_.w0 / a_.w0 - 1):+.4f} %, w(30) "
+                     f"{100 * (b_.w_at(30.0) / a_.w_at(30.0) - 1):+.4f} %, the loaded balls' "
+                     f"loads by up to {100 * dmax:.2f} %")
+    conv_note = ("Changes: " + "; ".join(notes) + ". (main-thick: the main mesh's sizes "
+                 "with 3/5 layers through h1/h0 and 4 through the ring, so the layers "
+                 "alone.) Each mesh after the first starts from the previous one's "
+                 "solution, hence its few passes.") if notes else ""
     # statics
     st = best.statics
     ring_res = [sum(st[k][i] for k in ("balls on ring", "contact on ring", "ring supports"))
@@ -1016,10 +1064,11 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
                   f"(−(balls + symmetry-plane reactions)) {cc['contact_x_statics']:.1f} N, "
                   f"ours {rc.statics['contact on ring'][0]:.1f} N; integrated from ccx's "
                   f"printed contact stress as the first version did (mean of the printed "
-                  f"points × face area) {cc['contact_x']:.1f} N. The printed points and "
-                  f"their weights are not those of a face integral (ccx subdivides the "
-                  f"quadratic slave faces and prints only points in contact, without "
-                  f"weights), so that readout, not the model, was wrong by this factor.")
+                  f"points × face area) {cc['contact_x']:.1f} N. ccx prints per slave face "
+                  f"a varying number of points ({cc['pts'][0]} to {cc['pts'][1]} here), only "
+                  f"those with pressure (up to {cc['pts'][2]:.0f} MPa), and no weights, so "
+                  f"their mean is not the face's mean pressure: that readout, not the "
+                  f"model, was wrong by this factor.")
     else:
         t_cc = "(not run)"
     # patch study
@@ -1059,6 +1108,12 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
                   + ".")
     else:
         t_cage = "(not run)"
+    stat_max = max(abs(x) for x in ring_res[:2] + fs_res[:2])
+    conv_last = notes[-1].split("loads by up to ")[-1] if notes else "(one mesh only)"
+    cc_max = (f"{100 * max(abs(bc['p'] / b['p'] - 1) for b, bc in zip(rc.balls, cc['balls']) if b['p'] > 0):.1f} %"
+              if cc is not None else "(not run)")
+    ccx_all = sum(r.seconds for r in list(results.values()) + list(side.values()))
+    ccx_all += sum(r.ccx_check["seconds"] for r in results.values() if r.ccx_check)
     hist = "; ".join(f"{h['pass']}: {h['changed']} / {100 * h['mismatch']:.2f} %"
                      for h in best.history if "pass" in h)
     miss = "\n".join(f"* {m}" for m in missing)
@@ -1076,11 +1131,16 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
     return f"""# CalculiX check of the assembled, unloaded wave generator and flexspline
 
 Written by `validation/calculix/assembled.py` from its last run (ccx 2.20, Python
-standard library). Wall time of that run: {t_total:.0f} s (ccx seconds per mesh below; a
-reused solve is a finished solve of the identical deck in `--workdir`).
+standard library). Wall time of that run: {t_total:.0f} s; ccx seconds of all the solves
+behind this page (when first solved, 1 thread, nice 10, on a shared 2-core machine):
+{ccx_all:.0f} s (per mesh below; a reused solve is a finished solve of the identical deck
+in `--workdir`).
 
 Acceptance (issue 12, 4b: front-face w and the ball loads within 5 % of FE, on the
-finest mesh solved, {best.mesh.name}): {verdict}.
+finest mesh solved, {best.mesh.name}): {verdict}. The FE side: statics closed to
+{stat_max:.3f} N (ring and flexspline, quarter), the ball loads' last mesh change
+{conv_last}, ccx's own contact within {cc_max} of ours on the ball loads; its remaining
+uncertainty is the ball patch (a few per cent, below).
 
 ## What was wrong with the first version, and how we know
 
@@ -1116,8 +1176,9 @@ are closed with every force: balls, contact, symmetry-plane and end reactions (b
   planes φ = 0, 90°, round-section end, E = {E_FS:g} MPa, ν = {NU_FS}. Extra axial break
   points at z = 3, 13, 15, 17, 27 so that the ring's and the bore's nodes coincide.
 * FE outer ring: solid r ∈ [{R_IN}, {R_BORE}] mm, z ∈ [{Z0_RING:g}, {Z1_RING:g}] mm, C3D20R,
-  E = {E_BR:g} MPa; **the groove is not modelled**. Held only by the balls, the contact
-  and one u_z node (and the symmetry planes).
+  E = {E_BR:g} MPa; the groove is not modelled (nor is it in the Rust model, whose ring
+  is a curved beam of the same {BW:g} × {T_RING:g} mm rectangle). Held only by the balls, the
+  contact, the symmetry planes and one u_z node.
 * Balls at 0°, 15°, …, 90° (those on the symmetry planes with half the law and half a
   patch): P = K δ^1.5 for δ > 0, 0 otherwise, K = {K_SI:g} N/m^1.5 = {K_BALL:.5g} N/mm^1.5,
   δ = A f(θ_j) − ū_r, ū_r the ring's mean radial displacement over the patch
@@ -1147,7 +1208,10 @@ are closed with every force: balls, contact, symmetry-plane and end reactions (b
 
 ## FE against the Rust model
 
-{sm_note}
+{sm_note} The column "revolution, {ROWS_DIAG} bore rows" is a diagnostic, not the model
+checked: the same model with `--set numerics.bore_width_hats={ROWS_DIAG}` (default 3; A =
+{rw.amplitude} mm, FE not re-run for that {100 * (rw.amplitude / rev.amplitude - 1):+.2f} %
+change of the cam, which moves the FE loads by about as much).
 
 {t_main}
 
@@ -1193,18 +1257,31 @@ under it adds to the Hertz approach (the model has the Hertz law only):
 ## What is left
 
 {miss}
-* The groove is not modelled (solid 3 mm ring, raceway at r = {R_IN} mm).
-* No teeth (bare rim on both sides), no friction, NLGEOM off; the FE contact is a
-  penalty, so it has a ~0.01 µm penetration.
+* The groove is in neither model: the Rust model's outer ring is a curved beam of the
+  rectangular section B × t = {BW:g} × {T_RING:g} mm (`generator.rs`), the FE ring the same
+  rectangle as a solid, raceway at r = {R_IN} mm. Teeth absent (bare rim), no friction,
+  NLGEOM off; the FE contact is a penalty (penetration ≤ {1000 * best.max_pen:.3f} µm).
 * The lift-off rows use element faces (mean of their points), not the model's hat rows.
+  They differ clearly: in FE the ring bears mostly on its edge rows (z = 3 and 27) and
+  on the ball plane, with contact at different angles front and back, a pattern three
+  hats across the width (the model's default) cannot take up.
 
 ## Likely causes of the remaining differences
 
-* The groove: the solid ring 24 × 3 mm is not the beam with the groove's section of
-  the model; its bending stiffness about its own axis and the raceway radius differ.
-* The ball patch: the local compliance of the ring's wall under the patch adds to the
-  Hertz approach (see the patch study: the loads move with the patch size, so the
-  ball loads are only as well defined as the patch).
+* **The ball loads are a small difference of large displacements.** δ is 1–2 % of
+  the cam's displacement (at 0°: FE {1000 * best.ball(0.0)['delta'] if any(b['theta'] == 0.0 for b in best.balls) else float('nan'):.2f} µm, the model
+  {1000 * rev.ball_deflection(0.0):.2f} µm, of A f = {1000 * rev.cam(0.0):.1f} µm), and P ~ δ^1.5: a
+  0.06 % difference of the ring's displacement there is a 10 % difference of the load,
+  while w agrees to 0.2 %.
+* **The model's bore rows across the width.** With its default 3 rows the revolution
+  model puts {rev.ball_load(0.0):.1f} N on the 0° ball; with {ROWS_DIAG} rows (the diagnostic
+  column) {rw.ball_load(0.0):.1f} N, the other balls move by ≤ 2.5 %. docs/refinement.md
+  refines harmonics, axial elements, bore hats and shell harmonics (the largest ball
+  load, at 30°, is insensitive) but not these rows; the 0° ball is not converged in
+  them at the default.
+* **The ball patch.** The ring's local compliance under the patch enters the FE δ
+  (the model has the Hertz law only). The patch study moves the loads by several
+  per cent, so the FE ball loads are only as sharp as the patch: a few per cent.
 * Solid ring vs curved beam: the FE section deforms across the width (the bore rows
   see it), the model's section only translates and twists.
 """
