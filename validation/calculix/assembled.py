@@ -830,6 +830,8 @@ def main() -> int:
     ap.add_argument("--cage-meshes", default="coarse,main", help="meshes of the check "
                     "with the cage at 7.5° (no ball on a symmetry plane; 'none' to skip; "
                     "default coarse,main)")
+    ap.add_argument("--penalty-mesh", default="coarse", help="mesh of the contact-penalty "
+                    "study ('none' to skip; default coarse)")
     ap.add_argument("--no-thick", dest="thick", action="store_false", help="skip the "
                     "main mesh with more layers through the thickness")
     ap.add_argument("--budget", type=float, default=2400.0, help="stop a mesh's fixed "
@@ -848,6 +850,7 @@ def main() -> int:
     if opts.quick:
         opts.meshes, opts.sm_mesh, opts.patch_mesh = "coarse", "none", "none"
         opts.cage_meshes, opts.thick, opts.ccx_contact_mesh = "none", False, "none"
+        opts.penalty_mesh = "none"
     names = [x for x in opts.meshes.split(",") if x]
     for n in names:
         if n not in MESHES:
@@ -896,6 +899,19 @@ def main() -> int:
             print("  solving main-thick (layers only) ...", file=sys.stderr, flush=True)
             side["thick"] = solve(MESHES["main-thick"], rust["revolution"], workdir, reuse,
                                   start=results["main"], budget=opts.budget)
+        if opts.penalty_mesh in results:
+            global PENALTY
+            keep = PENALTY
+            try:
+                for pen in PENALTY_STUDY:
+                    print(f"  solving {opts.penalty_mesh} with the penalty {pen:g} ...",
+                          file=sys.stderr, flush=True)
+                    PENALTY = pen
+                    side[f"pen{pen:g}"] = solve(MESHES[opts.penalty_mesh], rust["revolution"],
+                                                workdir, reuse, tag=f"_pen{pen:g}",
+                                                budget=opts.budget)
+            finally:
+                PENALTY = keep
         cage_names = [n for n in opts.cage_meshes.split(",") if n in results]
         if cage_names:
             rust["cage"] = run_rust(exe, "revolution", CAGE)
@@ -927,6 +943,7 @@ def main() -> int:
 
 
 ROWS_DIAG = 7  # bore rows across the width of the diagnostic model run
+PENALTY_STUDY = (1.0e5, 1.0e7)  # contact penalties of the side study, N/mm^3
 CAGE = 7.5  # the cage angle of the check without balls on the symmetry planes
 # the ball-patch study: (half-width in z mm, half-angle deg)
 PATCH_STUDY = {"small": (1.0, 1.25), "large": (4.0, 5.0)}
@@ -1114,6 +1131,16 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
               if cc is not None else "(not run)")
     ccx_all = sum(r.seconds for r in list(results.values()) + list(side.values()))
     ccx_all += sum(r.ccx_check["seconds"] for r in results.values() if r.ccx_check)
+    pen_rows = []
+    pen_res = sorted([(float(k[3:]), r) for k, r in side.items() if k.startswith("pen")]
+                     + [(PENALTY, results[r.mesh.name]) for k, r in side.items()
+                        if k.startswith("pen")][:1])
+    for pen, r in pen_res:
+        pen_rows.append([f"{pen:g}", f"{1000 * r.max_pen:.4f}", f"{r.w0:.5f}"]
+                        + [f"{r.ball(t)['p']:.1f}" for t in thetas] + [str(r.passes)])
+    t_pen = (f"Mesh {pen_res[0][1].mesh.name}:\n\n" + sr.fmt_table(
+        ["penalty N/mm³", "largest penetration µm", "w(0) mm"]
+        + [f"P({t:g}°) N" for t in thetas] + ["passes"], pen_rows)) if pen_res else "(not run)"
     hist = "; ".join(f"{h['pass']}: {h['changed']} / {100 * h['mismatch']:.2f} %"
                      for h in best.history if "pass" in h)
     miss = "\n".join(f"* {m}" for m in missing)
@@ -1238,6 +1265,10 @@ largest penetration {1000 * best.max_pen:.4f} µm):
 ## Cross-check of the contact with ccx's own
 
 {t_cc}
+
+## Sensitivity to the contact penalty
+
+{t_pen}
 
 ## The cage at {CAGE:g}°: no ball on a symmetry plane
 
