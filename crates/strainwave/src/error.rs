@@ -144,6 +144,26 @@ pub enum Error {
         source: Box<Error>,
     },
 
+    /// A measured-points file of `fit` is malformed: the line (1-based, in the text
+    /// as given; `None` for the file as a whole) and what is wrong there.
+    #[error("{}{reason}", line.map(|l| format!("points file, line {l}: ")).unwrap_or_else(|| "points file: ".into()))]
+    Points {
+        /// 1-based line of the text, if the fault is on one line.
+        line: Option<usize>,
+        /// What is wrong, naming the column where there is one.
+        reason: String,
+    },
+
+    /// A free key of `fit` (`KEY=LO:HI`) cannot be fitted: unknown, not a real
+    /// number in the drive, an empty range, or a bound that makes the drive invalid.
+    #[error("free key `{key}`: {reason}")]
+    FreeKey {
+        /// The dotted key (or the whole specification if it has no key).
+        key: String,
+        /// Why it is refused.
+        reason: String,
+    },
+
     /// The drive has no tooth engagement at all, so no interference is defined.
     #[error("`{key}`: no flexspline tooth engages the circular spline: {detail}")]
     NoEngagement {
@@ -197,7 +217,9 @@ impl Error {
     /// a parser error stands on, or the key of a refused override.
     pub fn key(&self) -> Option<&str> {
         match self {
-            Error::Invalid { key, .. } | Error::NoEngagement { key, .. } => Some(key),
+            Error::Invalid { key, .. }
+            | Error::NoEngagement { key, .. }
+            | Error::FreeKey { key, .. } => Some(key),
             Error::Parse { key, .. } => key.as_deref(),
             Error::Override { assignment, .. } => {
                 let key = assignment

@@ -20,6 +20,7 @@
 //! - [`flexspline`]: the flexspline as a semi-momentless shell;
 //! - [`analysis`]: the contact problems — unloaded and loaded drive;
 //! - [`efficiency`]: rolling and mesh losses, averaged over the generator angle;
+//! - [`fit`]: drive keys fitted to measured efficiencies (bounded least squares);
 //! - [`study`]: parameter grids of efficiency (the paper's figures).
 
 pub mod analysis;
@@ -30,6 +31,7 @@ pub mod contact;
 pub mod drive;
 pub mod efficiency;
 pub mod error;
+pub mod fit;
 pub mod flexspline;
 pub mod geometry;
 pub mod kinematics;

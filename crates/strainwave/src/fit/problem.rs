@@ -1,0 +1,404 @@
+//! The bounded least-squares problem and its solution.
+//!
+//! **Model.** For free-key values x (K keys) the drive is the given one with the keys
+//! set ([`super::keys::drive_at`]); one *model evaluation* builds its
+//! [`LoadedModel`] once and computes the period-mean efficiency
+//! ([`efficiency::evaluate`]) at every distinct torque of the points, in ascending
+//! order, each torque warm-started from the previous one (the loading path, as in
+//! [`crate::study`]; the first starts cold, so a model value depends on x alone).
+//!
+//! **Cost.** Each measured value i (torque T_i, quantity q_i, weight w_i) has the
+//! residual r_i = √w_i (m_i(x) − y_i), m_i the model's η_H, η_mesh or η_H·η_mesh at
+//! T_i; the cost is C(x) = ½ Σ_i r_i², minimised over lo_k ≤ x_k ≤ hi_k.
+//!
+//! **Bounds.** The minimiser works on unbounded u with the smooth transform
+//! x_k = lo_k + (hi_k − lo_k)(1 + sin u_k)/2, so every trial point lies within the
+//! bounds; the start is u_k = asin(2(x_k − lo_k)/(hi_k − lo_k) − 1). At a bound
+//! dx/du = 0: a fit that ends there reports the bound as active.
+//!
+//! **Minimiser.** MINPACK's Levenberg–Marquardt (`lmder`, trust region with scaled
+//! diagonal) from the `levenberg-marquardt` crate (rust-cv; nalgebra vectors). It
+//! was chosen over `argmin`, which has no Levenberg–Marquardt and needs a math
+//! backend as well; neither has bound constraints, hence the transform. Its stopping
+//! tests are `ftol` = 1e-12 (relative reduction of C), `xtol` = 1e-10 (relative
+//! step in u) and `gtol` = 1e-12 (cosine of r with the columns of J).
+//!
+//! **Jacobian.** Forward differences in x: J_ik = (r_i(x + h_k e_k) − r_i(x))/h_k
+//! with h_k = δ·max(|x_k|, 10⁻³(hi_k − lo_k)), δ = 10⁻⁶ by default, taken towards
+//! the inside when x_k + h_k would pass hi_k: one model evaluation per key per
+//! iteration. The minimiser gets ∂r/∂u = J·diag(dx_k/du_k).
+//!
+//! **Sensitivities.** S_ik = ∂m_i/∂x_k at the solution, from the same differences
+//! (unweighted). With more values than keys and a non-singular JᵀJ, the standard
+//! errors are σ_k = √(s² [(JᵀJ)⁻¹]_kk) with s² = 2C/(N − K) (N the number of values
+//! with w > 0): the usual linearised estimate, meaningful for noise that is
+//! independent with variance ∝ 1/w.
+//!
+//! A trial point whose drive is invalid (two coupled keys) or does not solve counts
+//! as a failed step: its residuals are 10³√w_i, far above those of any valid point,
+//! and the minimiser shrinks its step. The start and the difference points must
+//! solve: their failure ends the fit with the error.
+
+use std::cell::RefCell;
+
+use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt, TerminationReason};
+use nalgebra::storage::Owned;
+use nalgebra::{DMatrix, DVector, Dyn};
+
+use super::keys::{drive_at, FreeKey};
+use super::points::Points;
+use crate::analysis::loaded::LoadedModel;
+use crate::drive::Drive;
+use crate::efficiency;
+use crate::error::{Error, Result};
+
+/// Options of a fit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// Largest number of model evaluations for the search (the difference quotients
+    /// count; the final sensitivities may take K more).
+    pub max_evaluations: usize,
+    /// δ, the relative step of the difference quotients.
+    pub relative_step: f64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            max_evaluations: 200,
+            relative_step: 1e-4,
+        }
+    }
+}
+
+/// Progress after a model evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Model evaluations done.
+    pub evaluations: usize,
+    /// Jacobians done (iterations).
+    pub iterations: usize,
+    /// Smallest cost seen.
+    pub best_cost: f64,
+}
+
+/// The model at one x: (η_H, η_mesh) at each distinct torque, ascending.
+type Values = Vec<(f64, f64)>;
+
+/// Evaluates the model at the distinct `torques` (ascending) for the drive `d`.
+pub fn model_values(d: &Drive, torques: &[f64]) -> Result<Values> {
+    let model = LoadedModel::new(d)?;
+    let mut start = None;
+    let mut out = Vec::with_capacity(torques.len());
+    for &t in torques {
+        let (e, s) = efficiency::evaluate(&model, t, start.as_ref(), |_, _| {})?;
+        start = Some(s);
+        out.push((e.eta_generator, e.eta_mesh));
+    }
+    Ok(out)
+}
+
+/// What the search keeps between the minimiser's calls.
+struct State<'a, P> {
+    evaluations: usize,
+    iterations: usize,
+    failed: usize,
+    best: (f64, Vec<f64>),
+    /// Every evaluated x and its values (`None`: invalid or unsolved there).
+    cache: Vec<(Vec<f64>, Option<Values>)>,
+    /// The first error of a point that had to solve.
+    error: Option<Error>,
+    /// The evaluation limit was reached.
+    exhausted: bool,
+    progress: &'a mut P,
+}
+
+/// The least-squares problem on u.
+pub(super) struct Problem<'a, P> {
+    drive: &'a Drive,
+    keys: &'a [FreeKey],
+    points: &'a Points,
+    torques: Vec<f64>,
+    options: Options,
+    u: DVector<f64>,
+    state: RefCell<State<'a, P>>,
+}
+
+/// x from u.
+pub(super) fn to_x(keys: &[FreeKey], u: &[f64]) -> Vec<f64> {
+    keys.iter()
+        .zip(u)
+        .map(|(k, u)| (k.lo + (k.hi - k.lo) * (1.0 + u.sin()) / 2.0).clamp(k.lo, k.hi))
+        .collect()
+}
+
+/// u from x (x within the bounds).
+pub(super) fn to_u(keys: &[FreeKey], x: &[f64]) -> Vec<f64> {
+    keys.iter()
+        .zip(x)
+        .map(|(k, x)| {
+            (2.0 * (x - k.lo) / (k.hi - k.lo) - 1.0)
+                .clamp(-1.0, 1.0)
+                .asin()
+        })
+        .collect()
+}
+
+impl<'a, P: FnMut(Progress)> Problem<'a, P> {
+    pub(super) fn new(
+        drive: &'a Drive,
+        keys: &'a [FreeKey],
+        points: &'a Points,
+        x0: &[f64],
+        options: Options,
+        progress: &'a mut P,
+    ) -> Self {
+        Problem {
+            drive,
+            keys,
+            points,
+            torques: points.torques(),
+            options,
+            u: DVector::from_vec(to_u(keys, x0)),
+            state: RefCell::new(State {
+                evaluations: 0,
+                iterations: 0,
+                failed: 0,
+                best: (f64::INFINITY, x0.to_vec()),
+                cache: Vec::new(),
+                error: None,
+                exhausted: false,
+                progress,
+            }),
+        }
+    }
+
+    /// The model's value of each measurement from the values at the torques.
+    pub(super) fn model_of(&self, v: &Values) -> Vec<f64> {
+        self.points
+            .measurements
+            .iter()
+            .map(|m| {
+                let j = self
+                    .torques
+                    .iter()
+                    .position(|t| *t == m.torque)
+                    .unwrap_or(0);
+                m.quantity.of(v[j].0, v[j].1)
+            })
+            .collect()
+    }
+
+    /// ½ Σ w (m − y)².
+    pub(super) fn cost_of(&self, model: &[f64]) -> f64 {
+        0.5 * self
+            .points
+            .measurements
+            .iter()
+            .zip(model)
+            .map(|(m, y)| m.weight * (y - m.value).powi(2))
+            .sum::<f64>()
+    }
+
+    /// The model at x, evaluated once per x; `None` if the drive there is invalid or
+    /// does not solve (the error is kept if `must` is set), or the limit is reached.
+    pub(super) fn values(&self, x: &[f64], must: bool) -> Option<Values> {
+        let mut st = self.state.borrow_mut();
+        if let Some((_, v)) = st.cache.iter().find(|(cx, _)| cx == x) {
+            return v.clone();
+        }
+        if st.evaluations >= self.options.max_evaluations && !must {
+            st.exhausted = true;
+            return None;
+        }
+        st.evaluations += 1;
+        let got = drive_at(self.drive, self.keys, x).and_then(|d| model_values(&d, &self.torques));
+        let v = match got {
+            Ok(v) => Some(v),
+            Err(e) => {
+                st.failed += 1;
+                if must && st.error.is_none() {
+                    let at: Vec<String> = self
+                        .keys
+                        .iter()
+                        .zip(x)
+                        .map(|(k, v)| format!("{} = {v}", k.key))
+                        .collect();
+                    st.error = Some(Error::FreeKey {
+                        key: self
+                            .keys
+                            .iter()
+                            .map(|k| k.key.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                        reason: format!("the model fails at {}: {e}", at.join(", ")),
+                    });
+                }
+                None
+            }
+        };
+        drop(st);
+        if let Some(v) = &v {
+            let cost = self.cost_of(&self.model_of(v));
+            let mut st = self.state.borrow_mut();
+            if cost < st.best.0 {
+                st.best = (cost, x.to_vec());
+            }
+        }
+        let mut st = self.state.borrow_mut();
+        st.cache.push((x.to_vec(), v.clone()));
+        let p = Progress {
+            evaluations: st.evaluations,
+            iterations: st.iterations,
+            best_cost: st.best.0,
+        };
+        (st.progress)(p);
+        v
+    }
+
+    /// The weighted residuals at x.
+    fn residuals_at(&self, values: Option<&Values>) -> DVector<f64> {
+        let ms = &self.points.measurements;
+        match values {
+            Some(v) => {
+                let model = self.model_of(v);
+                DVector::from_iterator(
+                    ms.len(),
+                    ms.iter()
+                        .zip(&model)
+                        .map(|(m, y)| m.weight.sqrt() * (y - m.value)),
+                )
+            }
+            None => DVector::from_iterator(ms.len(), ms.iter().map(|m| 1e3 * m.weight.sqrt())),
+        }
+    }
+
+    /// ∂m_i/∂x_k at x by forward differences (see the module documentation), or
+    /// `None` if a point fails.
+    pub(super) fn sensitivities(&self, x: &[f64]) -> Option<DMatrix<f64>> {
+        let base = self.model_of(&self.values(x, true)?);
+        let mut s = DMatrix::zeros(base.len(), self.keys.len());
+        for (k, key) in self.keys.iter().enumerate() {
+            let width = key.hi - key.lo;
+            let mut h = self.options.relative_step * x[k].abs().max(1e-3 * width);
+            if x[k] + h > key.hi {
+                h = -h;
+            }
+            let mut xh = x.to_vec();
+            xh[k] += h;
+            let h = xh[k] - x[k];
+            let m = self.model_of(&self.values(&xh, true)?);
+            for i in 0..base.len() {
+                s[(i, k)] = (m[i] - base[i]) / h;
+            }
+        }
+        Some(s)
+    }
+
+    pub(super) fn error(&self) -> Option<Error> {
+        self.state.borrow().error.clone()
+    }
+
+    pub(super) fn counts(&self) -> (usize, usize, usize, bool) {
+        let st = self.state.borrow();
+        (st.evaluations, st.iterations, st.failed, st.exhausted)
+    }
+
+    pub(super) fn best(&self) -> (f64, Vec<f64>) {
+        self.state.borrow().best.clone()
+    }
+
+    /// The current x.
+    pub(super) fn x(&self) -> Vec<f64> {
+        to_x(self.keys, self.u.as_slice())
+    }
+}
+
+impl<P: FnMut(Progress)> LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_, P> {
+    type ResidualStorage = Owned<f64, Dyn>;
+    type JacobianStorage = Owned<f64, Dyn, Dyn>;
+    type ParameterStorage = Owned<f64, Dyn>;
+
+    fn set_params(&mut self, u: &DVector<f64>) {
+        self.u.copy_from(u);
+    }
+
+    fn params(&self) -> DVector<f64> {
+        self.u.clone()
+    }
+
+    fn residuals(&self) -> Option<DVector<f64>> {
+        let x = self.x();
+        let first = self.state.borrow().cache.is_empty();
+        let v = self.values(&x, first);
+        if v.is_none() && (first || self.state.borrow().exhausted) {
+            return None;
+        }
+        Some(self.residuals_at(v.as_ref()))
+    }
+
+    fn jacobian(&self) -> Option<DMatrix<f64>> {
+        {
+            let mut st = self.state.borrow_mut();
+            if st.evaluations + self.keys.len() > self.options.max_evaluations {
+                st.exhausted = true;
+                return None;
+            }
+            st.iterations += 1;
+        }
+        let x = self.x();
+        let s = self.sensitivities(&x)?;
+        let mut j = s;
+        for (i, m) in self.points.measurements.iter().enumerate() {
+            let w = m.weight.sqrt();
+            for k in 0..self.keys.len() {
+                j[(i, k)] *= w;
+            }
+        }
+        for (k, key) in self.keys.iter().enumerate() {
+            let dxdu = (key.hi - key.lo) * self.u[k].cos() / 2.0;
+            for i in 0..j.nrows() {
+                j[(i, k)] *= dxdu;
+            }
+        }
+        Some(j)
+    }
+}
+
+/// The minimiser with the stopping tests of the module documentation.
+pub(super) fn minimiser() -> LevenbergMarquardt<f64> {
+    LevenbergMarquardt::new()
+        .with_ftol(1e-10)
+        .with_xtol(1e-8)
+        .with_gtol(1e-12)
+        // The evaluation limit is ours (it counts the differences too).
+        .with_patience(100_000)
+}
+
+/// A readable name of the minimiser's stop.
+pub(super) fn termination(t: &TerminationReason, exhausted: bool) -> (String, bool) {
+    if exhausted {
+        return ("stopped at the evaluation limit".into(), false);
+    }
+    let s = match t {
+        TerminationReason::ResidualsZero => "the residuals are zero",
+        TerminationReason::Orthogonal => "converged: the gradient vanishes (gtol)",
+        TerminationReason::Converged { ftol: true, .. } => {
+            "converged: the cost stopped decreasing (ftol)"
+        }
+        TerminationReason::Converged { .. } => "converged: the step became negligible (xtol)",
+        TerminationReason::NoImprovementPossible(what) => {
+            return (
+                format!("no further improvement possible ({what} at machine precision)"),
+                true,
+            )
+        }
+        TerminationReason::LostPatience => "stopped at the minimiser's step limit",
+        TerminationReason::Numerical(what) => {
+            return (format!("stopped: {what} is not finite"), false)
+        }
+        TerminationReason::User(what) => return (format!("stopped: the {what} failed"), false),
+        other => return (format!("stopped: {other:?}"), false),
+    };
+    (s.to_string(), t.was_successful())
+}
