@@ -57,6 +57,23 @@ pub struct InputReport {
 }
 
 impl InputReport {
+    /// A report that marks `span` of `src` with `label`.
+    pub fn spanned(
+        message: String,
+        src: NamedSource<String>,
+        span: SourceSpan,
+        label: String,
+        help: Option<String>,
+    ) -> Self {
+        InputReport {
+            message,
+            src: Some(src),
+            span: Some(span),
+            label,
+            help,
+        }
+    }
+
     /// A report with no source text.
     pub fn plain(message: String, help: Option<String>) -> Self {
         InputReport {

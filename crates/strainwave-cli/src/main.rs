@@ -42,6 +42,8 @@ enum Command {
     Stiffness(commands::stiffness::Args),
     /// Generator and mesh efficiency under one torque, averaged over the generator angle.
     Efficiency(commands::efficiency::Args),
+    /// Fit drive keys within bounds to measured efficiency points (CSV; docs/fit.md).
+    Fit(commands::fit::Args),
     /// Efficiency over a grid of drive keys and torques (CSV and SVG).
     Sweep(commands::sweep::Args),
     /// The paper's figures 2–8 and conclusions 1–8 on the built-in drives (the main job).
@@ -64,6 +66,7 @@ fn main() -> ExitCode {
         Command::Analyze(a) => commands::analyze::run(&a),
         Command::Stiffness(a) => commands::stiffness::run(&a),
         Command::Efficiency(a) => commands::efficiency::run(&a),
+        Command::Fit(a) => commands::fit::run(&a),
         Command::Sweep(a) => commands::sweep::run(&a),
         Command::Reproduce(a) => commands::reproduce::run(&a),
     };

@@ -4,6 +4,7 @@ pub mod analyze;
 pub mod calibrate;
 pub mod deform;
 pub mod efficiency;
+pub mod fit;
 pub mod geometry;
 pub mod presets;
 pub mod reproduce;

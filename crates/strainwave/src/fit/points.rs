@@ -16,7 +16,9 @@
 //!   ½ Σ w (model − measured)²; an empty cell is 1.
 //!
 //! Any other column is refused (a misspelt `eta_mesh` would otherwise be ignored
-//! silently). Every error names the 1-based line of the text and the column.
+//! silently). Cells are separated by commas and trimmed; quoting is not supported
+//! (every cell is a number or a column name). Every error names the 1-based line of
+//! the text and the column.
 
 use crate::error::{Error, Result};
 
@@ -125,32 +127,27 @@ fn number(line: usize, column: &str, cell: &str) -> Result<f64> {
 
 /// Parses a points file (see the module documentation for the format).
 pub fn parse(text: &str) -> Result<Points> {
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .comment(Some(b'#'))
-        .flexible(true)
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
     let mut header: Option<(usize, Vec<String>)> = None;
     let mut columns: Vec<Option<Quantity>> = Vec::new();
     let (mut torque_col, mut weight_col) = (None, None);
     let mut quantities = Vec::new();
     let mut measurements = Vec::new();
     let mut rows = 0usize;
-    for record in reader.records() {
-        let record = record.map_err(|e| {
-            let line = e.position().map(|p| p.line() as usize);
-            Error::Points {
-                line,
-                reason: format!("not readable as CSV: {e}"),
-            }
-        })?;
-        let line = record.position().map_or(0, |p| p.line() as usize);
-        if record.iter().all(str::is_empty) {
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let trimmed = raw.trim();
+        if trimmed.is_empty() || trimmed.starts_with('#') {
             continue;
         }
+        if trimmed.contains('"') {
+            return Err(at(
+                line,
+                "quoted fields are not supported: the cells are plain numbers".into(),
+            ));
+        }
+        let record: Vec<&str> = trimmed.split(',').map(str::trim).collect();
         let Some((header_line, names)) = &header else {
-            let names: Vec<String> = record.iter().map(str::to_string).collect();
+            let names: Vec<String> = record.iter().map(|s| s.to_string()).collect();
             for (i, name) in names.iter().enumerate() {
                 if names[..i].contains(name) {
                     return Err(at(line, format!("the column `{name}` appears twice")));
@@ -199,7 +196,7 @@ pub fn parse(text: &str) -> Result<Points> {
             ));
         }
         rows += 1;
-        let cell = |i: usize| record.get(i).unwrap_or("");
+        let cell = |i: usize| record.get(i).copied().unwrap_or("");
         let t_col = torque_col.unwrap_or(0);
         if cell(t_col).is_empty() {
             return Err(at(line, format!("`{TORQUE_COLUMN}` is empty")));

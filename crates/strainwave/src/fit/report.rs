@@ -128,16 +128,13 @@ pub fn standard_errors(points: &Points, sens: &DMatrix<f64>, cost: f64) -> Optio
 
 impl FitReport {
     /// The fitted drive as a complete, commented drive file (as `strainwave preset`
-    /// prints one): each key's comment says whether it was fitted, left at its
-    /// default (`defaults_used` of the input) or taken from `source`.
-    pub fn drive_file(&self, header: &str, source: &str, defaults_used: &[String]) -> String {
+    /// prints one): a fitted key's comment gives its range and start, every other
+    /// key's comment is `origin(key)`.
+    pub fn drive_file(&self, header: &str, origin: &dyn Fn(&str) -> String) -> String {
         let origin = |key: &str| -> String {
-            if let Some(k) = self.keys.iter().find(|k| k.key == key) {
-                format!("fitted within [{}, {}] from {}", k.lo, k.hi, k.start)
-            } else if defaults_used.iter().any(|d| d == key) {
-                "default".to_string()
-            } else {
-                format!("from {source}")
+            match self.keys.iter().find(|k| k.key == key) {
+                Some(k) => format!("fitted within [{}, {}] from {}", k.lo, k.hi, k.start),
+                None => origin(key),
             }
         };
         schema::commented_toml(header, &self.drive.to_table(), &origin)
