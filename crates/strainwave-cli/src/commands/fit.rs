@@ -88,9 +88,10 @@ pub fn run(a: &Args) -> miette::Result<String> {
                     e.to_string(),
                     Some("`--free KEY=LO:HI`, KEY a dotted key of docs/drive-file.md".into()),
                 )
+                .into()
             })
         })
-        .collect::<Result<_, _>>()?;
+        .collect::<miette::Result<_>>()?;
     if a.max_evaluations == 0 {
         return Err(miette::miette!("--max-evaluations must be at least 1"));
     }
