@@ -43,7 +43,7 @@ pub fn fit(
 ) -> Result<FitReport> {
     if keys.is_empty() {
         return Err(crate::Error::FreeKey {
-            key: String::new(),
+            key: "--free".into(),
             reason: "no free key: give at least one KEY=LO:HI".into(),
         });
     }

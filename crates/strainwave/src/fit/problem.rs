@@ -20,13 +20,16 @@
 //! diagonal) from the `levenberg-marquardt` crate (rust-cv; nalgebra vectors). It
 //! was chosen over `argmin`, which has no Levenberg–Marquardt and needs a math
 //! backend as well; neither has bound constraints, hence the transform. Its stopping
-//! tests are `ftol` = 1e-12 (relative reduction of C), `xtol` = 1e-10 (relative
-//! step in u) and `gtol` = 1e-12 (cosine of r with the columns of J).
+//! tests are `ftol` = 1e-10 (relative reduction of C), `xtol` = 1e-8 (relative
+//! step in u) and `gtol` = 1e-12 (cosine of r with the columns of J); the model is
+//! smooth to about 1e-7 in η only (noise-free fits stall at C ≈ 1e-14), so tighter
+//! tests only spend evaluations. [`Options::max_evaluations`] bounds the search.
 //!
 //! **Jacobian.** Forward differences in x: J_ik = (r_i(x + h_k e_k) − r_i(x))/h_k
-//! with h_k = δ·max(|x_k|, 10⁻³(hi_k − lo_k)), δ = 10⁻⁶ by default, taken towards
-//! the inside when x_k + h_k would pass hi_k: one model evaluation per key per
-//! iteration. The minimiser gets ∂r/∂u = J·diag(dx_k/du_k).
+//! with h_k = δ·max(|x_k|, 10⁻³(hi_k − lo_k)), δ = 10⁻⁴ by default (large, for
+//! the model's roughness near 1e-7), taken towards the inside when x_k + h_k would
+//! pass hi_k: one model evaluation per key per iteration. The minimiser gets
+//! ∂r/∂u = J·diag(dx_k/du_k).
 //!
 //! **Sensitivities.** S_ik = ∂m_i/∂x_k at the solution, from the same differences
 //! (unweighted). With more values than keys and a non-singular JᵀJ, the standard
