@@ -292,7 +292,8 @@ impl<'a, P: FnMut(Progress)> Problem<'a, P> {
             let h = xh[k] - x[k];
             let m = self.model_of(&self.values(&xh, true)?);
             for i in 0..base.len() {
-                s[(i, k)] = (m[i] - base[i]) / h;
+                // + 0.0: no −0 from a step taken inwards.
+                s[(i, k)] = (m[i] - base[i]) / h + 0.0;
             }
         }
         Some(s)
