@@ -99,8 +99,9 @@ fn printed_preset_round_trips_through_a_file() {
 
 #[test]
 fn calibrate_finds_a_shift_that_reproduces_the_target() {
-    // The paper: 0.191 mm at X_b = 3.99 (the cup length is calibrated on 0.213 mm at
-    // X_b = 3.95 only, so this is a check).
+    // The paper: 0.191 mm at X_b = 3.99. The cup length is the least-squares fit to
+    // five interferences (docs/calibration.md), whose residual here is +0.0018 mm, so
+    // 0.191 mm comes at X_b ≈ 3.9933.
     let v = json(&[
         "calibrate",
         "--preset",
@@ -111,7 +112,7 @@ fn calibrate_finds_a_shift_that_reproduces_the_target() {
     ]);
     assert!((v["interference_mm"].as_f64().unwrap() - 0.191).abs() < 1e-4);
     let x = v["shift_circular"].as_f64().unwrap();
-    assert!((x - 3.99).abs() < 0.002, "{x}");
+    assert!((x - 3.99).abs() < 0.004, "{x}");
     sw().args([
         "calibrate",
         "--preset",
@@ -439,10 +440,13 @@ fn a_point_that_cannot_converge_is_marked_failed_and_the_sweep_goes_on() {
         "paper-1",
         "--vary",
         "numerics.tolerance=1e-15,1e-10",
-        // One row across the bearing width: with three, the unloaded drive stalls at
-        // 4e-15 as well (the point must fail loaded, not before).
+        // One row across the bearing width on the semi-momentless shell: with three,
+        // or on the shell of revolution, the unloaded drive stalls at 2-4e-15 as well
+        // (the point must fail loaded, not before).
         "--set",
         "numerics.bore_width_hats=1",
+        "--set",
+        "flexspline.model=semi-momentless",
         "--out",
         d,
     ];
@@ -674,7 +678,14 @@ fn shell_response_json_has_the_issue_keys() {
     };
     refused(&["--arc-deg", "120"], "--arc-deg");
     refused(
-        &["--arc-deg", "10", "--set", "flexspline.diaphragm=plate"],
+        &[
+            "--arc-deg",
+            "10",
+            "--set",
+            "flexspline.diaphragm=plate",
+            "--set",
+            "flexspline.model=semi-momentless",
+        ],
         "flexspline.diaphragm",
     );
 }

@@ -1,44 +1,62 @@
-//! Finds the cup length that gives paper drive 1 the paper's interference of 0.213 mm
-//! at X_b = 3.95 (bearing at mid face), by bisection. This is how the default
-//! `flexspline.length_mm` was calibrated (docs/calibration.md).
+//! Fits the cup to the paper's interferences (`strainwave::fit::cup`;
+//! docs/calibration.md) and prints each fit and each drive's residual: first the cup
+//! length and the ball-plane position together, then the length alone with the ball
+//! plane at mid face (which is how the default `flexspline.length_mm` was calibrated:
+//! the five interferences fix the coning, one combination of the two).
 //! Run: `cargo run --release --example calibrate_cup -p strainwave [-- KEY=VALUE ...]`
-//! (extra keys, e.g. `flexspline.model=revolution`, set the structure calibrated).
+//! (extra keys, e.g. `flexspline.model=semi-momentless`, set the structure calibrated).
 
-use strainwave::analysis::generator::GeneratorModel;
-use strainwave::geometry::DriveGeometry;
-use strainwave::mesh::interference::interference_in;
-
-fn interference_mm(length_mm: f64, xb: f64, extra: &[String]) -> Result<f64, strainwave::Error> {
-    let mut sets = vec![
-        format!("flexspline.length_mm={length_mm}"),
-        format!("gears.shift_circular={xb}"),
-    ];
-    sets.extend_from_slice(extra);
-    let d = strainwave::presets::find("paper-1")?.load(&sets)?.drive;
-    let geo = DriveGeometry::new(&d);
-    let model = GeneratorModel::new(&d, &geo)?;
-    let state = model.solve(0.0)?;
-    Ok(interference_in(&d, &geo, &model.field(&state))?.value * 1e3)
-}
+use strainwave::fit::cup;
 
 fn main() -> Result<(), strainwave::Error> {
     let extra: Vec<String> = std::env::args().skip(1).collect();
-    let (mut lo, mut hi) = (40.0, 130.0);
-    for _ in 0..40 {
-        let mid = 0.5 * (lo + hi);
-        if interference_mm(mid, 3.95, &extra)? > 0.213 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    let l = 0.5 * (lo + hi);
-    println!("length_mm = {l:.3}");
-    for xb in [3.95, 3.97, 3.99] {
+    for free in [[true, true], [true, false]] {
         println!(
-            "X_b = {xb}: interference {:.4} mm",
-            interference_mm(l, xb, &extra)?
+            "== fitted: {}",
+            if free[1] {
+                "length and ball plane"
+            } else {
+                "length, ball plane at mid face (15 mm)"
+            }
         );
+        report(&cup::fit_cup([58.0, 15.0], free, &extra)?);
     }
     Ok(())
+}
+
+fn report(fit: &cup::CupFit) {
+    let [(l0, l1), (z0, z1)] = fit.bounds_mm;
+    let note = |k: usize| match (fit.at_bound[k], fit.standard_errors_mm[k]) {
+        _ if !fit.free[k] => "held".to_string(),
+        (true, _) => "at a bound".to_string(),
+        (false, Some(se)) => format!("standard error {se:.3} mm"),
+        (false, None) => "standard error not available".to_string(),
+    };
+    println!(
+        "flexspline.length_mm = {:.3} (bounds {l0:.1} … {l1:.1}; {})",
+        fit.length_mm,
+        note(0)
+    );
+    println!(
+        "flexspline.bearing_position_mm = {:.3} (bounds {z0:.1} … {z1:.1}; {})",
+        fit.bearing_position_mm,
+        note(1)
+    );
+    if let Some(rho) = fit.correlation {
+        println!("correlation of the two: {rho:+.4}");
+    }
+    println!(
+        "cost ½Σr² = {:.3e} mm², {} evaluations",
+        fit.cost_mm2, fit.evaluations
+    );
+    println!(
+        "{:<22} {:>10} {:>10} {:>11}",
+        "drive", "paper, mm", "model, mm", "residual"
+    );
+    for r in &fit.residuals {
+        println!(
+            "{:<22} {:>10.4} {:>10.4} {:>+11.4}",
+            r.drive, r.target_mm, r.model_mm, r.residual_mm
+        );
+    }
 }

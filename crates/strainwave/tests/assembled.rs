@@ -166,7 +166,7 @@ fn a_cup_cones_and_a_ring_does_not() {
 
 #[test]
 fn the_bore_passes_the_outer_ring_at_neither_edge_and_the_ring_balances_its_moments() {
-    // Three rows across the width (the default): every bore node, the two edges
+    // Five rows across the width (the default): every bore node, the two edges
     // included, has a gap ≥ 0 and a force ≥ 0, one of them zero; and the ring's
     // tilt is in equilibrium: Σ f_kl ζ_l (cos, sin) φ_k = 0.
     for model in ["semi-momentless", "revolution"] {
@@ -182,7 +182,7 @@ fn the_bore_passes_the_outer_ring_at_neither_edge_and_the_ring_balances_its_mome
         )
         .unwrap();
         let (st, g) = (&u.state, &u.model);
-        assert_eq!(g.rows, 3);
+        assert_eq!(g.rows, 5);
         let nb = st.ball_loads.len();
         let scale = st.ball_loads.iter().fold(0.0f64, |m, &p| m.max(p));
         let sol = &st.solution;
@@ -190,7 +190,7 @@ fn the_bore_passes_the_outer_ring_at_neither_edge_and_the_ring_balances_its_mome
             assert!(
                 gap >= -1e-12,
                 "{model}: node {h} (row {}) overlaps by {gap}",
-                h % 3
+                h % 5
             );
             assert!(
                 f >= 0.0 && (f * gap).abs() < 1e-9 * scale * 1e-6,
@@ -198,11 +198,11 @@ fn the_bore_passes_the_outer_ring_at_neither_edge_and_the_ring_balances_its_mome
             );
         }
         let arms = g.row_arms();
-        assert!(arms[0] < 0.0 && arms[2] > 0.0 && arms[1].abs() < 1e-12);
+        assert!(arms[0] < 0.0 && arms[4] > 0.0 && arms[2].abs() < 1e-12);
         let (mut mx, mut my) = (0.0, 0.0);
         for (h, (&a, &f)) in st.hat_angles.iter().zip(&st.hat_forces).enumerate() {
-            mx += f * arms[h % 3] * a.cos();
-            my += f * arms[h % 3] * a.sin();
+            mx += f * arms[h % 5] * a.cos();
+            my += f * arms[h % 5] * a.sin();
         }
         let total: f64 = st.hat_forces.iter().sum::<f64>() * 0.012;
         assert!(

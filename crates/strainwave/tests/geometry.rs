@@ -149,22 +149,27 @@ fn drive_file_reference_is_current() {
 
 #[test]
 fn shell_interference_reproduces_the_paper() {
-    // Calibrated: the cup length gives 0.213 mm at X_b = 3.95. Predicted: 0.191 mm at
-    // X_b = 3.99 (paper), and the figure-6 drives "about the same".
-    use strainwave::analysis::unloaded::interference;
-    let at = |xb: f64| {
-        interference(&preset("paper-1", &[&format!("gears.shift_circular={xb}")]))
-            .unwrap()
-            .value
-            * 1e3
+    // Calibrated: the cup length is the least-squares fit to the paper's five
+    // interferences (strainwave::fit::cup, examples/calibrate_cup.rs), with residuals
+    // +0.0017 / +0.0018 mm for drive 1 at X_b = 3.95 / 3.99 and -0.0079 / -0.0062 /
+    // +0.0219 mm for the ratio drives (which the paper says have "about the same").
+    use strainwave::fit::cup;
+    let at = |l: f64| {
+        let r = cup::interferences(l, 15.0, &[]).unwrap();
+        let cost: f64 = r
+            .iter()
+            .zip(&cup::TARGETS)
+            .map(|(i, t)| (i - t.interference_mm).powi(2))
+            .sum();
+        (r, cost)
     };
-    assert!((at(3.95) - 0.213).abs() < 0.001, "{}", at(3.95));
-    assert!((at(3.99) - 0.191).abs() < 0.001, "{}", at(3.99));
-    let ratios: Vec<f64> = ["ratio-69", "ratio-99", "ratio-129"]
-        .iter()
-        .map(|p| interference(&preset(p, &[])).unwrap().value * 1e3)
-        .collect();
-    for r in &ratios {
-        assert!((0.15..0.25).contains(r), "{ratios:?}");
+    let default_length = strainwave::drive::Drive::default().flexspline.length_mm;
+    let (r, cost) = at(default_length);
+    assert!((r[0] - 0.213).abs() < 0.002, "{r:?}");
+    assert!((r[1] - 0.191).abs() < 0.002, "{r:?}");
+    for i in &r[2..] {
+        assert!((0.15..0.25).contains(i), "{r:?}");
     }
+    // The default is the fit's minimum (to its rounding to 0.1 mm).
+    assert!(cost < at(default_length - 0.3).1 && cost < at(default_length + 0.3).1);
 }

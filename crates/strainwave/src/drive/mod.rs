@@ -103,14 +103,15 @@ pub enum FlexsplineKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum FlexsplineModel {
-    /// Semi-momentless (Vlasov) cylindrical shell (default for now; `shell` is its old
-    /// name).
-    #[default]
+    /// Semi-momentless (Vlasov) cylindrical shell (the former default, kept for
+    /// comparison; `shell` is its old name).
     #[serde(alias = "shell")]
     SemiMomentless,
     /// General thin shell of revolution (Sanders–Koiter, Fourier harmonics, elements
-    /// along the meridian; [`crate::flexspline::revolution`]): the one CalculiX
-    /// supports (docs/validation-shell.md), not yet the default (docs/elasticity.md).
+    /// along the meridian; [`crate::flexspline::revolution`]): the default, the one
+    /// CalculiX supports (within 8 % where the semi-momentless shell is 1.4–8× off,
+    /// docs/validation-shell.md and docs/elasticity.md).
+    #[default]
     Revolution,
     /// Plane ring: no variation along the axis.
     Ring,
@@ -190,13 +191,13 @@ impl Default for Flexspline {
             rim_thickness_mm: 3.16,
             face_width_mm: 30.0,
             kind: FlexsplineKind::Cup,
-            model: FlexsplineModel::SemiMomentless,
+            model: FlexsplineModel::default(),
             diaphragm: Diaphragm::RoundSection,
             diaphragm_thickness_mm: 3.0,
             hub_diameter_mm: 50.0,
             teeth_rule: TeethRule::AxialMembrane,
             wall_thickness_mm: 1.6,
-            length_mm: 58.0,
+            length_mm: 56.6,
             bearing_position_mm: 15.0,
             young_modulus_mpa: 2.1e5,
             poisson_ratio: 0.3,
@@ -447,7 +448,7 @@ impl Default for Numerics {
             axial_elements: 16,
             shell_harmonics: 16,
             bore_hats: 96,
-            bore_width_hats: 3,
+            bore_width_hats: 5,
             face_hats: 8,
             generator_positions: 12,
             solver: Solver::ActiveSet,

@@ -56,7 +56,7 @@ pub const KEYS: &[KeyDoc] = &[
     k("flexspline.hub_diameter_mm", "mm", "diameter of the rigid hub that clamps a `plate` diaphragm (default 50; not in the paper)"),
     k("flexspline.teeth_rule", "", "how the teeth stiffen the rim: `axial-membrane` (they add E h_t s_m/p_m to its axial membrane stiffness; default) or `none` (a bare rim h_0)"),
     k("flexspline.wall_thickness_mm", "mm", "smooth wall thickness between rim and diaphragm h_1 (default 1.6)"),
-    k("flexspline.length_mm", "mm", "length from the open end to the diaphragm (default 58.0: CALIBRATED so that paper-1 gives the paper's 0.213 mm interference at X_b = 3.95; docs/calibration.md)"),
+    k("flexspline.length_mm", "mm", "length from the open end to the diaphragm (default 56.6: CALIBRATED, the least-squares fit to the paper's five interferences with the ball plane at mid face; docs/calibration.md)"),
     k("flexspline.bearing_position_mm", "mm", "axial position of the ball row centre from the open end (default 15, mid face)"),
     k("flexspline.young_modulus_mpa", "MPa", "Young's modulus of the flexspline (default 2.1e5, steel)"),
     k("flexspline.poisson_ratio", "", "Poisson's ratio of the flexspline (default 0.3)"),
@@ -89,7 +89,7 @@ pub const KEYS: &[KeyDoc] = &[
     k("numerics.axial_elements", "", "Hermite elements along each axial segment of the shell (default 16)"),
     k("numerics.shell_harmonics", "", "highest harmonic solved as a shell along the axis; above it the semi-momentless theory is out of range and the load is felt locally (default 16)"),
     k("numerics.bore_hats", "", "hat functions of the outer-ring/bore pressure around the circumference (default 96)"),
-    k("numerics.bore_width_hats", "", "rows of bore hats across the bearing width, edge to edge (default 3; 1 makes the bore pressure uniform across the width, the outer ring then cannot twist)"),
+    k("numerics.bore_width_hats", "", "rows of bore hats across the bearing width, edge to edge (default 5: the ball loads converge to 1 % there, docs/elasticity.md; 1 makes the bore pressure uniform across the width, the outer ring then cannot twist)"),
     k("numerics.face_hats", "", "hat functions of each tooth's line load along the face width, nodes from the front to the back face (default 8: M_d within 1.5 % of 21 hats at X_b = 4.34, where 6 were 12 % off; docs/loaded.md)"),
     k("numerics.generator_positions", "", "generator positions over one period of the ball pattern for the averages of M_d and the efficiencies (default 12)"),
     k("numerics.solver", "", "contact solver: `active-set` (default) or `restoring-forces` (the paper's)"),
@@ -100,7 +100,7 @@ pub const KEYS: &[KeyDoc] = &[
 /// Every output that uses one of these defaults reports it as a calibration.
 pub const CALIBRATIONS: &[(&str, &str)] = &[(
     "flexspline.length_mm",
-    "58.0 mm, calibrated so that paper-1 (bearing at mid face) has the paper's 0.213 mm interference at X_b = 3.95; X_b = 3.99 then gives 0.191 mm as in the paper",
+    "56.6 mm, the least-squares fit (bearing at mid face, shell of revolution) to the paper's interferences: 0.213 and 0.191 mm for paper-1 at X_b = 3.95 and 3.99, and 0.191 mm (\"about the same\") for the three ratio drives; residuals +0.0017, +0.0018, -0.0079, -0.0062, +0.0219 mm (examples/calibrate_cup.rs)",
 )];
 
 /// Looks up a key's documentation.

@@ -11,6 +11,7 @@
 //! each) for every distinct torque, so the resolution keys `numerics.*` of the drive
 //! set the time (docs/fit.md).
 
+pub mod cup;
 pub mod keys;
 pub mod points;
 pub mod problem;

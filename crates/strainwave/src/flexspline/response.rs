@@ -223,6 +223,20 @@ pub struct BoreRow {
     pub arm: f64,
 }
 
+/// The rows of bore hats across the bearing width: `numerics.bore_width_hats`, but at
+/// most two on a plane ring. A ring does not vary along the axis, so the bore gap
+/// across the width is the outer ring's twist, linear in z, and two edge rows carry
+/// every pressure it can tell apart; with more, the rows' compliance is singular
+/// (paper-1 on the ring with five rows: the Newton step diverged).
+pub fn row_count(drive: &Drive) -> usize {
+    let rows = drive.numerics.bore_width_hats.max(1) as usize;
+    if drive.flexspline.model == FlexsplineModel::Ring {
+        rows.min(2)
+    } else {
+        rows
+    }
+}
+
 /// The rows of the bore pressure across the bearing width `band` (`numerics.
 /// bore_width_hats` = L): L = 1 is a pressure uniform across the width; L ≥ 2 Courant
 /// hats on L equally spaced nodes from edge to edge (so that both edges are nodes).
@@ -524,7 +538,7 @@ impl FlexsplineResponse {
         let mut out = FlexsplineResponse {
             systems,
             responses: Vec::new(),
-            rows: bore_rows(band, drive.numerics.bore_width_hats as usize, zb),
+            rows: bore_rows(band, row_count(drive), zb),
             radius: r,
             band,
             ball_plane: zb,
