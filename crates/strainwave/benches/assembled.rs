@@ -32,7 +32,7 @@ fn total_ball_load(u: &Unloaded) -> f64 {
 
 /// The whole assembled solve on each structure: the flexspline model and the rows of
 /// bore hats across the bearing width.
-#[divan::bench(args = ["flexspline.model=semi-momentless", "flexspline.model=revolution", "numerics.bore_width_hats=1"], sample_count = 30, sample_size = 1)]
+#[divan::bench(args = ["flexspline.model=semi-momentless", "flexspline.model=revolution", "numerics.bore_width_hats=3", "numerics.bore_width_hats=1"], sample_count = 30, sample_size = 1)]
 fn unloaded_structure(bencher: Bencher, set: &str) {
     let d = drive(&[set.to_string()]);
     bencher.bench(|| {
@@ -129,15 +129,17 @@ fn contact_cold(bencher: Bencher) {
 /// Within the solve: 800 evaluations of the displacement field in the ball plane, the
 /// work of one step of the cam sizing's search for the largest w (720 samples and 80
 /// golden-section points; the library's own search is private, so this is a proxy).
+/// The field is made afresh in each sample: it remembers the harmonic sums of the
+/// stations it was asked for, and the first evaluation at z_b pays for them.
 #[divan::bench(sample_count = 60, sample_size = 1)]
 fn ball_plane_search(bencher: Bencher) {
     let d = drive(&[]);
     let geo = DriveGeometry::new(&d);
     let m = GeneratorModel::new(&d, &geo).unwrap();
     let s = m.solve(0.0).unwrap();
-    let field = m.field(&s);
     let zb = m.flexspline.ball_plane;
     bencher.bench(|| {
+        let field = m.field(&s);
         let mut best = f64::NEG_INFINITY;
         for i in 0..800 {
             let phi = std::f64::consts::TAU * i as f64 / 800.0;

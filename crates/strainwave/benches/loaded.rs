@@ -35,9 +35,10 @@ fn analyze(bencher: Bencher) {
     });
 }
 
-/// One analysis on the shell of revolution, and with the bore pressure uniform across
-/// the bearing width (the structure before the rows).
-#[divan::bench(args = ["flexspline.model=revolution", "numerics.bore_width_hats=1"], sample_count = 5, sample_size = 1)]
+/// One analysis on the semi-momentless shell (the former default), with three bore rows
+/// instead of five, and with the bore pressure uniform across the bearing width (the
+/// structure before the rows).
+#[divan::bench(args = ["flexspline.model=semi-momentless", "numerics.bore_width_hats=3", "numerics.bore_width_hats=1"], sample_count = 5, sample_size = 1)]
 fn analyze_structure(bencher: Bencher, set: &str) {
     let d = drive(&[set]);
     bencher.bench(|| {

@@ -639,6 +639,7 @@ impl FlexsplineResponse {
         FlexsplineField {
             response: self,
             coefficients,
+            stations: Default::default(),
         }
     }
 }
@@ -649,12 +650,45 @@ pub struct FlexsplineField<'a> {
     pub(crate) response: &'a FlexsplineResponse,
     /// (C_n, S_n) per harmonic and bore row, already divided by πR or 2πR.
     coefficients: Vec<Vec<(f64, f64)>>,
+    /// The harmonic sums at each axial station asked for so far (keyed by the bits of
+    /// z): the field is evaluated at a few stations but many angles (every tooth of
+    /// the interference table), and the sums do not depend on the angle.
+    stations: std::cell::RefCell<Vec<(u64, StationSums)>>,
 }
+
+/// The harmonics with a load at one axial station and their amplitude sums there.
+pub type StationSums = std::rc::Rc<[(usize, HarmonicSums)]>;
 
 impl FlexsplineField<'_> {
     /// Load coefficients per harmonic and bore row.
     pub fn coefficients(&self) -> &[Vec<(f64, f64)>] {
         &self.coefficients
+    }
+
+    /// The per-harmonic amplitude sums of the bore loads at z, from the memo or
+    /// computed.
+    fn sums(&self, z: f64) -> StationSums {
+        let key = z.to_bits();
+        if let Some((_, s)) = self.stations.borrow().iter().find(|(k, _)| *k == key) {
+            return s.clone();
+        }
+        let fs = self.response;
+        let sums: StationSums = self
+            .coefficients
+            .iter()
+            .enumerate()
+            .filter_map(|(n, row)| {
+                let mut sums = [0.0; 6];
+                for (l, &cs) in row.iter().enumerate() {
+                    if cs != (0.0, 0.0) {
+                        accumulate(&mut sums, cs, fs.row_amplitudes(n, l, z));
+                    }
+                }
+                (sums != [0.0; 6]).then_some((n, sums))
+            })
+            .collect();
+        self.stations.borrow_mut().push((key, sums.clone()));
+        sums
     }
 }
 
@@ -759,21 +793,11 @@ pub fn mid_surface(acc: [f64; 4], radius: f64) -> MidSurface {
 
 impl DisplacementField for FlexsplineField<'_> {
     fn at(&self, phi: f64, z: f64) -> MidSurface {
-        let fs = self.response;
-        let r = fs.radius;
         let mut acc = [0.0; 4];
         let mut trig = HarmonicTrig::new(phi);
-        for (n, row) in self.coefficients.iter().enumerate() {
-            let mut sums = [0.0; 6];
-            for (l, &cs) in row.iter().enumerate() {
-                if cs != (0.0, 0.0) {
-                    accumulate(&mut sums, cs, fs.row_amplitudes(n, l, z));
-                }
-            }
-            if sums != [0.0; 6] {
-                add_harmonic_sums(&mut acc, n, sums, trig.at(n));
-            }
+        for &(n, sums) in self.sums(z).iter() {
+            add_harmonic_sums(&mut acc, n, sums, trig.at(n));
         }
-        mid_surface(acc, r)
+        mid_surface(acc, self.response.radius)
     }
 }
