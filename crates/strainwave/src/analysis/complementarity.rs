@@ -224,6 +224,21 @@ impl Problem {
 
     /// Solves the active nodes' equations by Newton's method. `y` holds the node
     /// unknowns (updated in place for active nodes), `t` the free unknowns.
+    ///
+    /// The Newton system for the active nodes and the free unknowns is
+    ///
+    /// [C D + H   B] [Δy]   [−s]
+    /// [Bᵀ D      0] [Δt] = [−e],
+    ///
+    /// D = diag(∂f/∂y), H = diag(∂h/∂y). Only the Hertz nodes (the balls) make it change
+    /// from one iteration to the next: for rigid and linear nodes (L) D = 1 and H is
+    /// constant. So the L block A_LL = C_LL + H_L is factorised once for the active set,
+    /// X = A_LL⁻¹ C_LH and Y = A_LL⁻¹ B_L once, and each iteration eliminates Δy_L =
+    /// A_LL⁻¹ r_L − X D_H Δy_H − Y Δt and solves the small system left for the Hertz
+    /// nodes' Δy_H and Δt:
+    ///
+    /// [(C_HH − C_HL X) D_H + H_H    B_H − C_HL Y] [Δy_H]   [r_H − C_HL z]
+    /// [(B_Hᵀ − B_Lᵀ X) D_H          −B_Lᵀ Y     ] [Δt  ] = [r_t − B_Lᵀ z],  z = A_LL⁻¹ r_L.
     fn solve_active(
         &self,
         active: &[bool],
@@ -232,29 +247,69 @@ impl Problem {
         tol: f64,
     ) -> Result<usize> {
         let idx: Vec<usize> = (0..self.len()).filter(|&i| active[i]).collect();
-        let (na, m) = (idx.len(), t.len());
+        let m = t.len();
         let undetermined = self.undetermined_free(&idx);
         let scale = self.gap_scale();
+        let hertz = |i: usize| matches!(self.laws[i], Law::Hertz { .. });
+        let lin: Vec<usize> = idx.iter().copied().filter(|&i| !hertz(i)).collect();
+        let hz: Vec<usize> = idx.iter().copied().filter(|&i| hertz(i)).collect();
+        let (nl, nh) = (lin.len(), hz.len());
+        let singular = |it: usize, residual: f64| Error::SingularContactSystem {
+            method: "Newton (active nodes)".into(),
+            iteration: it,
+            residual,
+        };
+        // The constant L block and its eliminations.
+        let a_ll = Mat::<f64>::from_fn(nl, nl, |a, b| {
+            let (i, j) = (lin[a], lin[b]);
+            self.compliance[(i, j)]
+                + if a == b {
+                    self.laws[i].approach(y[i]).1
+                } else {
+                    0.0
+                }
+        });
+        let lu = (nl > 0).then(|| a_ll.partial_piv_lu());
+        let solve_l = |rhs: Mat<f64>| -> Mat<f64> {
+            match &lu {
+                Some(lu) => lu.solve(&rhs),
+                None => rhs,
+            }
+        };
+        let x = solve_l(Mat::from_fn(nl, nh, |a, b| {
+            self.compliance[(lin[a], hz[b])]
+        }));
+        let yb = solve_l(Mat::from_fn(nl, m, |a, k| self.coupling[(lin[a], k)]));
+        if !(x.col_iter().chain(yb.col_iter())).all(|c| c.iter().all(|v| v.is_finite())) {
+            return Err(singular(0, f64::NAN));
+        }
+        // The Schur blocks that do not depend on the iterate.
+        let c_hl = Mat::<f64>::from_fn(nh, nl, |a, b| self.compliance[(hz[a], lin[b])]);
+        let s_hh = Mat::<f64>::from_fn(nh, nh, |a, b| self.compliance[(hz[a], hz[b])]) - &c_hl * &x;
+        let s_ht = Mat::<f64>::from_fn(nh, m, |a, k| self.coupling[(hz[a], k)]) - &c_hl * &yb;
+        let b_l = Mat::<f64>::from_fn(nl, m, |a, k| self.coupling[(lin[a], k)]);
+        let s_th =
+            Mat::<f64>::from_fn(m, nh, |k, b| self.coupling[(hz[b], k)]) - b_l.transpose() * &x;
+        let s_tt = -(b_l.transpose() * &yb);
         let mut last = f64::NAN;
         for it in 0..100 {
             let f = self.active_forces(active, y);
             let s = self.gaps(&f, t, y, active);
-            let mut rhs = Mat::<f64>::zeros(na + m, 1);
             let mut norm: f64 = 0.0;
-            for (a, &i) in idx.iter().enumerate() {
-                rhs[(a, 0)] = -s[i];
+            for &i in &idx {
                 norm = norm.max(s[i].abs() / scale);
             }
             let force_scale = f
                 .iter()
                 .fold(0.0f64, |a, b| a.max(b.abs()))
                 .max(self.load_scale());
+            let mut r_t = vec![0.0; m];
             for k in 0..m {
                 let mut e = -self.load[k];
                 for &i in &idx {
                     e += self.coupling[(i, k)] * f[i];
                 }
-                rhs[(na + k, 0)] = -e;
+                r_t[k] = -e;
                 if !undetermined[k] {
                     norm = norm.max(e.abs() / force_scale);
                 }
@@ -263,42 +318,69 @@ impl Problem {
                 return Ok(it);
             }
             last = norm;
-            let mut jac = Mat::<f64>::zeros(na + m, na + m);
-            for (b, &j) in idx.iter().enumerate() {
-                let (column, slope) = (self.compliance.col_as_slice(j), self.laws[j].force(y[j]).1);
-                for (row, &i) in jac.col_as_slice_mut(b)[..na].iter_mut().zip(&idx) {
-                    *row = column[i] * slope;
+            let z = solve_l(Mat::from_fn(nl, 1, |a, _| -s[lin[a]]));
+            let slope: Vec<f64> = hz.iter().map(|&i| self.laws[i].force(y[i]).1).collect();
+            let cz_h = &c_hl * &z;
+            let btz = b_l.transpose() * &z;
+            let mut jac = Mat::<f64>::zeros(nh + m, nh + m);
+            let mut rhs = Mat::<f64>::zeros(nh + m, 1);
+            for a in 0..nh {
+                for b in 0..nh {
+                    jac[(a, b)] = s_hh[(a, b)] * slope[b];
                 }
-            }
-            for (a, &i) in idx.iter().enumerate() {
-                jac[(a, a)] += self.laws[i].approach(y[i]).1;
+                jac[(a, a)] += self.laws[hz[a]].approach(y[hz[a]]).1;
                 for k in 0..m {
-                    if !undetermined[k] {
-                        jac[(a, na + k)] = self.coupling[(i, k)];
-                        jac[(na + k, a)] = self.coupling[(i, k)] * self.laws[i].force(y[i]).1;
-                    }
+                    jac[(a, nh + k)] = s_ht[(a, k)];
                 }
+                rhs[(a, 0)] = -s[hz[a]] - cz_h[(a, 0)];
+            }
+            for k in 0..m {
+                for b in 0..nh {
+                    jac[(nh + k, b)] = s_th[(k, b)] * slope[b];
+                }
+                for l in 0..m {
+                    jac[(nh + k, nh + l)] = s_tt[(k, l)];
+                }
+                rhs[(nh + k, 0)] = r_t[k] - btz[(k, 0)];
             }
             for (k, &u) in undetermined.iter().enumerate() {
                 if u {
                     // Held at its value: its balance is a combination of the others'.
-                    jac[(na + k, na + k)] = 1.0;
-                    rhs[(na + k, 0)] = 0.0;
+                    for c in 0..nh + m {
+                        jac[(nh + k, c)] = 0.0;
+                        jac[(c, nh + k)] = 0.0;
+                    }
+                    jac[(nh + k, nh + k)] = 1.0;
+                    rhs[(nh + k, 0)] = 0.0;
                 }
             }
-            let dx = jac.partial_piv_lu().solve(&rhs);
-            if !(0..na + m).all(|r| dx[(r, 0)].is_finite()) {
-                return Err(Error::SingularContactSystem {
-                    method: "Newton (active nodes)".into(),
-                    iteration: it,
-                    residual: norm,
-                });
+            let d = if nh + m > 0 {
+                jac.partial_piv_lu().solve(&rhs)
+            } else {
+                rhs
+            };
+            if !(0..nh + m).all(|r| d[(r, 0)].is_finite()) {
+                return Err(singular(it, norm));
             }
-            for (a, &i) in idx.iter().enumerate() {
-                y[i] += dx[(a, 0)];
+            for (a, &i) in hz.iter().enumerate() {
+                y[i] += d[(a, 0)];
             }
             for k in 0..m {
-                t[k] += dx[(na + k, 0)];
+                t[k] += d[(nh + k, 0)];
+            }
+            // Δy_L = z − X D_H Δy_H − Y Δt.
+            for (a, &i) in lin.iter().enumerate() {
+                let mut dy = z[(a, 0)];
+                for b in 0..nh {
+                    dy -= x[(a, b)] * slope[b] * d[(b, 0)];
+                }
+                for k in 0..m {
+                    dy -= yb[(a, k)] * d[(nh + k, 0)];
+                }
+                if !dy.is_finite() {
+                    return Err(singular(it, norm));
+                }
+                y[i] += dy;
             }
         }
         Err(Error::NoConvergence {
