@@ -187,8 +187,12 @@ class Rust:
 
 
 def run_rust(exe: str, model: str, cage: float = 0.0, extra: tuple[str, ...] = ()) -> Rust:
+    # The FE cup's length and ball plane, whatever the model's defaults (the default
+    # length is a calibration that may move).
     args = [exe, "deform", "--preset", "paper-1", "--set", "flexspline.teeth_rule=none",
-            "--set", f"flexspline.model={model}", "--step-deg", "1", "--json"]
+            "--set", f"flexspline.model={model}",
+            "--set", f"flexspline.length_mm={L}", "--set", f"flexspline.bearing_position_mm={ZB}",
+            "--step-deg", "1", "--json"]
     for e in extra:
         args += ["--set", e]
     if cage:
