@@ -31,13 +31,7 @@ pub fn apply(table: &mut toml::Table, assignment: &str) -> Result<()> {
         .ok_or_else(|| fail("expected `dotted.key=value`".into()))?;
     let key = key.trim();
     if schema::find(key).is_none() {
-        let section = key.split('.').next().unwrap_or("");
-        let known = schema::section_keys(section);
-        let hint = if known.is_empty() {
-            format!("the sections are {}", schema::sections().join(", "))
-        } else {
-            format!("the keys of [{section}] are {}", known.join(", "))
-        };
+        let hint = schema::unknown_key_hint(key);
         return Err(fail(format!("unknown key `{key}`; {hint}")));
     }
     let value = parse_value(raw);

@@ -108,6 +108,17 @@ pub fn find(key: &str) -> Option<&'static KeyDoc> {
     KEYS.iter().find(|d| d.key == key)
 }
 
+/// What to say about an unknown dotted key: the keys of its section, or the sections.
+pub fn unknown_key_hint(key: &str) -> String {
+    let section = key.split('.').next().unwrap_or("");
+    let known = section_keys(section);
+    if known.is_empty() {
+        format!("the sections are {}", sections().join(", "))
+    } else {
+        format!("the keys of [{section}] are {}", known.join(", "))
+    }
+}
+
 /// The keys of one section, for "did you mean" help.
 pub fn section_keys(section: &str) -> Vec<&'static str> {
     KEYS.iter()

@@ -73,13 +73,7 @@ impl FreeKey {
         };
         let key = self.key.as_str();
         if schema::find(key).is_none() {
-            let section = key.split('.').next().unwrap_or("");
-            let known = schema::section_keys(section);
-            let hint = if known.is_empty() {
-                format!("the sections are {}", schema::sections().join(", "))
-            } else {
-                format!("the keys of [{section}] are {}", known.join(", "))
-            };
+            let hint = schema::unknown_key_hint(key);
             return Err(fail(format!("unknown key; {hint}")));
         }
         if key == crate::study::TORQUE_KEY {
