@@ -1308,12 +1308,11 @@ under it adds to the Hertz approach (the model has the Hertz law only):
   {1000 * rev.ball_deflection(0.0):.2f} µm, of A f = {1000 * rev.cam(0.0):.1f} µm), and P ~ δ^1.5: a
   0.06 % difference of the ring's displacement there is a 10 % difference of the load,
   while w agrees to 0.2 %.
-* **The model's bore rows across the width.** With its default 3 rows the revolution
+* **The model's bore rows across the width.** With its default {len(rev.data['bore_rows'])} rows the revolution
   model puts {rev.ball_load(0.0):.1f} N on the 0° ball; with {ROWS_DIAG} rows (the diagnostic
-  column) {rw.ball_load(0.0):.1f} N, the other balls move by ≤ 2.5 %. docs/refinement.md
-  refines harmonics, axial elements, bore hats and shell harmonics (the largest ball
-  load, at 30°, is insensitive) but not these rows; the 0° ball is not converged in
-  them at the default.
+  column) {rw.ball_load(0.0):.1f} N ({100 * (rw.ball_load(0.0) / rev.ball_load(0.0) - 1):+.2f} %). docs/elasticity.md refines the rows
+  (1 / 3 / 5 / 7 / 9 / 13 rows: 106.6 / 186.9 / 176.2 / 176.1 / 176.1 / 176.0 N at the
+  0° ball, bare rim, L = 58 mm): three rows were 6 % off, five are within 0.2 % of 13.
 * **The ball patch.** The ring's local compliance under the patch enters the FE δ
   (the model has the Hertz law only). The patch study moves the loads by several
   per cent, so the FE ball loads are only as sharp as the patch: a few per cent.
