@@ -84,6 +84,7 @@ use crate::mesh::gap::{Flank, MeshSetup};
 use crate::mesh::pose::ToothPose;
 use field::Cached;
 pub use field::LoadedField;
+use screen::FlankScreen;
 
 /// Flanks whose reference gap is below this join the problem at once (m).
 const CANDIDATE_GAP: f64 = 0.02e-3;
@@ -273,51 +274,6 @@ fn direction_change(
             Some(norm4(sub4(n, o)) / norm4(o).max(f64::MIN_POSITIVE))
         })
         .fold(0.0, f64::max)
-}
-
-/// What the flank search of one solve last found at each (tooth, flank, face hat):
-/// the gap g₀ and the tooth's pose. A tooth is rigid, so between two poses no point of
-/// it moves by more than δ = |Δroot| + |Δ(γ + c)| ρ, c the centre-line angle and ρ the
-/// largest distance of a tooth point from its mid-surface root point; the gap is a
-/// normal distance to the other flank, which moves by at most as much (MODEL.md §3).
-/// A flank with g₀ − 2δ ≥ limit cannot be below the limit and is not searched again
-/// (the factor 2 covers the rounding of the switch between flank points and tip
-/// corner). Within one solve the rounds change the poses by micrometres at most, and
-/// all but the flanks near contact are skipped.
-struct FlankScreen {
-    /// Per slot (tooth · 2 + flank) · face hats + hat: g₀, root point, γ + c.
-    last: Vec<Option<(f64, [f64; 2], f64)>>,
-    /// ρ, m.
-    reach: f64,
-}
-
-impl FlankScreen {
-    fn new(geometry: &DriveGeometry) -> Self {
-        let fs = &geometry.flexspline;
-        FlankScreen {
-            last: Vec::new(),
-            reach: (fs.tip_radius - geometry.mid_radius).abs()
-                + fs.tip_radius * fs.angular_pitch() / 2.0,
-        }
-    }
-
-    /// Whether the flank in `slot`, now at `pose`, is surely not below `limit` (never
-    /// for a flank not searched yet, or whose gap was not finite).
-    fn clear_of(&self, slot: usize, pose: &ToothPose, limit: f64) -> bool {
-        let Some(Some((gap, root, turn))) = self.last.get(slot) else {
-            return false;
-        };
-        let moved = (pose.root[0] - root[0]).hypot(pose.root[1] - root[1])
-            + (pose.rotation + pose.center_angle - turn).abs() * self.reach;
-        gap.is_finite() && gap - 2.0 * moved >= limit
-    }
-
-    fn record(&mut self, slot: usize, pose: &ToothPose, gap: f64) {
-        if self.last.len() <= slot {
-            self.last.resize(slot + 1, None);
-        }
-        self.last[slot] = Some((gap, pose.root, pose.rotation + pose.center_angle));
-    }
 }
 
 /// The loaded drive at one generator angle.
@@ -858,149 +814,6 @@ impl LoadedModel {
         [probe.value(), dw, dv, dg, windup]
     }
 
-    /// The compliance matrix of the balls, bore hats and tooth nodes: the generator's
-    /// (balls and hats) bordered by the tooth nodes' rows — node–node through the face
-    /// responses of each harmonic plus the wall's torsion, node–hat through the band
-    /// responses — for unit forces along each node's gap gradient.
-    fn contact_compliance(
-        &self,
-        base: &Mat<f64>,
-        nodes: &[ToothNode],
-        lin: &[Linear],
-        hat_trig: &[Vec<(f64, f64)>],
-    ) -> Mat<f64> {
-        let g = &self.generator;
-        let (nb, nh, rows) = (g.balls, g.hat_nodes(), g.rows);
-        let nt = nodes.len();
-        let n = nb + nh + nt;
-        let r = self.geometry.mid_radius;
-        let harmonics = g.harmonics();
-        // Harmonic loads of each tooth node (unit force along ∇g), per channel.
-        let ch = self.channels;
-        let q: Vec<Vec<[(f64, f64); 2]>> = lin
-            .iter()
-            .map(|l| {
-                (0..=harmonics)
-                    .map(|k| harmonic_loads(k, r, l.angle, l.grad, ch))
-                    .collect()
-            })
-            .collect();
-        let mut c = Mat::<f64>::zeros(n, n);
-        for i in 0..nb + nh {
-            for j in 0..nb + nh {
-                c[(i, j)] = base[(i, j)];
-            }
-        }
-        self.node_node_compliance(&mut c, nb + nh, nodes, lin, &q);
-        for a in 0..nt {
-            let ma = nodes[a].hat;
-            // Tooth node a's weights per bore row and harmonic, then one dot product
-            // per bore node.
-            let wa: Vec<Vec<(f64, f64)>> = (0..rows)
-                .map(|l| {
-                    q[a].iter()
-                        .enumerate()
-                        .map(|(k, qa)| {
-                            let scale = kappa(k, r);
-                            qa[..ch].iter().zip(&self.band_on_face[k]).fold(
-                                (0.0, 0.0),
-                                |acc, (q, bof)| {
-                                    let w = bof[l][ma] * scale;
-                                    (acc.0 + q.0 * w, acc.1 + q.1 * w)
-                                },
-                            )
-                        })
-                        .collect()
-                })
-                .collect();
-            for h in 0..nh {
-                let sum: f64 = wa[h % rows]
-                    .iter()
-                    .zip(&hat_trig[h / rows])
-                    .map(|(w, t)| w.0 * t.0 + w.1 * t.1)
-                    .sum();
-                c[(nb + nh + a, nb + h)] = sum;
-                c[(nb + h, nb + nh + a)] = sum;
-            }
-        }
-        c
-    }
-
-    /// The node–node block of the contact compliance, written into `c` from row and
-    /// column `offset`: for tooth nodes a, b on face hats m_a, m_b,
-    ///
-    /// C_ab = Σ_k κ_k Σ_{c,c'} (q^c_{a,k} · q^{c'}_{b,k}) G_k[c,c'](m_a, m_b)
-    ///        + c_θ (∂g_a/∂θ)(∂g_b/∂θ),
-    ///
-    /// q^c_{a,k} the (cosine, sine) harmonic loads of a unit force along ∇g_a in
-    /// channel c, G_k the face influence of harmonic k, κ_k = 1/(πR) (2πR at k = 0)
-    /// and c_θ the wall's torsion compliance. Grouped by face hat, each pair of hats is
-    /// one matrix product P_ma (G P_mb)ᵀ over the stacked index (k, c, cos/sin), so the
-    /// O(n² K) sum runs as a GEMM (at the papers' interference some 800 nodes are in
-    /// contact and the pairwise loop took most of an analysis).
-    fn node_node_compliance(
-        &self,
-        c: &mut Mat<f64>,
-        offset: usize,
-        nodes: &[ToothNode],
-        lin: &[Linear],
-        q: &[Vec<[(f64, f64); 2]>],
-    ) {
-        use faer::linalg::matmul::matmul;
-        use faer::{Accum, Par};
-        let nz = self.face_nodes.len();
-        let ch = self.channels;
-        let r = self.geometry.mid_radius;
-        let width = q.first().map_or(0, |qa| qa.len()) * ch * 2;
-        // Column (k, c, p) of the stacked index: p = 0 the cosine, 1 the sine part.
-        let split = |col: usize| (col / (2 * ch), (col / 2) % ch, col % 2);
-        let part = |v: (f64, f64), p: usize| if p == 0 { v.0 } else { v.1 };
-        let groups: Vec<Vec<usize>> = (0..nz)
-            .map(|m| (0..nodes.len()).filter(|&a| nodes[a].hat == m).collect())
-            .collect();
-        let loads: Vec<Mat<f64>> = groups
-            .iter()
-            .map(|g| {
-                Mat::from_fn(g.len(), width, |i, col| {
-                    let (k, cc, p) = split(col);
-                    part(q[g[i]][k][cc], p)
-                })
-            })
-            .collect();
-        for ma in 0..nz {
-            for mb in ma..nz {
-                let (ga, gb) = (&groups[ma], &groups[mb]);
-                if ga.is_empty() || gb.is_empty() {
-                    continue;
-                }
-                let weighted = Mat::from_fn(gb.len(), width, |j, col| {
-                    let (k, ca, p) = split(col);
-                    let g = &self.face_influence[k];
-                    let sum: f64 = (0..ch)
-                        .map(|cb| g[ca * ch + cb][ma * nz + mb] * part(q[gb[j]][k][cb], p))
-                        .sum();
-                    sum * kappa(k, r)
-                });
-                let mut block = Mat::<f64>::zeros(ga.len(), gb.len());
-                matmul(
-                    block.as_mut(),
-                    Accum::Replace,
-                    loads[ma].as_ref(),
-                    weighted.transpose(),
-                    1.0,
-                    Par::Seq,
-                );
-                for (i, &a) in ga.iter().enumerate() {
-                    for (j, &b) in gb.iter().enumerate() {
-                        let v = block[(i, j)] + self.torsion * lin[a].windup * lin[b].windup;
-                        c[(offset + a, offset + b)] = v;
-                        c[(offset + b, offset + a)] = v;
-                    }
-                }
-            }
-        }
-    }
-
     /// Solves the loaded drive at generator angle `psi` (rad) under output torque
     /// `torque` (N·m), starting from `start` if given (a neighbouring load or angle).
     /// A contact solver's failure is an [`Error::SolveFailed`] that names the angle;
@@ -1458,6 +1271,8 @@ impl LoadedModel {
     }
 }
 
+mod compliance;
 mod field;
+mod screen;
 #[cfg(test)]
 mod tests;
