@@ -256,11 +256,18 @@ fn analyze_json_has_the_issue_keys_and_writes_the_plots() {
         "--angle-deg",
         "1",
         "--json",
+        "--branches",
         "--plot",
         d,
     ];
     args.extend(FAST);
     let v = json(&args);
+    let b = &v["branches"];
+    assert!(b["bistable"].is_boolean() && b["step_deg"].as_f64() == Some(0.01));
+    for start in ["cold", "warm"] {
+        assert!(b[start]["driving_torque_nm"].is_number() && b[start]["potential_j"].is_number());
+    }
+    assert_eq!(b["cold"]["driving_torque_nm"], v["driving_torque_nm"]);
     for k in [
         "driving_torque_nm",
         "driving_torque_virtual_work_nm",

@@ -518,3 +518,44 @@ fn a_creeping_node_converges_on_the_shell_of_revolution() {
     let st = model.solve(1.51f64.to_radians(), 800.0, None).unwrap();
     assert!(st.rounds < 40, "{} rounds", st.rounds);
 }
+
+/// A bistable contact is found and told apart: paper-1 at X_b = 4.34, ψ = 1.5°, with
+/// three bore rows, has two equilibria — cold M_d 6.05 N·m, warm from 1.49° 6.66 N·m —
+/// and the warm one has the lower total potential E − M_c θ (measured 0.97878 against
+/// 0.98117 J); with five rows (the default) the two starts agree there.
+#[test]
+fn a_bistable_contact_is_reported_with_the_lower_potential() {
+    let three =
+        LoadedModel::new(&default_resolution_with(&["numerics.bore_width_hats=3"])).unwrap();
+    let b = three
+        .branches(1.5f64.to_radians(), 800.0, 0.01f64.to_radians())
+        .unwrap();
+    assert!(
+        b.differ(),
+        "{} {}",
+        b.cold.driving_torque,
+        b.warm.driving_torque
+    );
+    assert!(std::ptr::eq(b.lower(), &b.warm));
+    assert!(b.warm.potential() < b.cold.potential());
+    let five = LoadedModel::new(&default_resolution()).unwrap();
+    let b = five
+        .branches(1.5f64.to_radians(), 800.0, 0.01f64.to_radians())
+        .unwrap();
+    assert!(
+        !b.differ(),
+        "{} {}",
+        b.cold.driving_torque,
+        b.warm.driving_torque
+    );
+}
+
+/// paper-1 at the default resolution (X_b = 4.34) with more overrides.
+fn default_resolution_with(extra: &[&str]) -> Drive {
+    let sets: Vec<String> = ["gears.shift_circular=4.34"]
+        .iter()
+        .chain(extra)
+        .map(|s| s.to_string())
+        .collect();
+    presets::find("paper-1").unwrap().load(&sets).unwrap().drive
+}

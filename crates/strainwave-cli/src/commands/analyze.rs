@@ -71,10 +71,17 @@ pub struct Args {
     /// Write SVG plots into this folder (created if needed).
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    /// Also solve warm from ψ − 0.01° and report whether the contact is bistable there:
+    /// both equilibria's M_d and total potential (three solves instead of one).
+    #[arg(long)]
+    pub branches: bool,
     /// JSON on stdout.
     #[arg(long)]
     pub json: bool,
 }
+
+/// The step back in ψ of `--branches`, degrees.
+const BRANCH_STEP_DEG: f64 = 0.01;
 
 /// Runs the command.
 pub fn run(a: &Args) -> miette::Result<String> {
@@ -92,6 +99,31 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let st = model
         .solve(a.angle_deg.to_radians(), torque, None)
         .map_err(fail)?;
+    let branches = if a.branches {
+        Some(
+            model
+                .branches(
+                    a.angle_deg.to_radians(),
+                    torque,
+                    BRANCH_STEP_DEG.to_radians(),
+                )
+                .map_err(fail)?,
+        )
+    } else {
+        None
+    };
+    let branch_json = branches.as_ref().map(|b| {
+        let one = |s: &strainwave::analysis::loaded::LoadedState| {
+            json!({"driving_torque_nm": s.driving_torque, "potential_j": s.potential(), "windup_deg": s.windup.to_degrees(), "strain_energy_j": s.energy})
+        };
+        json!({
+            "step_deg": BRANCH_STEP_DEG,
+            "bistable": b.differ(),
+            "cold": one(&b.cold),
+            "warm": one(&b.warm),
+            "lower_potential": if std::ptr::eq(b.lower(), &b.warm) { "warm" } else { "cold" },
+        })
+    });
     let sm = Summary::new(&model, &st);
     let plots = match &a.plot {
         Some(dir) => plot(dir, &model, &st, &sm)?,
@@ -146,6 +178,8 @@ pub fn run(a: &Args) -> miette::Result<String> {
             "flexspline_net_force_n": sm.flexspline_net_force,
             "outer_ring_net_force_n": sm.outer_ring_net_force,
             "strain_energy_j": st.energy,
+            "potential_j": st.potential(),
+            "branches": branch_json,
             "solver": {
                 "method": sol.method.name(),
                 "iterations": sol.iterations,
@@ -216,6 +250,34 @@ pub fn run(a: &Args) -> miette::Result<String> {
         st.linearisation_error * 1e6,
         sol.residual
     );
+    if let Some(b) = &branches {
+        let line = |s: &strainwave::analysis::loaded::LoadedState| {
+            format!(
+                "M_d = {:.4} N·m, total potential Π = E − M_c θ = {:.6} J",
+                s.driving_torque,
+                s.potential()
+            )
+        };
+        if b.differ() {
+            let lower = if std::ptr::eq(b.lower(), &b.warm) {
+                "warm"
+            } else {
+                "cold"
+            };
+            outln!(
+                out,
+                "BISTABLE at this angle: cold start {}; warm from ψ − {BRANCH_STEP_DEG}° {}; the {lower} branch has the lower potential",
+                line(&b.cold),
+                line(&b.warm)
+            );
+        } else {
+            outln!(
+                out,
+                "one equilibrium: cold and warm from ψ − {BRANCH_STEP_DEG}° agree ({})",
+                line(&b.cold)
+            );
+        }
+    }
     outln!(out);
     crate::plots::ball_table(
         &mut out,

@@ -276,6 +276,35 @@ fn direction_change(
         .fold(0.0, f64::max)
 }
 
+/// A solve at one angle from two starts ([`LoadedModel::branches`]).
+#[derive(Debug, Clone)]
+pub struct Branches {
+    /// From the generator alone.
+    pub cold: LoadedState,
+    /// Warm from the state at ψ − `step`.
+    pub warm: LoadedState,
+    /// The step, rad.
+    pub step: f64,
+}
+
+impl Branches {
+    /// Whether the two starts found different equilibria: their cam torques differ by
+    /// more than 10⁻⁴ relative (the linearisation's own tolerance moves M_d by less).
+    pub fn differ(&self) -> bool {
+        let (a, b) = (self.cold.driving_torque, self.warm.driving_torque);
+        (a - b).abs() > 1e-4 * a.abs().max(b.abs())
+    }
+
+    /// The state with the lower total potential.
+    pub fn lower(&self) -> &LoadedState {
+        if self.warm.potential() < self.cold.potential() {
+            &self.warm
+        } else {
+            &self.cold
+        }
+    }
+}
+
 /// The loaded drive at one generator angle.
 #[derive(Debug, Clone)]
 pub struct LoadedState {
@@ -341,6 +370,13 @@ pub struct LocalBalance {
 }
 
 impl LoadedState {
+    /// Total potential Π = E − M_c θ, J: the strain energy less the work of the output
+    /// torque (a dead load) through the output windup. Of two equilibria at one angle
+    /// the lower Π is the stable choice.
+    pub fn potential(&self) -> f64 {
+        self.energy - self.torque * self.windup
+    }
+
     /// Angle of bore hat 0 from the major axis in this state, rad (0 unless the hats
     /// ride on the material, [`LoadedModel::material_hats`]).
     pub fn hat_offset(&self) -> f64 {
@@ -1169,6 +1205,19 @@ impl LoadedModel {
         }
         let rim = theta + self.torsion * torque_teeth;
         (LoadedField::new(self, bore, teeth), rim)
+    }
+
+    /// The two starts of a solve at ψ (rad) under `torque` (N·m): cold, and warm from
+    /// the state at ψ − `step` (itself solved cold), the way a sweep over ψ arrives.
+    /// Where the contact is bistable the two land on different equilibria; the one
+    /// to prefer, with the output torque a dead load, has the lower total potential
+    /// Π = E − M_c θ ([`LoadedState::potential`]; docs/loaded.md, "Virtual work over
+    /// the period").
+    pub fn branches(&self, psi: f64, torque: f64, step: f64) -> Result<Branches> {
+        let cold = self.solve(psi, torque, None)?;
+        let before = self.solve(psi - step, torque, None)?;
+        let warm = self.solve(psi, torque, Some(&before))?;
+        Ok(Branches { cold, warm, step })
     }
 
     /// The local energy balance at generator angle ψ (rad) under output torque
