@@ -1,0 +1,324 @@
+//! The loaded solve (MODEL.md §5): rounds of linearised tooth contact around the
+//! current state — fresh gradients, then chord rounds with Anderson mixing, then
+//! polishing until the force directions are the gradients of the state they act in.
+
+use super::*;
+
+impl LoadedModel {
+    /// Solves the loaded drive at generator angle `psi` (rad) under output torque
+    /// `torque` (N·m), starting from `start` if given (a neighbouring load or angle).
+    /// A contact solver's failure is an [`Error::SolveFailed`] that names the angle;
+    /// the linearisation's is [`Error::LinearisationNoConvergence`].
+    pub fn solve(&self, psi: f64, torque: f64, start: Option<&LoadedState>) -> Result<LoadedState> {
+        if !(psi.is_finite() && torque.is_finite() && torque >= 0.0) {
+            return Err(Error::invalid(
+                "load.output_torque_nm",
+                torque,
+                "must be finite and not negative",
+            ));
+        }
+        let (ri, ro) = self.races;
+        let cage = kinematics::cage_turn(&self.drive, psi, ri, ro);
+        self.solve_with_cage(psi, cage, torque, start)
+            .map_err(|e| e.at_state("loaded drive", psi, cage, torque))
+    }
+
+    /// [`Self::solve`] with the cage angle (ball 0 from the major axis, rad) given
+    /// instead of following the generator by rolling; for energy checks.
+    pub fn solve_with_cage(
+        &self,
+        psi: f64,
+        cage: f64,
+        torque: f64,
+        start: Option<&LoadedState>,
+    ) -> Result<LoadedState> {
+        let g = &self.generator;
+        let (ri, ro) = self.races;
+        let hat_offset = self.hat_offset(psi);
+        let base = g.problem_with_hats(self.cam_amplitude, cage, hat_offset);
+        let (nb, nh) = (g.balls, g.hat_nodes());
+        let hat_angles = g.node_angles_from(hat_offset);
+        let hat_trig = self.hat_trig_at(hat_offset);
+
+        // Reference state: the previous solution, or the generator alone.
+        let mut forces: Vec<f64>;
+        let mut nodes: Vec<ToothNode>;
+        let mut theta;
+        let mut previous: Option<Solution> = None;
+        let mut lin_prev: Vec<Option<Linear>>;
+        match start {
+            Some(s) => {
+                nodes = s.nodes.clone();
+                forces = s
+                    .ball_loads
+                    .iter()
+                    .chain(&s.hat_forces)
+                    .chain(&s.node_forces)
+                    .copied()
+                    .collect();
+                theta = s.windup;
+                lin_prev = s.linear.iter().map(|l| Some(*l)).collect();
+                let mut sol = s.solution.clone();
+                let from = s.hat_offset();
+                self.move_hats(&mut forces, from, hat_offset);
+                self.move_hats(&mut sol.forces, from, hat_offset);
+                self.move_hats(&mut sol.gaps, from, hat_offset);
+                previous = Some(sol);
+            }
+            None => {
+                let sol = base.solve(&g.options)?;
+                forces = sol.forces.clone();
+                nodes = Vec::new();
+                lin_prev = Vec::new();
+                theta = 0.0;
+            }
+        }
+        let mut last_error = f64::INFINITY;
+        let mut last_turn = f64::INFINITY;
+        let mut phase = Phase::Fresh;
+        let mut before_last = f64::INFINITY;
+        let mut anderson = Anderson::new(ANDERSON_DEPTH);
+        let mut assembled: Option<(Vec<ToothNode>, Mat<f64>)> = None;
+        // The field checked after a solve, when the next round starts from that state.
+        let mut carried: Option<(Cached, f64)> = None;
+        let mut screen = FlankScreen::new(&self.geometry);
+        for round in 1..=self.max_rounds {
+            let (field, rim) = match carried.take() {
+                Some(c) => c,
+                None => {
+                    let (f, rim) = self.field(
+                        (&forces[nb..nb + nh], hat_offset),
+                        &lin_prev,
+                        &forces[nb + nh..],
+                        &nodes,
+                        theta,
+                    );
+                    (Cached::new(f), rim)
+                }
+            };
+            let setup = self.setup(psi, rim);
+            // Candidates: current nodes plus every flank whose gap is small.
+            if round == 1 || nodes.is_empty() {
+                let fresh = self.flanks_below(&setup, &field, &nodes, CANDIDATE_GAP, &mut screen);
+                for node in fresh {
+                    nodes.push(node);
+                    forces.push(0.0);
+                    lin_prev.push(None);
+                }
+            }
+            // Fresh gradients where they matter; elsewhere only the exact gap is new
+            // (chord rounds, and unloaded nodes well clear of contact, whose
+            // gradients do not enter the forces). Polishing rounds blend.
+            let chord = phase == Phase::Chord;
+            let lin: Vec<Option<Linear>> = nodes
+                .iter()
+                .zip(&lin_prev)
+                .enumerate()
+                .map(|(i, (&n, old))| match (old, phase) {
+                    (Some(o), _) if chord || (forces[nb + nh + i] <= 0.0 && o.gap > FAR_GAP) => {
+                        Some(Linear {
+                            gap: self.node_gap(&setup, &field, n)?,
+                            ..*o
+                        })
+                    }
+                    (Some(o), Phase::Polish) => {
+                        let fresh = self.linearise(&setup, &field, n)?;
+                        Some(o.blend(&fresh, self.scales()))
+                    }
+                    _ => self.linearise(&setup, &field, n),
+                })
+                .collect();
+            let turned = direction_change(&lin_prev, &lin, &forces[nb + nh..], self.scales());
+            last_turn = turned;
+            // Drop nodes that left the mesh entirely (no gap at their peak).
+            let keep: Vec<usize> = (0..nodes.len()).filter(|&i| lin[i].is_some()).collect();
+            let nodes_k: Vec<ToothNode> = keep.iter().map(|&i| nodes[i]).collect();
+            let lin: Vec<Linear> = keep.iter().filter_map(|&i| lin[i]).collect();
+            nodes = nodes_k;
+            let nt = nodes.len();
+            let n = nb + nh + nt;
+
+            // The compliance of the contact nodes depends on the force directions only:
+            // in chord rounds on an unchanged node set it is the last round's.
+            let c = match assembled.take() {
+                Some((on, c)) if chord && on == nodes => c,
+                _ => self.contact_compliance(&base.compliance, &nodes, &lin, &hat_trig),
+            };
+            assembled = Some((nodes.clone(), c.clone()));
+            // The ring's free unknowns (translation, tilt), then the windup.
+            let ring = base.coupling.ncols();
+            let mut coupling = Mat::<f64>::zeros(n, ring + 1);
+            for i in 0..nb + nh {
+                for k in 0..ring {
+                    coupling[(i, k)] = base.coupling[(i, k)];
+                }
+            }
+            for (a, l) in lin.iter().enumerate() {
+                coupling[(nb + nh + a, ring)] = l.windup;
+            }
+            let mut gap0 = base.gap0.clone();
+            let mut laws = base.laws.clone();
+            for (a, l) in lin.iter().enumerate() {
+                // g = g_ref + ∇g·(u − u_ref) + b (θ_rim − θ_rim,ref), with u_ref the
+                // reference field itself (its forces acted along the old directions).
+                let u = self.node_displacement(l.angle, nodes[a].hat, &field);
+                let du = l.grad[0] * u[0] + l.grad[1] * u[1] + l.grad[2] * u[2];
+                gap0.push(l.gap - du - l.windup * rim);
+                laws.push(Law::Linear {
+                    stiffness: self.layer * self.face_weights[nodes[a].hat],
+                });
+            }
+            // Hat gaps already include the teeth through c; the reference forces of the
+            // teeth enter the hat rows through c as well.
+            let problem = Problem {
+                gap0,
+                compliance: c,
+                coupling,
+                load: {
+                    let mut load = vec![0.0; ring];
+                    load.push(-torque);
+                    load
+                },
+                laws,
+            };
+            let warm = previous.as_ref().filter(|p| p.forces.len() == n);
+            let sol = problem.solve_from(&g.options, warm)?;
+            let reference = (std::mem::replace(&mut forces, sol.forces.clone()), theta);
+            theta = sol.free[ring];
+            // Exact gaps in the new pose against the linear ones.
+            lin_prev = lin.iter().map(|l| Some(*l)).collect();
+            let (field, rim) = self.field(
+                (&forces[nb..nb + nh], hat_offset),
+                &lin_prev,
+                &forces[nb + nh..],
+                &nodes,
+                theta,
+            );
+            let field = Cached::new(field);
+            let setup = self.setup(psi, rim);
+            let mut err: f64 = 0.0;
+            for (a, &node) in nodes.iter().enumerate() {
+                let exact = self.node_gap(&setup, &field, node).unwrap_or(f64::INFINITY);
+                if forces[nb + nh + a] > 0.0 {
+                    let linear = sol.gaps[nb + nh + a]
+                        - forces[nb + nh + a] / (self.layer * self.face_weights[node.hat]);
+                    err = err.max((exact - linear).abs());
+                } else if exact < 0.0 {
+                    // An unloaded node the new pose has pushed into overlap.
+                    err = err.max(-exact);
+                }
+            }
+            // Flanks that the new pose brings into overlap join.
+            let fresh = self.flanks_below(&setup, &field, &nodes, 0.0, &mut screen);
+            let joined = fresh.len();
+            let settled = err < LINEAR_TOL && joined == 0;
+            // The directions must be the gradients of the state they act in, or the
+            // forces do not derive from the strain energy: a state reached by chord
+            // rounds is polished first (with a stale direction at one node, 91 % off,
+            // a chord state of paper-1 at X_b = 4.34 had M_d 4 % low, and its
+            // neighbours, solved from it, a different state).
+            let converged = settled && !chord && turned < DIRECTION_TOL;
+            if settled && chord {
+                phase = Phase::Polish;
+            }
+            if phase == Phase::Fresh && !converged && round >= 4 && err > 0.9 * before_last {
+                // Contact points that jump between the flank and the tip corner make
+                // the Jacobian jump and the plain iteration cycle: from here on keep
+                // the force directions and gradients (a chord iteration; the gaps are
+                // still exact at each reference).
+                phase = Phase::Chord;
+            }
+            // In the chord rounds the map reference → solved state is a fixed-point
+            // iteration of one linear model; it contracts linearly, at the papers'
+            // interference by only ≈ 0.9 a round. Anderson acceleration mixes the
+            // next reference from the last few (analysis::anderson). The history
+            // restarts whenever the set of nodes changes.
+            let accelerate = phase == Phase::Chord
+                && !converged
+                && joined == 0
+                && reference.0.len() == forces.len();
+            let mut mixed = false;
+            if accelerate {
+                let force_scale = forces.iter().fold(1.0f64, |m, f| m.max(f.abs()));
+                let mut scale = vec![force_scale; forces.len()];
+                scale.push(theta.abs().max(reference.1.abs()).max(1e-9));
+                let mut x = reference.0.clone();
+                x.push(reference.1);
+                let mut gx = forces.clone();
+                gx.push(theta);
+                let next = anderson.next(x, gx, &scale);
+                if anderson.len() >= 2 {
+                    let n = forces.len();
+                    theta = next[n];
+                    forces.copy_from_slice(&next[..n]);
+                    mixed = true;
+                }
+            } else {
+                anderson.reset();
+            }
+            for node in fresh {
+                nodes.push(node);
+                forces.push(0.0);
+                lin_prev.push(None);
+            }
+            previous = if joined == 0 { Some(sol.clone()) } else { None };
+            before_last = last_error;
+            last_error = err;
+            if converged {
+                let ball_angles = g.ball_angles(cage);
+                let ball_loads = forces[..nb].to_vec();
+                let normal = -self.cam_amplitude
+                    * ball_angles
+                        .iter()
+                        .zip(&ball_loads)
+                        .map(|(t, p)| p * g.cam.derivative(*t))
+                        .sum::<f64>();
+                let slope = g.cage_slope(
+                    self.cam_amplitude,
+                    cage,
+                    hat_offset,
+                    (&ball_loads, &forces[nb..nb + nh]),
+                    [sol.free[0], sol.free[1]],
+                );
+                let traction_torque = -slope * ri / (ri + ro);
+                let node_angles = nodes
+                    .iter()
+                    .map(|nd| setup.tooth_angles(nd.tooth).1)
+                    .collect();
+                let energy = problem.strain_energy(&sol.forces);
+                return Ok(LoadedState {
+                    energy,
+                    psi,
+                    torque,
+                    cage_angle: cage,
+                    ball_angles,
+                    ball_loads,
+                    hat_angles: hat_angles.clone(),
+                    hat_forces: forces[nb..nb + nh].to_vec(),
+                    nodes,
+                    node_forces: forces[nb + nh..].to_vec(),
+                    node_angles,
+                    windup: theta,
+                    rim_windup: rim,
+                    driving_torque: normal + traction_torque,
+                    traction_torque,
+                    linear: lin,
+                    solution: sol,
+                    rounds: round,
+                    linearisation_error: err,
+                });
+            }
+            // Unless mixed, the state just checked is the next round's reference.
+            if !mixed {
+                carried = Some((field, rim));
+            }
+        }
+        Err(Error::LinearisationNoConvergence {
+            rounds: self.max_rounds,
+            psi_deg: psi.to_degrees(),
+            torque_nm: torque,
+            gap_error_um: last_error * 1e6,
+            direction_change: last_turn,
+        })
+    }
+}
