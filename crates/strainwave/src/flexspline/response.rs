@@ -801,3 +801,27 @@ impl DisplacementField for FlexsplineField<'_> {
         mid_surface(acc, self.response.radius)
     }
 }
+
+#[cfg(test)]
+mod trig_tests {
+    use super::HarmonicTrig;
+
+    /// The angle-addition recurrence gives sin nφ and cos nφ to a few ulps for the
+    /// harmonics the model uses, whether the harmonics are taken one by one or with gaps.
+    #[test]
+    fn harmonic_trig_is_sin_and_cos_of_n_phi() {
+        for phi in [0.0, 0.3, -1.7, 2.9, 1e-3] {
+            for stride in [1usize, 3, 7] {
+                let mut t = HarmonicTrig::new(phi);
+                for n in (0..=256).step_by(stride) {
+                    let (s, c) = t.at(n);
+                    let (se, ce) = (n as f64 * phi).sin_cos();
+                    assert!(
+                        (s - se).abs() < 1e-13 && (c - ce).abs() < 1e-13,
+                        "n = {n}, φ = {phi}"
+                    );
+                }
+            }
+        }
+    }
+}

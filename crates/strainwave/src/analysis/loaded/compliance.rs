@@ -86,7 +86,7 @@ impl LoadedModel {
     /// one matrix product P_ma (G P_mb)ᵀ over the stacked index (k, c, cos/sin), so the
     /// O(n² K) sum runs as a GEMM (at the papers' interference some 800 nodes are in
     /// contact and the pairwise loop took most of an analysis).
-    fn node_node_compliance(
+    pub(super) fn node_node_compliance(
         &self,
         c: &mut Mat<f64>,
         offset: usize,

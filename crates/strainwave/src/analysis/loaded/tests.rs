@@ -264,3 +264,81 @@ fn the_flank_screen_changes_nothing() {
         assert_eq!(screened, run(&model), "{shift}");
     }
 }
+
+/// The GEMM assembly of the node–node compliance is the pairwise sum it replaced,
+/// C_ab = Σ_k κ_k Σ_{c,c'} (q^c_a,k · q^c'_b,k) G_k[c,c'](m_a, m_b) + c_θ ∂_θg_a ∂_θg_b,
+/// on both load channels and for nodes on the same and on different face hats.
+#[test]
+fn node_node_compliance_is_the_pairwise_sum() {
+    let d = crate::presets::find("paper-1")
+        .unwrap()
+        .load(&[
+            "numerics.harmonics=32".into(),
+            "numerics.bore_hats=32".into(),
+        ])
+        .unwrap()
+        .drive;
+    let model = LoadedModel::new(&d).unwrap();
+    assert_eq!(
+        model.channels, 2,
+        "the shell of revolution has both channels"
+    );
+    let r = model.geometry.mid_radius;
+    let nz = model.face_nodes.len();
+    let nodes: Vec<ToothNode> = [(3, 0), (3, nz - 1), (40, 2), (77, 2), (120, nz / 2)]
+        .iter()
+        .enumerate()
+        .map(|(i, &(tooth, hat))| ToothNode {
+            tooth,
+            flank: Flank::BOTH[i % 2],
+            hat,
+        })
+        .collect();
+    let lin: Vec<Linear> = nodes
+        .iter()
+        .enumerate()
+        .map(|(i, n)| Linear {
+            gap: 0.0,
+            grad: [0.9 - 0.1 * i as f64, 0.3 + 0.05 * i as f64, 1e-3 * i as f64],
+            windup: 0.07 + 0.01 * i as f64,
+            angle: 0.05 * n.tooth as f64,
+            damping: 1.0,
+            turn: f64::INFINITY,
+            pull: [0.0; 4],
+        })
+        .collect();
+    let harmonics = model.generator.harmonics();
+    let ch = model.channels;
+    let q: Vec<Vec<[(f64, f64); 2]>> = lin
+        .iter()
+        .map(|l| {
+            (0..=harmonics)
+                .map(|k| harmonic_loads(k, r, l.angle, l.grad, ch))
+                .collect()
+        })
+        .collect();
+    let mut c = faer::Mat::<f64>::zeros(nodes.len(), nodes.len());
+    model.node_node_compliance(&mut c, 0, &nodes, &lin, &q);
+    for a in 0..nodes.len() {
+        for b in 0..nodes.len() {
+            let (ma, mb) = (nodes[a].hat, nodes[b].hat);
+            let mut sum = model.torsion * lin[a].windup * lin[b].windup;
+            for k in 0..=harmonics {
+                let g = &model.face_influence[k];
+                for ca in 0..ch {
+                    for cb in 0..ch {
+                        let (x, y) = (q[a][k][ca], q[b][k][cb]);
+                        sum +=
+                            (x.0 * y.0 + x.1 * y.1) * g[ca * ch + cb][ma * nz + mb] * kappa(k, r);
+                    }
+                }
+            }
+            let err = (c[(a, b)] - sum).abs();
+            assert!(
+                err <= 1e-12 * sum.abs().max(c[(0, 0)].abs()),
+                "({a}, {b}): {} vs {sum}",
+                c[(a, b)]
+            );
+        }
+    }
+}
