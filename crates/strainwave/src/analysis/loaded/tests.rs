@@ -323,11 +323,11 @@ fn node_node_compliance_is_the_pairwise_sum() {
         for b in 0..nodes.len() {
             let (ma, mb) = (nodes[a].hat, nodes[b].hat);
             let mut sum = model.torsion * lin[a].windup * lin[b].windup;
-            for k in 0..=harmonics {
+            for (k, (qa, qb)) in q[a].iter().zip(&q[b]).enumerate() {
                 let g = &model.face_influence[k];
                 for ca in 0..ch {
                     for cb in 0..ch {
-                        let (x, y) = (q[a][k][ca], q[b][k][cb]);
+                        let (x, y) = (qa[ca], qb[cb]);
                         sum +=
                             (x.0 * y.0 + x.1 * y.1) * g[ca * ch + cb][ma * nz + mb] * kappa(k, r);
                     }
