@@ -30,7 +30,7 @@ use nalgebra::storage::Owned;
 use nalgebra::{DMatrix, DVector, Dyn};
 
 use super::keys::FreeKey;
-use super::problem::{to_u, to_x};
+use super::problem::{to_u, to_u_jacobian, to_x};
 use crate::analysis::unloaded::interference;
 use crate::error::{Error, Result};
 use crate::geometry::DriveGeometry;
@@ -243,12 +243,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
         let x = self.x();
         let r0 = self.residuals_at(x)?;
         let mut j = self.jacobian_x(x, &r0)?;
-        for (c, (_, key)) in self.keys.iter().enumerate() {
-            let dxdu = (key.hi - key.lo) / 2.0 * self.u[c].cos();
-            for i in 0..j.nrows() {
-                j[(i, c)] *= dxdu;
-            }
-        }
+        to_u_jacobian(&mut j, &self.bounds(), self.u.as_slice());
         Some(j)
     }
 }

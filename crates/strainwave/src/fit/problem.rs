@@ -135,6 +135,17 @@ pub(super) fn to_x(keys: &[FreeKey], u: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// A Jacobian in x (one column per key) made one in u: column k times
+/// dx_k/du_k = (hi_k − lo_k) cos u_k / 2.
+pub(super) fn to_u_jacobian(j: &mut DMatrix<f64>, keys: &[FreeKey], u: &[f64]) {
+    for (k, (key, u)) in keys.iter().zip(u).enumerate() {
+        let dxdu = (key.hi - key.lo) * u.cos() / 2.0;
+        for i in 0..j.nrows() {
+            j[(i, k)] *= dxdu;
+        }
+    }
+}
+
 /// u from x (x within the bounds).
 pub(super) fn to_u(keys: &[FreeKey], x: &[f64]) -> Vec<f64> {
     keys.iter()
@@ -359,12 +370,7 @@ impl<P: FnMut(Progress)> LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_, P> {
                 j[(i, k)] *= w;
             }
         }
-        for (k, key) in self.keys.iter().enumerate() {
-            let dxdu = (key.hi - key.lo) * self.u[k].cos() / 2.0;
-            for i in 0..j.nrows() {
-                j[(i, k)] *= dxdu;
-            }
-        }
+        to_u_jacobian(&mut j, self.keys, self.u.as_slice());
         Some(j)
     }
 }
