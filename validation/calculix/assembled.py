@@ -239,20 +239,8 @@ class Assembly:
             for ca in range(len(rr) - 1):
                 for cb in range(m.nq):
                     i0, j0, k0 = 2 * ca, 2 * cb, 2 * cz
-                    n = {}
-                    for di in range(3):
-                        for dj in range(3):
-                            for dk in range(3):
-                                if (di == 1) + (dj == 1) + (dk == 1) > 1:
-                                    continue
-                                n[(di, dj, dk)] = m.node(("ring", i0 + di, j0 + dj, k0 + dk),
-                                                         rq[i0 + di], self.phis[j0 + dj],
-                                                         zq[k0 + dk])
-                    conn = [n[(0, 0, 0)], n[(2, 0, 0)], n[(2, 2, 0)], n[(0, 2, 0)],
-                            n[(0, 0, 2)], n[(2, 0, 2)], n[(2, 2, 2)], n[(0, 2, 2)],
-                            n[(1, 0, 0)], n[(2, 1, 0)], n[(1, 2, 0)], n[(0, 1, 0)],
-                            n[(1, 0, 2)], n[(2, 1, 2)], n[(1, 2, 2)], n[(0, 1, 2)],
-                            n[(0, 0, 1)], n[(2, 0, 1)], n[(2, 2, 1)], n[(0, 2, 1)]]
+                    n, conn = sr.brick20(lambda ijk, r, p, z: m.node(("ring", *ijk), r, p, z),
+                                         (i0, j0, k0), rq, self.phis, zq)
                     idx = len(self.ring_elems)
                     self.ring_elems.append(conn)
 

@@ -207,6 +207,29 @@ def divisions(points: list[float], size: float) -> list[float]:
     return out
 
 
+def brick20(node, start: tuple, rq: list[float], phis: list[float], zq: list[float]):
+    """The 20 nodes of the C3D20(R) brick whose first corner is at index `start` =
+    (i0, j0, k0) of the quadratic node lines rq, phis, zq (r, phi, z): `node(ijk, r,
+    phi, z)` gives the id of the node at index ijk. Returns (n, conn): n[(di, dj, dk)]
+    the ids by offset (0..2, at most one mid-side), conn the ccx order ((r, phi, z) is
+    right-handed, so the usual brick order is positive)."""
+    i0, j0, k0 = start
+    n = {}
+    for di in range(3):
+        for dj in range(3):
+            for dk in range(3):
+                if (di == 1) + (dj == 1) + (dk == 1) > 1:
+                    continue
+                n[(di, dj, dk)] = node((i0 + di, j0 + dj, k0 + dk),
+                                       rq[i0 + di], phis[j0 + dj], zq[k0 + dk])
+    conn = [n[(0, 0, 0)], n[(2, 0, 0)], n[(2, 2, 0)], n[(0, 2, 0)],
+            n[(0, 0, 2)], n[(2, 0, 2)], n[(2, 2, 2)], n[(0, 2, 2)],
+            n[(1, 0, 0)], n[(2, 1, 0)], n[(1, 2, 0)], n[(0, 1, 0)],
+            n[(1, 0, 2)], n[(2, 1, 2)], n[(1, 2, 2)], n[(0, 1, 2)],
+            n[(0, 0, 1)], n[(2, 0, 1)], n[(2, 2, 1)], n[(0, 2, 1)]]
+    return n, conn
+
+
 def quad_lines(corners: list[float]) -> list[float]:
     """Quadratic node coordinates: corners and mid-points."""
     out = []
@@ -341,21 +364,7 @@ class Model:
                     continue
                 for cb in range(self.nq):
                     i0, j0, k0 = 2 * ca, 2 * cb, 2 * cz
-                    n = {}
-                    for di in range(3):
-                        for dj in range(3):
-                            for dk in range(3):
-                                if (di == 1) + (dj == 1) + (dk == 1) > 1:
-                                    continue
-                                n[(di, dj, dk)] = self.node((i0 + di, j0 + dj, k0 + dk),
-                                                            rq[i0 + di], self.phis[j0 + dj],
-                                                            zq[k0 + dk])
-                    # (r, phi, z) is right-handed: the usual brick order is positive
-                    conn = [n[(0, 0, 0)], n[(2, 0, 0)], n[(2, 2, 0)], n[(0, 2, 0)],
-                            n[(0, 0, 2)], n[(2, 0, 2)], n[(2, 2, 2)], n[(0, 2, 2)],
-                            n[(1, 0, 0)], n[(2, 1, 0)], n[(1, 2, 0)], n[(0, 1, 0)],
-                            n[(1, 0, 2)], n[(2, 1, 2)], n[(1, 2, 2)], n[(0, 1, 2)],
-                            n[(0, 0, 1)], n[(2, 0, 1)], n[(2, 2, 1)], n[(0, 2, 1)]]
+                    n, conn = brick20(self.node, (i0, j0, k0), rq, self.phis, zq)
                     self.elsets.setdefault(name, []).append(conn)
                     p0, p1 = self.phis[j0], self.phis[j0 + 2]
                     if name == "RIM" and abs(rr[ca + 1] - (R + h0 / 2)) < TOL:
