@@ -33,6 +33,8 @@ pub struct DriveSource {
     pub text: String,
     /// Keys the preset chose beyond the paper.
     pub choices: Vec<(String, String)>,
+    /// Keys the preset holds at calibrated values, with what they reproduce.
+    pub calibrations: Vec<(String, String)>,
 }
 
 /// A drive that loaded, with where it came from.
@@ -98,6 +100,7 @@ impl DriveArgs {
                     name: path.display().to_string(),
                     text,
                     choices: Vec::new(),
+                    calibrations: Vec::new(),
                 })
             }
             (None, Some(name)) => {
@@ -106,6 +109,7 @@ impl DriveArgs {
                     name: format!("preset {}", p.name),
                     text: p.text.to_string(),
                     choices: p.choices.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
+                    calibrations: p.calibrations.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
                 })
             }
             (None, None) => Err(InputReport::plain(

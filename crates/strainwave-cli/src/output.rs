@@ -35,13 +35,26 @@ pub fn provenance(input: &Input) -> Value {
     })
 }
 
-/// Calibrated defaults that this input uses (its own file did not set them).
-pub fn calibrations(input: &Input) -> Vec<(&'static str, &'static str)> {
-    strainwave::drive::schema::CALIBRATIONS
+/// The calibrations this input uses: calibrated defaults its own file did not set, and
+/// the preset's calibrated keys that no `--set` overrode.
+pub fn calibrations(input: &Input) -> Vec<(String, String)> {
+    let overridden = |k: &str| {
+        input
+            .overrides
+            .iter()
+            .any(|o| o.split_once('=').is_some_and(|(key, _)| key.trim() == k))
+    };
+    let defaults = strainwave::drive::schema::CALIBRATIONS
         .iter()
         .filter(|(k, _)| input.loaded.defaults_used.iter().any(|d| d == k))
-        .copied()
-        .collect()
+        .map(|(k, what)| (k.to_string(), what.to_string()));
+    let preset = input
+        .source
+        .calibrations
+        .iter()
+        .filter(|(k, _)| !overridden(k))
+        .cloned();
+    defaults.chain(preset).collect()
 }
 
 /// The same as text, for the end of a human-readable report.

@@ -17,7 +17,28 @@ pub struct Preset {
     pub text: &'static str,
     /// Keys the preset sets that the paper does not give, with the reason.
     pub choices: &'static [(&'static str, &'static str)],
+    /// Keys the preset sets to a calibrated value (fitted to the paper's experiment),
+    /// with what they reproduce; every output that uses one names it.
+    pub calibrations: &'static [(&'static str, &'static str)],
 }
+
+/// The unknowns of the paper's drives settled by `strainwave fit` on drive 1's tested
+/// curve (issue "The wedge, decided (2 of 2)", item 3; docs/calibration.md), held for
+/// every preset: the same bearing make and oil.
+pub const FIT_CALIBRATIONS: &[(&str, &str)] = &[
+    (
+        "bearing.groove_ratio_inner",
+        "0.51, the lower bound of 0.51-0.53: the bounded fit of drive 1 at 800 N·m to the measured eta_H 0.825 and eta_mesh 0.98 ended on it (docs/calibration.md)",
+    ),
+    (
+        "bearing.groove_ratio_outer",
+        "0.51, the lower bound of 0.51-0.53: the bounded fit of drive 1 at 800 N·m to the measured eta_H 0.825 and eta_mesh 0.98 ended on it (docs/calibration.md)",
+    ),
+    (
+        "mesh.friction_coefficient",
+        "0.02, the lower bound of 0.02-0.10 (an oil-lubricated mesh): the bounded fit of drive 1 at 800 N·m to the measured eta_H 0.825 and eta_mesh 0.98 ended on it (docs/calibration.md)",
+    ),
+];
 
 const TIP_KEY: &str = "gears.tip_diameter_flexspline_mm";
 const TIP_WHY: &str = "the paper gives no tip diameters; the largest tip (0.1 mm steps down from the standard) with which, unloaded, no tooth overlaps more than the one on the major axis and no tip comes within 0.05 mm of the circular spline's root (examples/choose_tips.rs)";
@@ -35,30 +56,35 @@ pub const PRESETS: &[Preset] = &[
             "the standard tip circle (163.12 mm) collides with the flexspline tips near the minor axis (h_a* = 1, w0/m = 0.9); truncated to 163.8 mm",
             ),
         ],
+        calibrations: FIT_CALIBRATIONS,
     },
     Preset {
         name: "paper-2",
         title: "paper drive 2: m 0.8, Z 203/205, X -0.6/-0.6, h0 2.22, b 30, w0/m 1.0",
         text: include_str!("../presets/paper-2.toml"),
         choices: &[(TIP_KEY, TIP_WHY)],
+        calibrations: FIT_CALIBRATIONS,
     },
     Preset {
         name: "ratio-69",
         title: "figure 6, u = 69: m 1.125, Z 136/138, X 4.07/4.51, w0/m 1.1",
         text: include_str!("../presets/ratio-69.toml"),
         choices: &[(TIP_KEY, TIP_WHY)],
+        calibrations: FIT_CALIBRATIONS,
     },
     Preset {
         name: "ratio-99",
         title: "figure 6, u = 99: m 0.8, Z 196/198, X 4.07/4.365, w0/m 1.1",
         text: include_str!("../presets/ratio-99.toml"),
         choices: &[(TIP_KEY, TIP_WHY)],
+        calibrations: FIT_CALIBRATIONS,
     },
     Preset {
         name: "ratio-129",
         title: "figure 6, u = 129: m 0.6, Z 256/258, X 4.07/4.15, w0/m 1.1",
         text: include_str!("../presets/ratio-129.toml"),
         choices: &[(TIP_KEY, TIP_WHY)],
+        calibrations: FIT_CALIBRATIONS,
     },
 ];
 
@@ -84,7 +110,7 @@ impl Preset {
     }
 
     /// The preset as a complete drive file: every key, with its unit, meaning and
-    /// origin (paper, preset choice, or default) as comments. Reading it back gives
+    /// origin (paper, preset choice, calibration, or default) as comments. Reading it back gives
     /// the same drive.
     pub fn complete_toml(&self) -> Result<String> {
         let loaded = self.load(&[])?;
@@ -93,6 +119,8 @@ impl Preset {
         let origin = |key: &str| -> String {
             if let Some((_, why)) = self.choices.iter().find(|(k, _)| *k == key) {
                 format!("preset choice: {why}")
+            } else if let Some((_, what)) = self.calibrations.iter().find(|(k, _)| *k == key) {
+                format!("CALIBRATED: {what}")
             } else if schema::lookup(&given, key).is_some() {
                 "paper".to_string()
             } else {
@@ -129,6 +157,25 @@ mod tests {
             let back =
                 drive::load(&text, &[]).unwrap_or_else(|e| panic!("{}: {e}\n{text}", p.name));
             assert_eq!(back.drive, p.load(&[]).unwrap().drive, "{}", p.name);
+        }
+    }
+
+    #[test]
+    fn every_calibrated_key_is_set_by_its_preset() {
+        // A calibration named in the list is in the file, so outputs that name it are
+        // not naming a default.
+        for p in PRESETS {
+            let given: toml::Table = toml::from_str(p.text).unwrap();
+            for (k, what) in p.calibrations {
+                assert!(schema::find(k).is_some(), "{}: {k}", p.name);
+                let v = schema::lookup(&given, k).unwrap_or_else(|| panic!("{}: {k}", p.name));
+                // The text names the value the file holds.
+                assert!(
+                    what.starts_with(&format!("{v},")),
+                    "{}: {k} = {v}: {what}",
+                    p.name
+                );
+            }
         }
     }
 

@@ -43,8 +43,8 @@ fn model_points(d: &Drive, torques: &[f64]) -> String {
 
 #[test]
 fn recovers_two_keys_from_the_models_own_points() {
-    // Truth away from the preset's values (f = 0.07, r_i/D_w = 0.515), where the fit
-    // starts.
+    // Truth away from the start (f = 0.07, r_i/D_w = 0.515, set here: the preset's
+    // calibrated values lie on the bounds of their documented ranges).
     let (f, g) = (0.093, 0.5185);
     let truth = drive(&[
         format!("mesh.friction_coefficient={f}"),
@@ -61,7 +61,10 @@ fn recovers_two_keys_from_the_models_own_points() {
         FreeKey::parse("mesh.friction_coefficient=0.02:0.2").unwrap(),
         FreeKey::parse("bearing.groove_ratio_inner=0.505:0.56").unwrap(),
     ];
-    let start = drive(&[]);
+    let start = drive(&[
+        "mesh.friction_coefficient=0.07".to_string(),
+        "bearing.groove_ratio_inner=0.515".to_string(),
+    ]);
     let t0 = Instant::now();
     let mut calls = 0;
     let r = fit::fit(&start, &keys, &points, Options::default(), |p| {

@@ -165,7 +165,7 @@ mod tests {
     fn keys_are_checked_against_the_drive() {
         let d = paper1();
         let ok = FreeKey::parse("bearing.groove_ratio_inner=0.51:0.53").unwrap();
-        assert_eq!(ok.check(&d).unwrap(), 0.515);
+        assert_eq!(ok.check(&d).unwrap(), 0.51); // the preset's calibrated value
         for (spec, want) in [
             ("mesh.friction=0:1", "free key `mesh.friction`: unknown key; the keys of [mesh] are mesh.friction_coefficient"),
             ("bearing.ball_count=10:20", "is not a real number"),

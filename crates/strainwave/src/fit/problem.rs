@@ -146,7 +146,13 @@ pub(super) fn to_u_jacobian(j: &mut DMatrix<f64>, keys: &[FreeKey], u: &[f64]) {
     }
 }
 
-/// u from x (x within the bounds).
+/// Largest |u| of a start: the transform has no slope at a bound (dx/du = 0), so a
+/// start on a bound (a preset's calibrated friction at 0.02 with the range 0.02–0.1)
+/// would never leave it; it is moved inside by (1 − cos 0.05)/2 ≈ 0.06 % of the range,
+/// where the slope is 5 % of its largest.
+const U_START_MAX: f64 = std::f64::consts::FRAC_PI_2 - 0.05;
+
+/// u of a start x (x within the bounds), at most [`U_START_MAX`] from the middle.
 pub(super) fn to_u(keys: &[FreeKey], x: &[f64]) -> Vec<f64> {
     keys.iter()
         .zip(x)
@@ -154,6 +160,7 @@ pub(super) fn to_u(keys: &[FreeKey], x: &[f64]) -> Vec<f64> {
             (2.0 * (x - k.lo) / (k.hi - k.lo) - 1.0)
                 .clamp(-1.0, 1.0)
                 .asin()
+                .clamp(-U_START_MAX, U_START_MAX)
         })
         .collect()
 }
@@ -411,4 +418,28 @@ pub(super) fn termination(t: &TerminationReason, exhausted: bool) -> (String, bo
         other => return (format!("stopped: {other:?}"), false),
     };
     (s.to_string(), t.was_successful())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_start_on_a_bound_is_moved_inside_where_the_transform_has_slope() {
+        let keys = [FreeKey::parse("mesh.friction_coefficient=0.02:0.1").unwrap()];
+        for (x, inside) in [(0.02, 1.0), (0.1, -1.0)] {
+            let u = to_u(&keys, &[x]);
+            assert_eq!(u[0].abs(), U_START_MAX);
+            let moved = to_x(&keys, &u)[0];
+            // Inside, by about 0.06 % of the range, with slope there.
+            assert!(
+                inside * (moved - x) > 0.0 && (moved - x).abs() < 1e-4,
+                "{moved}"
+            );
+            assert!(u[0].cos() > 0.04);
+        }
+        // An interior start is kept.
+        let u = to_u(&keys, &[0.07]);
+        assert!((to_x(&keys, &u)[0] - 0.07).abs() < 1e-15);
+    }
 }
