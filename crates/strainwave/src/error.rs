@@ -203,6 +203,16 @@ impl Error {
         }
     }
 
+    /// Whether a solver ran out of iterations or rounds (as opposed to bad input or a
+    /// singular system): a fresh start may succeed where a warm one did not.
+    pub fn is_non_convergence(&self) -> bool {
+        match self {
+            Error::NoConvergence { .. } | Error::LinearisationNoConvergence { .. } => true,
+            Error::SolveFailed { source, .. } => source.is_non_convergence(),
+            _ => false,
+        }
+    }
+
     /// The generator angle (degrees) at which a solve failed, for the errors that
     /// carry one.
     pub fn generator_angle_deg(&self) -> Option<f64> {

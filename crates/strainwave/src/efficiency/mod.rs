@@ -141,8 +141,8 @@ pub fn evaluate(
     let mut prev: Option<LoadedState> = start.cloned();
     let mut first: Option<LoadedState> = None;
     for (i, &psi) in psis.iter().enumerate() {
-        let s0 = model.solve(psi, torque, prev.as_ref())?;
-        let s1 = model.solve(psi + dpsi, torque, Some(&s0))?;
+        let s0 = solve_warm_or_cold(model, psi, torque, prev.as_ref())?;
+        let s1 = solve_warm_or_cold(model, psi + dpsi, torque, Some(&s0))?;
         let friction = mesh::friction_work(model, &s0, &s1);
         let useful = torque * out_rate * dpsi;
         let bearing_loss = rolling.loss_moment(&s0.ball_loads);
@@ -184,6 +184,22 @@ pub fn evaluate(
             n as f64,
             "must be at least 2",
         )),
+    }
+}
+
+/// A solve warm-started from `start`, and, if that does not converge, cold: a warm start
+/// from a distant position or torque can leave the linearisation creeping between two
+/// contact sets (drive 2 at 1200 N·m, ψ = 0.22°: 100 rounds warm, 22 cold). Where the
+/// warm solve converges its result is kept, so a fallback never changes a solved point.
+fn solve_warm_or_cold(
+    model: &LoadedModel,
+    psi: f64,
+    torque: f64,
+    start: Option<&LoadedState>,
+) -> Result<LoadedState> {
+    match model.solve(psi, torque, start) {
+        Err(e) if start.is_some() && e.is_non_convergence() => model.solve(psi, torque, None),
+        other => other,
     }
 }
 
