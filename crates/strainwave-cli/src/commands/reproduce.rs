@@ -208,9 +208,17 @@ fn index_html(
         );
     }
     w(&mut h, "<h2>Calibrations</h2>\n<ul>\n");
-    for (k, what) in strainwave::drive::schema::CALIBRATIONS {
+    for (k, what) in strainwave::drive::schema::CALIBRATIONS
+        .iter()
+        .chain(presets::FIT_CALIBRATIONS)
+    {
         let _ = writeln!(h, "<li><code>{k}</code>: {}</li>", esc(what));
     }
+    let _ = writeln!(
+        h,
+        "<li><code>gears.shift_circular</code> of the tested drive 1 (figures 2, 5, 7, 8): {}</li>",
+        esc(strainwave::study::figures::EFFECTIVE_SHIFT_WHY)
+    );
     w(&mut h, "</ul>\n</body></html>\n");
     Ok(h)
 }

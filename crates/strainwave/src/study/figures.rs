@@ -3,10 +3,15 @@
 //! Choices the paper does not state, named here and in docs/results.md:
 //! - torques 100–1600 N·m (the paper's axes reach 1600 N·m; 0 is left out, where the
 //!   cam does no work and η is 0 by definition);
-//! - figure 7 keeps the interference at 0.191 mm while w_0 varies, as figure 5 does
-//!   (with X_b fixed the interference would grow by ~0.1 mm per 0.1 w_0/m);
+//! - figure 2 adds to the paper's three printed X_b (predictions) the tested drive's
+//!   effective X_b, [`EFFECTIVE_SHIFT_CIRCULAR`] (a calibration, docs/calibration.md);
+//! - figures 5, 7 and 8 hold the interference that effective X_b gives drive 1
+//!   ([`held_interference`], on the major axis), not the nominal 0.191 mm: the paper
+//!   holds "the interference of the tested drive" and the measured levels force the
+//!   smaller one (docs/results.md); figure 7 holds it while w_0 varies, as figure 5
+//!   does (with X_b fixed the interference would grow by ~0.1 mm per 0.1 w_0/m);
 //! - figure 8 moves the flexspline tip circle with X_g (d_a = 164.3 + 2 m ΔX_g, the
-//!   preset's truncation kept) and holds the interference at 0.191 mm, at 800 N·m;
+//!   preset's truncation kept), at 800 N·m;
 //! - resolution: [`Resolution`]; the output names it.
 
 use std::str::FromStr;
@@ -125,14 +130,34 @@ pub struct Figure {
     pub paper: &'static str,
 }
 
-/// Interference held in figures 5, 7 and 8, m.
-pub const HELD_INTERFERENCE: f64 = 0.191e-3;
+/// The tested drive's effective circular-spline shift: CALIBRATED. `strainwave fit`
+/// of drive 1 at 800 N·m (study resolution, the presets' fitted grooves and friction)
+/// to the measured η_H = 0.825 and η_mesh = 0.98 with `gears.shift_circular` free in
+/// 3.99 … 4.6 gives 4.306 ± 0.004 (η_H 0.784, η_mesh 0.963). The paper's own
+/// explanation: the tested drive's interference was smaller than nominal through
+/// manufacturing and assembly errors (it lowered it from X_b = 3.95 to 3.99).
+pub const EFFECTIVE_SHIFT_CIRCULAR: f64 = 4.306;
+
+/// What [`EFFECTIVE_SHIFT_CIRCULAR`] means as a calibration, for outputs.
+pub const EFFECTIVE_SHIFT_WHY: &str = "4.306 ± 0.004, the tested drive's effective circular-spline shift: the bounded fit of drive 1 at 800 N·m (study resolution, grooves 0.51 / 0.51, f_tr 0.02) to the measured eta_H 0.825 and eta_mesh 0.98 gives eta_H 0.784, eta_mesh 0.963; the paper's explanation of a tested interference smaller than nominal (docs/calibration.md). Figure 2 shows it beside the printed X_b; figures 5, 7 and 8 hold the interference it gives";
+
+/// The interference held in figures 5, 7 and 8, m: that of drive 1 at the effective
+/// shift [`EFFECTIVE_SHIFT_CIRCULAR`], on the major axis, at the figures' resolution
+/// (`res`'s overrides; one unloaded solve).
+pub fn held_interference(res: Resolution) -> Result<f64> {
+    let mut sets = res.overrides();
+    sets.push(format!("gears.shift_circular={EFFECTIVE_SHIFT_CIRCULAR}"));
+    let d = presets::find("paper-1")?.load(&sets)?.drive;
+    Ok(crate::analysis::unloaded::interference(&d)?.value)
+}
 
 /// The seven figures at a resolution.
 pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
     let p1 = presets::find("paper-1")?.text.to_string();
     let p2 = presets::find("paper-2")?.text.to_string();
     let fixed = res.overrides();
+    let held = held_interference(res)?;
+    let effective = format!("{EFFECTIVE_SHIFT_CIRCULAR}");
     let torque = || Vary {
         keys: vec![TORQUE_KEY.to_string()],
         values: res.torques().iter().map(|t| vec![t.to_string()]).collect(),
@@ -141,7 +166,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
         base: base.to_string(),
         fixed: fixed.clone(),
         vary,
-        hold_interference: hold.then_some(HELD_INTERFERENCE),
+        hold_interference: hold.then_some(held),
     };
     let w0: &[&str] = match res {
         Resolution::Study => &["0.9", "0.95", "1.0", "1.025", "1.05", "1.1", "1.2"],
@@ -161,8 +186,8 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
     Ok(vec![
         Figure {
             id: "fig2",
-            title: "Figure 2: generator efficiency of drive 1 against load, X_b = 3.99, 3.97, 3.95",
-            study: study(&p1, vec![Vary::one("gears.shift_circular", &["3.99", "3.97", "3.95"]), torque()], false),
+            title: "Figure 2: generator efficiency of drive 1 against load, X_b = 3.99, 3.97, 3.95 (printed: predictions) and 4.306 (the tested drive's effective X_b: calibrated)",
+            study: study(&p1, vec![Vary::one("gears.shift_circular", &["3.99", "3.97", "3.95", &effective]), torque()], false),
             metric: Metric::EtaGenerator,
             x_key: TORQUE_KEY,
             paper: "η_H rises fast with load, levels off, peaks, then dips a little; the smaller interference (X_b = 3.99) is higher at low load and matches experiment best",
@@ -195,7 +220,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
         },
         Figure {
             id: "fig5",
-            title: "Figure 5: radial deformation w_0/m = 0.9 … 1.2, interference held at 0.191 mm (drive 1)",
+            title: "Figure 5: radial deformation w_0/m = 0.9 … 1.2, interference held at the tested drive's effective one (drive 1)",
             study: study(
                 &p1,
                 vec![Vary::one("cam.deformation_ratio", &["0.9", "1.0", "1.1", "1.2"]), torque()],
@@ -215,7 +240,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
         },
         Figure {
             id: "fig7",
-            title: "Figure 7: mesh efficiency against w_0/m at 800 and 1400 N·m, interference held at 0.191 mm (drive 1)",
+            title: "Figure 7: mesh efficiency against w_0/m at 800 and 1400 N·m, interference held at the tested drive's effective one (drive 1)",
             study: study(
                 &p1,
                 vec![Vary::one(TORQUE_KEY, &["800.0", "1400.0"]), Vary::one("cam.deformation_ratio", w0)],
@@ -227,7 +252,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
         },
         Figure {
             id: "fig8",
-            title: "Figure 8: mesh efficiency against X_g, interference held at 0.191 mm, 800 N·m (drive 1)",
+            title: "Figure 8: mesh efficiency against X_g, interference held at the tested drive's effective one, 800 N·m (drive 1)",
             study: study(
                 &p1,
                 vec![
