@@ -70,6 +70,63 @@ fn virtual_work_holds_on_average_over_the_generator_angle() {
     assert!(err.abs() < 0.02, "default resolution: {err:+.4}");
 }
 
+/// Why the period mean misses M_c/|U|: the contact snaps. On paper-1 at the tested
+/// drive's effective X_b = 4.306 (800 N·m, study resolution) two equilibria coexist
+/// for ψ in about 9.85 … 10.2° (docs/loaded.md, "Virtual work over the period"):
+/// coming forward (the drive's sense of rotation) the solve holds the branch of high
+/// M_d, coming back the branch of low M_d. Neither is lower in total potential
+/// throughout: the forward branch is lower at 9.85°, the backward one at 10.15°, so
+/// the forward path holds on past the point of equal potential and, at its fold,
+/// drops onto the other branch and releases energy that no loss term books.
+#[test]
+fn the_contact_snaps_with_hysteresis_over_a_tooth_period() {
+    let sets: Vec<String> = [
+        "numerics.harmonics=64",
+        "numerics.bore_hats=64",
+        "numerics.face_hats=6",
+        "gears.shift_circular=4.306",
+    ]
+    .map(String::from)
+    .to_vec();
+    let d = presets::find("paper-1").unwrap().load(&sets).unwrap().drive;
+    let model = LoadedModel::new(&d).unwrap();
+    let path = |degs: &[f64]| -> Vec<LoadedState> {
+        let mut prev: Option<LoadedState> = None;
+        degs.iter()
+            .map(|a| {
+                let s = model.solve(a.to_radians(), 800.0, prev.as_ref()).unwrap();
+                prev = Some(s.clone());
+                s
+            })
+            .collect()
+    };
+    let fwd = path(&[9.8, 9.85, 10.0, 10.15, 10.3]);
+    let bwd = path(&[10.2, 10.15, 10.0, 9.85]);
+    let (f85, f15, b15, b85) = (&fwd[1], &fwd[3], &bwd[1], &bwd[3]);
+    for (f, b) in [(f85, b85), (f15, b15)] {
+        assert!(
+            f.driving_torque - b.driving_torque > 1.0,
+            "two branches at {:.2}°: forward {} backward {}",
+            f.psi.to_degrees(),
+            f.driving_torque,
+            b.driving_torque
+        );
+    }
+    assert!(f85.potential() < b85.potential(), "forward lower at 9.85°");
+    assert!(
+        b15.potential() < f15.potential(),
+        "backward lower at 10.15°"
+    );
+    // Past the fold the forward path is on the backward branch, below where it was.
+    let past = &fwd[4];
+    assert!(
+        past.driving_torque < b15.driving_torque + 0.5,
+        "{}",
+        past.driving_torque
+    );
+    assert!(f15.potential() - past.potential() > 1e-3);
+}
+
 /// The local energy balance at ψ = 1.5° (central differences over ±0.01°): the
 /// relative error of M_d.
 fn local_energy_error(d: &Drive) -> f64 {
@@ -520,13 +577,23 @@ fn a_creeping_node_converges_on_the_shell_of_revolution() {
 }
 
 /// A bistable contact is found and told apart: paper-1 at X_b = 4.34, ψ = 1.5°, with
-/// three bore rows, has two equilibria — cold M_d 6.05 N·m, warm from 1.49° 6.66 N·m —
-/// and the warm one has the lower total potential E − M_c θ (measured 0.97878 against
-/// 0.98117 J); with five rows (the default) the two starts agree there.
+/// three bore rows and the schema's default grooves (0.515 / 0.525, where this point
+/// was found; the presets' calibrated 0.51 / 0.51 move it), has two equilibria — cold
+/// M_d 6.05 N·m, warm from 1.49° 6.66 N·m — and the warm one has the lower total
+/// potential E − M_c θ (measured 0.97878 against 0.98117 J); with five rows (the
+/// default) the two starts agree there.
 #[test]
 fn a_bistable_contact_is_reported_with_the_lower_potential() {
-    let three =
-        LoadedModel::new(&default_resolution_with(&["numerics.bore_width_hats=3"])).unwrap();
+    const GROOVES: [&str; 2] = [
+        "bearing.groove_ratio_inner=0.515",
+        "bearing.groove_ratio_outer=0.525",
+    ];
+    let three = LoadedModel::new(&default_resolution_with(&[
+        "numerics.bore_width_hats=3",
+        GROOVES[0],
+        GROOVES[1],
+    ]))
+    .unwrap();
     let b = three
         .branches(1.5f64.to_radians(), 800.0, 0.01f64.to_radians())
         .unwrap();
@@ -538,7 +605,7 @@ fn a_bistable_contact_is_reported_with_the_lower_potential() {
     );
     assert!(std::ptr::eq(b.lower(), &b.warm));
     assert!(b.warm.potential() < b.cold.potential());
-    let five = LoadedModel::new(&default_resolution()).unwrap();
+    let five = LoadedModel::new(&default_resolution_with(&GROOVES)).unwrap();
     let b = five
         .branches(1.5f64.to_radians(), 800.0, 0.01f64.to_radians())
         .unwrap();
