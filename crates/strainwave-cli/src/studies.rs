@@ -289,13 +289,14 @@ pub fn x_index(study: &Study, x: Option<&str>) -> usize {
 }
 
 /// An SVG plot of `metric` against the x key, one series per combination of the
-/// other varied keys.
+/// other varied keys, with an optional shaded band (label, low, high) behind them.
 pub fn plot_svg(
     study: &Study,
     rows: &[Row],
     metric: Metric,
     title: &str,
     x: Option<&str>,
+    band: Option<(&str, f64, f64)>,
 ) -> miette::Result<String> {
     let xi = x_index(study, x);
     let keys = study.keys();
@@ -333,12 +334,16 @@ pub fn plot_svg(
         .into_iter()
         .map(|(n, p)| Series::marked(n, p))
         .collect();
-    Plot::new(title, xlabel, metric.label())
-        .svg(&s)
-        .map_err(|e| miette::miette!("{e}"))
+    let mut plot = Plot::new(title, xlabel, metric.label());
+    if let Some((label, lo, hi)) = band {
+        plot = plot.band(label, lo, hi);
+    }
+    plot.svg(&s).map_err(|e| miette::miette!("{e}"))
 }
 
-/// Writes `stem.csv` and `stem.svg` into `dir`; returns their paths.
+/// Writes `stem.csv` and `stem.svg` (with `band` shaded, see [`plot_svg`]) into
+/// `dir`; returns their paths.
+#[allow(clippy::too_many_arguments)]
 pub fn write(
     dir: &Path,
     stem: &str,
@@ -347,9 +352,10 @@ pub fn write(
     metric: Metric,
     title: &str,
     x: Option<&str>,
+    band: Option<(&str, f64, f64)>,
 ) -> miette::Result<Vec<PathBuf>> {
     let csv = csv_text(study, rows)?;
-    let svg = plot_svg(study, rows, metric, title, x)?;
+    let svg = plot_svg(study, rows, metric, title, x, band)?;
     Ok(vec![
         write_atomic(&dir.join(format!("{stem}.csv")), csv.as_bytes())?,
         write_atomic(&dir.join(format!("{stem}.svg")), svg.as_bytes())?,

@@ -60,6 +60,8 @@ pub struct Plot {
     pub equal_axes: bool,
     /// Size in pixels.
     pub size: (u32, u32),
+    /// A shaded horizontal band behind the curves: (legend label, y low, y high).
+    pub band: Option<(String, f64, f64)>,
 }
 
 impl Plot {
@@ -75,7 +77,15 @@ impl Plot {
             y_label: y_label.into(),
             equal_axes: false,
             size: (720, 480),
+            band: None,
         }
+    }
+
+    /// A shaded band from `lo` to `hi` in y across the plot, named in the legend (a
+    /// measured range to compare the curves with).
+    pub fn band(mut self, label: impl Into<String>, lo: f64, hi: f64) -> Self {
+        self.band = Some((label.into(), lo.min(hi), lo.max(hi)));
+        self
     }
 
     /// Same scale on both axes, square canvas.
@@ -108,6 +118,9 @@ impl Plot {
         if !(x0.is_finite() && y0.is_finite()) {
             (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
         }
+        if let Some((_, lo, hi)) = &self.band {
+            (y0, y1) = (y0.min(*lo), y1.max(*hi));
+        }
         let pad = |a: f64, b: f64| {
             let d = if b > a {
                 (b - a) * 0.05
@@ -139,6 +152,19 @@ impl Plot {
                 .y_desc(&self.y_label)
                 .draw()
                 .map_err(|e| fail(&e))?;
+            if let Some((label, lo, hi)) = &self.band {
+                let shade = RGBColor(120, 120, 120).mix(0.18);
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(x0, *lo), (x1, *hi)],
+                        shade.filled(),
+                    )))
+                    .map_err(|e| fail(&e))?
+                    .label(label.clone())
+                    .legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 5), (x + 16, y + 5)], shade.filled())
+                    });
+            }
             for (i, s) in series.iter().enumerate() {
                 let color = Palette99::pick(i).to_rgba();
                 let pts: Vec<(f64, f64)> = s
@@ -160,7 +186,7 @@ impl Plot {
                         .map_err(|e| fail(&e))?;
                 }
             }
-            if series.len() > 1 {
+            if series.len() > 1 || self.band.is_some() {
                 chart
                     .configure_series_labels()
                     .background_style(WHITE.mix(0.85))
@@ -298,6 +324,24 @@ mod tests {
             .unwrap();
         assert!(s.starts_with("<svg"));
         assert!(s.contains("Ball loads") && s.contains("angle, deg") && s.contains("paper-1"));
+    }
+
+    #[test]
+    fn a_band_is_shaded_named_and_kept_in_view() {
+        // Curves at 0.1–0.3 and a band at 0.80–0.85: the y axis reaches the band, which
+        // is labelled in the legend even with one curve.
+        let s = Plot::new("eta", "torque", "eta_H")
+            .band("measured", 0.85, 0.80)
+            .svg(&[Series::marked("model", vec![(100.0, 0.1), (800.0, 0.3)])])
+            .unwrap();
+        assert!(s.contains("measured") && s.contains("model"));
+        // Tick labels are text lines of their own: the band's 0.8 is on the axis.
+        assert!(s.contains("\n0.8\n"), "{s}");
+        let bare = Plot::new("eta", "torque", "eta_H")
+            .svg(&[Series::marked("model", vec![(100.0, 0.1), (800.0, 0.3)])])
+            .unwrap();
+        assert!(!bare.contains("\n0.8\n"), "the bare plot stops near 0.3");
+        assert!(s.matches("<rect").count() > bare.matches("<rect").count());
     }
 
     #[test]

@@ -79,6 +79,9 @@ pub fn run(a: &Args) -> miette::Result<String> {
             f.metric,
             f.title,
             Some(f.x_key),
+            f.metric
+                .measured_band()
+                .map(|(lo, hi)| ("measured (the paper's experiment)", lo, hi)),
         )?);
     }
     let fr: Vec<FigureRows> = figures

@@ -73,7 +73,9 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let (mut rows, resumed) = studies::run(&[&study], a.threads, "sweep points", &checkpoints)?;
     let rows = rows.remove(0);
     ensure_dir(&a.out)?;
-    let paths = studies::write(&a.out, "sweep", &study, &rows, a.metric, "Sweep", None)?;
+    let paths = studies::write(
+        &a.out, "sweep", &study, &rows, a.metric, "Sweep", None, None,
+    )?;
     checkpoints.finish()?;
     let failed = rows.iter().filter(|r| r.result.is_err()).count();
     let mut out = String::new();

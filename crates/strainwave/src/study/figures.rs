@@ -42,6 +42,16 @@ impl Metric {
         }
     }
 
+    /// The measured range the paper quotes for this efficiency (its experiment on
+    /// drive 1, MODEL.md §7): η_H 0.80–0.85, η_mesh 0.97–0.99; none for η.
+    pub fn measured_band(self) -> Option<(f64, f64)> {
+        match self {
+            Metric::EtaGenerator => Some((0.80, 0.85)),
+            Metric::EtaMesh => Some((0.97, 0.99)),
+            Metric::EtaTotal => None,
+        }
+    }
+
     /// The value in an efficiency result.
     pub fn of(self, e: &Efficiency) -> f64 {
         match self {
@@ -186,7 +196,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
     Ok(vec![
         Figure {
             id: "fig2",
-            title: "Figure 2: generator efficiency of drive 1 against load, X_b = 3.99, 3.97, 3.95 (printed: predictions) and 4.306 (the tested drive's effective X_b: calibrated)",
+            title: "Figure 2: η_H of drive 1 against load, X_b = 3.99, 3.97, 3.95 (printed) and 4.306 (effective, calibrated)",
             study: study(&p1, vec![Vary::one("gears.shift_circular", &["3.99", "3.97", "3.95", &effective]), torque()], false),
             metric: Metric::EtaGenerator,
             x_key: TORQUE_KEY,
@@ -220,7 +230,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
         },
         Figure {
             id: "fig5",
-            title: "Figure 5: radial deformation w_0/m = 0.9 … 1.2, interference held at the tested drive's effective one (drive 1)",
+            title: "Figure 5: η_H of drive 1, w_0/m = 0.9 … 1.2, the effective interference held (calibrated)",
             study: study(
                 &p1,
                 vec![Vary::one("cam.deformation_ratio", &["0.9", "1.0", "1.1", "1.2"]), torque()],
@@ -240,7 +250,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
         },
         Figure {
             id: "fig7",
-            title: "Figure 7: mesh efficiency against w_0/m at 800 and 1400 N·m, interference held at the tested drive's effective one (drive 1)",
+            title: "Figure 7: η_mesh of drive 1 against w_0/m, 800 and 1400 N·m, the effective interference held",
             study: study(
                 &p1,
                 vec![Vary::one(TORQUE_KEY, &["800.0", "1400.0"]), Vary::one("cam.deformation_ratio", w0)],
@@ -252,7 +262,7 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
         },
         Figure {
             id: "fig8",
-            title: "Figure 8: mesh efficiency against X_g, interference held at the tested drive's effective one, 800 N·m (drive 1)",
+            title: "Figure 8: η_mesh of drive 1 against X_g, 800 N·m, the effective interference held",
             study: study(
                 &p1,
                 vec![
