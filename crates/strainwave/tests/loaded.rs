@@ -127,6 +127,76 @@ fn the_contact_snaps_with_hysteresis_over_a_tooth_period() {
     assert!(f15.potential() - past.potential() > 1e-3);
 }
 
+/// The work balance closes once the snap is booked: along the forward path through the
+/// fold of `the_contact_snaps_with_hysteresis_over_a_tooth_period` (ψ from 9.8° to
+/// 10.4° in 0.02° steps, from a cold start on the branch of high M_d), the cam's work
+/// ∫M_d dψ (trapezoids; a step where M_d jumps is split at its start ψ_k, where the
+/// new branch exists too) equals the output's work M_c Δψ/|U|, the change of the total
+/// potential Π = E − M_c θ, and the energy the jumps release, Σ R_k with
+/// R_k = Π_old(ψ_k) − Π_new(ψ_k), which no loss term books. Per tooth period that is
+/// what the period mean of M_d exceeds M_c/|U| by (docs/loaded.md).
+#[test]
+fn the_work_balance_closes_with_the_energy_released_at_the_snap() {
+    let sets: Vec<String> = [
+        "numerics.harmonics=64",
+        "numerics.bore_hats=64",
+        "numerics.face_hats=6",
+        "gears.shift_circular=4.306",
+    ]
+    .map(String::from)
+    .to_vec();
+    let d = presets::find("paper-1").unwrap().load(&sets).unwrap().drive;
+    let model = LoadedModel::new(&d).unwrap();
+    let torque = 800.0;
+    let out = torque / strainwave::kinematics::gear_ratio(&d).abs();
+    let h = 0.02f64.to_radians();
+    let psis: Vec<f64> = (0..=30)
+        .map(|i| 9.8f64.to_radians() + h * i as f64)
+        .collect();
+    let mut path: Vec<LoadedState> = Vec::new();
+    for &p in &psis {
+        let s = model.solve(p, torque, path.last()).unwrap();
+        path.push(s);
+    }
+    let jumps: Vec<usize> = (0..path.len() - 1)
+        .filter(|&k| (path[k + 1].driving_torque - path[k].driving_torque).abs() > 0.15)
+        .collect();
+    assert!(!jumps.is_empty(), "the forward path snaps");
+    // At each jump step k, the branch the path jumped to, at ψ_k (warm from ψ_{k+1}):
+    // the path is split there, and the jump releases R_k = Π(ψ_k) − Π_new(ψ_k).
+    let mut release = 0.0;
+    let mut work = 0.0;
+    let trap = |a: &LoadedState, b: &LoadedState| {
+        0.5 * (a.driving_torque + b.driving_torque) * (b.psi - a.psi)
+    };
+    for j in 0..path.len() - 1 {
+        if jumps.contains(&j) {
+            let new = model.solve(psis[j], torque, Some(&path[j + 1])).unwrap();
+            assert!(
+                (new.driving_torque - path[j + 1].driving_torque).abs() < 0.5,
+                "the new branch exists at {:.2}°",
+                psis[j].to_degrees()
+            );
+            release += path[j].potential() - new.potential();
+            work += trap(&new, &path[j + 1]);
+        } else {
+            work += trap(&path[j], &path[j + 1]);
+        }
+    }
+    assert!(release > 1e-3, "released {release} J");
+    let (first, last) = (&path[0], &path[path.len() - 1]);
+    let booked = out * (last.psi - first.psi) + last.potential() - first.potential() + release;
+    // The cam's work over the 0.6° is 0.096 J; the release 0.0063 J of it. Each step's
+    // own balance holds to the local energy balance of this resolution, 0.4–0.8 % here
+    // (M_d a little above the energy rate throughout), so the sum closes to 1 %.
+    assert!(
+        (work - booked).abs() < 0.01 * work,
+        "work {work} J against {booked} J (release {release} J)"
+    );
+    // Without the release it misses by more than 5 %.
+    assert!((work - (booked - release)).abs() > 0.05 * work);
+}
+
 /// The local energy balance at ψ = 1.5° (central differences over ±0.01°): the
 /// relative error of M_d.
 fn local_energy_error(d: &Drive) -> f64 {
