@@ -19,10 +19,16 @@ How
       z in [3, 27] mm, C3D20R, same quarter; its nodes coincide with the bore's.
     * Balls: at 15 deg; the quarter holds 0, 15, ..., 90 deg (the two on the symmetry
       planes carry half the law on half a patch). P = K delta^1.5 for delta > 0,
-      K = 1.115e10 N/m^1.5, delta = A f(theta_j) - (the ring's mean u_r over a patch
-      z_b +- 2 mm, theta_j +- 2.5 deg, consistent weights of a uniform pressure, an
-      *EQUATION to an auxiliary node). A and f from the Rust JSON (`cam_amplitude_mm`,
-      `cam_profile`).
+      K = 1.115e10 N/m^1.5, delta = A f(theta_j) - u_ref. The force is a uniform
+      pressure on a patch z_b +- 2 mm, theta_j +- 2.5 deg of the raceway (consistent
+      weights, an *EQUATION to an auxiliary node). u_ref (`--ball-readout`): `section`
+      (default) the mean u_r over the ring's whole cross-section on the plane
+      phi = theta_j, the section's translation, as the model's curved beam has it;
+      Hertz's delta is the approach of distant points, so the law already holds the
+      ring's indentation under the ball; `patch` (the first versions) the mean u_r over
+      the patch, which counts that indentation twice and averages the ring's
+      displacement over the patch's angles. A and f from the Rust JSON
+      (`cam_amplitude_mm`, `cam_profile`).
     * Every ccx run is LINEAR. Each ball is a linear spring (SPRING1 on its auxiliary
       node, which has no *TRANSFORM) of secant stiffness k_j; the cam's displacement
       enters as the force k_j A f on that node (exactly a spring to a ground moved by
@@ -37,11 +43,14 @@ How
     * The fixed point, in Python: after each pass k_j <- share K^(2/3) P_j^(1/3),
       0 where delta_j <= 0, and the active set from the gaps; until the set is settled
       and |k delta - K delta^1.5| <= 0.1 % of the largest load. A finer mesh starts from
-      the previous mesh's solution.
+      the previous mesh's solution. With the section readout the spring stays on the
+      patch (its force works on the displacement of the patch it loads) and its ground
+      is moved by the patch's offset from the section of the last pass.
     * Checks: the statics of the ring and of the flexspline with every force (balls,
       contact, symmetry-plane and end reactions); ccx's own surface-to-surface contact
       with the converged springs (coarse mesh); a run with the semi-momentless model's
-      cam; the cage at 7.5 deg (no ball on a symmetry plane); the ball-patch size.
+      cam; the cage at 7.5 deg (no ball on a symmetry plane); the ball-patch size
+      with both readouts, and the force spread over the section (no patch at all).
     * Meshes: coarse, main (every size halved), fine (dz and the angle halved again).
 
 Usage
@@ -53,7 +62,10 @@ Usage
                        whose deck is unchanged (default: a temporary directory,
                        removed afterwards; validation/calculix/out/ is git-ignored)
     --mesh LIST        the meshes, coarse to fine
-    --quick            the coarse mesh only, no side studies
+    --quick            the coarse mesh only, no side studies, one readout
+    --ball-readout R   section (default) or patch: the readout of the acceptance and the
+                       side studies; the other is solved too (meshes, patches, cage)
+                       unless --no-compare
 
     Needs Python 3 (standard library only), CalculiX `ccx` (Debian: apt-get install
     calculix-ccx) and the strainwave binary (cargo build --release -p strainwave-cli).
@@ -102,8 +114,9 @@ PATCH_DZ = 2.0  # the ball patch: z_b +- 2 mm
 PATCH_DPHI = 2.5  # and theta_j +- 2.5 deg
 PENALTY = 1.0e6  # contact: N/mm^3
 SIGMA_INF = 1.0e-3  # contact: tension at large clearance, MPa
-ROWS = [3.0, 7.0, 15.0, 23.0, 27.0]  # z of the gap readings (edges, the model's rows)
-MODEL_ROWS = [7.0, 15.0, 23.0]
+# z of the FE gap readings: the ring's edges and the model's default five bore rows (its
+# rows are read from its JSON, `bore_rows`)
+ROWS = [3.0, 5.0, 9.0, 15.0, 21.0, 25.0, 27.0]
 ACCEPT = 0.05
 MODELS = ["revolution", "semi-momentless"]
 
@@ -217,10 +230,44 @@ class Cup(sr.Model):
                             self.spec.dz)
 
 
+# How the ball's approach delta = A f(theta_j) - u_ref is read and where its force acts:
+#   patch         u_ref the mean u_r over the loaded patch of the raceway, the force a
+#                 uniform pressure on that patch (the aux node is tied to the patch mean);
+#   section       u_ref the mean u_r over the ring's whole cross-section on the plane
+#                 phi = theta_j (the section's radial translation, the curved beam's w),
+#                 the force still the pressure on the patch: the aux node stays tied to
+#                 the patch mean and its spring's ground is moved by the patch's offset
+#                 u_patch - u_section of the last pass (a fixed point, see solve());
+#   section-load  u_ref the section mean and the force spread over that section with the
+#                 same weights (the aux node tied to the section mean): no patch at all.
+READOUTS = ("patch", "section", "section-load")
+READOUT_TAG = {"patch": "", "section": "_sec", "section-load": "_secload"}
+# appended to the section readout's job names when it is solved without the patch readout
+# (--no-compare, --quick): its starts differ, and a reused workdir must not mix the two
+JOB_SUFFIX = ""
+
+
+def shape20(offset: tuple[int, int, int], x: float, y: float, z: float) -> float:
+    """The C3D20 serendipity shape function of the node at `offset` (0..2 per direction,
+    as sr.brick20's n) at the natural coordinates (x, y, z) along (r, phi, z)."""
+    a, b, c = (o - 1 for o in offset)
+    if a and b and c:
+        return 0.125 * (1 + a * x) * (1 + b * y) * (1 + c * z) * (a * x + b * y + c * z - 2)
+    if a == 0:
+        return 0.25 * (1 - x * x) * (1 + b * y) * (1 + c * z)
+    if b == 0:
+        return 0.25 * (1 + a * x) * (1 - y * y) * (1 + c * z)
+    return 0.25 * (1 + a * x) * (1 + b * y) * (1 - z * z)
+
+
 class Assembly:
-    def __init__(self, mesh: Mesh, rust: Rust, patch: tuple[float, float] = (PATCH_DZ, PATCH_DPHI)):
+    def __init__(self, mesh: Mesh, rust: Rust, patch: tuple[float, float] = (PATCH_DZ, PATCH_DPHI),
+                 readout: str = "patch"):
         self.mesh, self.rust = mesh, rust
         self.patch_dz, self.patch_dphi = patch
+        if readout not in READOUTS:
+            raise ValueError(f"unknown ball readout {readout}")
+        self.readout = readout
         case = sr.Case("assembled", length=L, zb=ZB, arc_deg=10.0, over="face", ball="free")
         spec = sr.MeshSpec(dz=mesh.dz, nphi=mesh.nphi, nh1=mesh.nh1)
         m = Cup(case, spec, sr.DEFAULT_HUB, sr.DEFAULT_TPLATE, 1.0)
@@ -232,6 +279,8 @@ class Assembly:
         zz = sr.divisions([Z0_RING, ZB - PATCH_DZ, ZB, ZB + PATCH_DZ, Z1_RING], mesh.dz)
         rq, zq = sr.quad_lines(rr), sr.quad_lines(zz)
         self.ring_elems: list[list[int]] = []
+        # (nodes by offset, r0, r1, phi0, phi1, z0, z1) of every ring brick
+        self.ring_bricks: list[tuple[dict, float, float, float, float, float, float]] = []
         # faces parametrised (phi, z) in shape8 order: (element index, nodes, phi0, phi1, z0, z1)
         self.ring_outer: list[tuple[int, list[int], float, float, float, float]] = []
         self.ring_inner: list[tuple[int, list[int], float, float, float, float]] = []
@@ -243,6 +292,8 @@ class Assembly:
                                          (i0, j0, k0), rq, self.phis, zq)
                     idx = len(self.ring_elems)
                     self.ring_elems.append(conn)
+                    self.ring_bricks.append((n, rr[ca], rr[ca + 1], self.phis[j0],
+                                             self.phis[j0 + 2], zz[cz], zz[cz + 1]))
 
                     def face(i):
                         return [n[(i, 0, 0)], n[(i, 2, 0)], n[(i, 2, 2)], n[(i, 0, 2)],
@@ -253,6 +304,13 @@ class Assembly:
                     if ca == 0:
                         self.ring_inner.append((idx, face(0), *ext))
         self.ring_nodes = set(m.cyl) - self.flex_nodes
+        # the ring's outer edges (r = R_BORE, z = Z0_RING and Z1_RING) at every node angle:
+        # their mean is the section's translation (the twist cancels) far from the ball
+        self.edges: dict[float, list[int]] = {}
+        for nid in sorted(self.ring_nodes):
+            r, p, z = m.cyl[nid]
+            if abs(r - R_BORE) < TOL and (abs(z - Z0_RING) < TOL or abs(z - Z1_RING) < TOL):
+                self.edges.setdefault(round(p, 9), []).append(nid)
         # the bore nodes that coincide with the ring's outer-face nodes
         at: dict[tuple, int] = {}
         for nid in self.flex_nodes:
@@ -269,7 +327,8 @@ class Assembly:
                     ph, z = 0.5 * (u0 + u1) + 0.5 * (u1 - u0) * gx, 0.5 * (v0 + v1) + 0.5 * (v1 - v0) * gy
                     self.cpoints.append((fr, fb, sr.shape8(gx, gy), area, ph, z, fi))
         # balls: an auxiliary node each (no *TRANSFORM), tied to the patch's mean u_r
-        self.balls = []  # (theta_deg, share, aux node, weights)
+        self.balls = []  # (theta_deg, share, aux node, weights of the load and the aux node)
+        self.read_weights = []  # per ball: the weights of u_ref (the same dict for patch)
         # the balls in the quarter (cage angle: ball 0's angle from the major axis, as
         # `--cage-angle-deg`); one on a symmetry plane carries half the law
         cage = rust.cage % 15.0
@@ -279,7 +338,10 @@ class Assembly:
                 break
             share = 0.5 if (abs(th) < 1e-9 or abs(th - 90.0) < 1e-9) else 1.0
             aux = m.node(("ball", j), R_IN, math.radians(th), ZB)
-            self.balls.append((th, share, aux, self.patch_weights(th)))
+            pw = self.patch_weights(th) if readout != "section-load" else None
+            sw = self.section_weights(th) if readout != "patch" else None
+            self.balls.append((th, share, aux, pw if pw is not None else sw))
+            self.read_weights.append(sw if sw is not None else pw)
         self.caux = [m.node(("cp", i), R_BORE, c[4], c[5]) for i, c in enumerate(self.cpoints)]
         self.aux_nodes = {b[2] for b in self.balls} | set(self.caux)
 
@@ -307,6 +369,30 @@ class Assembly:
         tot = sum(w.values())
         return {n: v / tot for n, v in w.items() if abs(v / tot) > 1e-12}
 
+    def section_weights(self, th: float) -> dict[int, float]:
+        """Consistent nodal weights (summing to 1) of the mean of u_r over the ring's
+        cross-section r in [R_IN, R_BORE], z in [Z0_RING, Z1_RING] on the plane
+        phi = theta (uniform in dr dz): the section's radial translation. The ball
+        plane is the section's mid-width, so its twist adds nothing radial there. The
+        plane may cut the bricks anywhere (the C3D20 shape functions at that phi)."""
+        t = math.radians(th)
+        cells: dict[tuple[float, float], tuple] = {}
+        for br in self.ring_bricks:
+            _, r0, r1, p0, p1, z0, z1 = br
+            if p0 - 1e-12 <= t <= p1 + 1e-12:
+                cells.setdefault((round(r0, 9), round(z0, 9)), br)  # one brick per cell
+        w: dict[int, float] = {}
+        for n, r0, r1, p0, p1, z0, z1 in cells.values():
+            y = min(1.0, max(-1.0, (2 * t - p0 - p1) / (p1 - p0)))
+            jac = 0.25 * (r1 - r0) * (z1 - z0)
+            for x, wx in sr.GAUSS4:
+                for z, wz in sr.GAUSS4:
+                    for off, nid in n.items():
+                        v = shape20(off, x, y, z) * wx * wz * jac
+                        w[nid] = w.get(nid, 0.0) + v
+        tot = sum(w.values())
+        return {n: v / tot for n, v in w.items() if abs(v / tot) > 1e-12}
+
 
 GAUSS3 = [(-math.sqrt(0.6), 5.0 / 9.0), (0.0, 8.0 / 9.0), (math.sqrt(0.6), 5.0 / 9.0)]
 
@@ -324,12 +410,16 @@ SUPPORTS = {"FSYM0": (2,), "FSYM90": (2,), "RSYM0": (2,), "RSYM90": (2,), "ROUND
 
 
 def write_deck(a: Assembly, path: Path, k_balls: list[float], active: set[int],
-               contact: str = "penalty") -> dict[str, list[int]]:
+               contact: str = "penalty", shifts: "list[float] | None" = None
+               ) -> dict[str, list[int]]:
     """One linear solve: ball j is a linear spring of stiffness k_balls[j] (N/mm, the
-    quarter's share) from the patch's mean u_r to a ground moved by the cam, written as
-    a SPRING1 on an auxiliary node plus the force k g on it; the ring <-> bore contact is
-    a penalty at the active Gauss points (contact="penalty"), or ccx's own
-    surface-to-surface contact (contact="ccx", then the step is nonlinear)."""
+    quarter's share) from the patch's mean u_r (the section's with the readout
+    section-load) to a ground moved by the cam and by shifts[j] (the readout section:
+    the patch's offset from the section), written as a SPRING1 on an auxiliary node plus
+    the force k g on it; the ring <-> bore contact is a penalty at the active Gauss
+    points (contact="penalty"), or ccx's own surface-to-surface contact (contact="ccx",
+    then the step is nonlinear)."""
+    shifts = shifts or [0.0] * len(a.balls)
     m = a.m
     out = [f"** strainwave assembled wave generator + flexspline, {a.mesh.label}, "
            f"cam of `{a.rust.model}`, contact {contact}"]
@@ -370,6 +460,7 @@ def write_deck(a: Assembly, path: Path, k_balls: list[float], active: set[int],
     cyl = m.cyl
     flex, ring = a.flex_nodes, a.ring_nodes
     patch = sorted({n for b in a.balls for n in b[3]})
+    section = sorted({n for w in a.read_weights for n in w})
     face_nodes = sorted({n for c in a.cpoints for n in c[0] + c[1]})
     sets: dict[str, list[int]] = {
         "GEN0": sorted(n for n in flex if abs(cyl[n][1]) < TOL and abs(cyl[n][0] - R) < TOL),
@@ -386,6 +477,8 @@ def write_deck(a: Assembly, path: Path, k_balls: list[float], active: set[int],
         "FACES": face_nodes,
         "AUX": sorted(a.aux_nodes),
     }
+    if a.readout != "patch":  # (the patch readout's decks as before)
+        sets["SECTION"] = section
     a.sets = sets
     for k, v in sets.items():
         out.append(f"*NSET, NSET={k}")
@@ -459,8 +552,8 @@ def write_deck(a: Assembly, path: Path, k_balls: list[float], active: set[int],
         out.append("*CLOAD")
         for j, (th, share, aux, _) in enumerate(a.balls):
             if k_balls[j] > 0:
-                out.append(f"{aux}, 1, {k_balls[j] * a.rust.cam(th):.12g}")
-    for k in ("GEN0", "PATCH", "FACES", "AUX"):
+                out.append(f"{aux}, 1, {k_balls[j] * (a.rust.cam(th) + shifts[j]):.12g}")
+    for k in ("GEN0", "PATCH", "FACES", "AUX") + (("SECTION",) if "SECTION" in sets else ()):
         out.append(f"*NODE PRINT, NSET={k}, GLOBAL=YES")
         out.append("U")
     out.append("*NSET, NSET=SUPP")
@@ -519,6 +612,7 @@ class Result:
     max_pen: float  # largest penetration (mm)
     converged: bool
     patch: tuple[float, float]
+    readout: str = "patch"
     cp_state: list = field(default_factory=list)  # (phi, z, active) per contact point
     ccx_check: "dict | None" = None  # ccx's own contact with the converged springs
 
@@ -551,7 +645,7 @@ def initial_stiffness(a: Assembly) -> list[float]:
 def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
           patch: tuple[float, float] = (PATCH_DZ, PATCH_DPHI), tag: str = "",
           ccx_contact_check: bool = False, start: "Result | None" = None,
-          budget: float = float("inf")) -> Result:
+          budget: float = float("inf"), readout: str = "patch") -> Result:
     """The fixed point: each pass is a linear ccx solve with the balls' secant springs
     and the contact points of the last pass active; then k_j = share K^(2/3) P_j^(1/3)
     (the secant of the law at the approach that P_j needs, which is the stiff-spring
@@ -561,16 +655,28 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
     most FLIP_TOL of the contact force) and k delta matches the law to BALL_TOL of the
     largest load. `start`: a converged result (another mesh or cam)
     whose springs and contact state (nearest point) start the iteration; otherwise the
-    Rust model's loads and a fully closed contact."""
-    a = Assembly(mesh, rust, patch)
+    Rust model's loads and a fully closed contact.
+
+    The readout section (force on the patch, approach against the section): the spring
+    stays on the patch mean, so each pass is a symmetric linear solve whose ball force
+    does work on the displacement of the patch it loads, and its ground is moved by
+    s_j, the patch's offset u_patch - u_section of the last pass, so that at the fixed
+    point its force is k_j (A f_j - u_section). The offset is the ring's local response
+    under the patch (about 1e-4 of the patch's displacement here), so s_j settles in a
+    pass or two; the law check compares that force with K (A f_j - u_section)^1.5."""
+    a = Assembly(mesh, rust, patch, readout)
     cyl = a.m.cyl
-    job0 = f"asm_{mesh.name}_{rust.model}{tag}"
+    job0 = (f"asm_{mesh.name}_{rust.model}{tag}{READOUT_TAG[readout]}"
+            + (JOB_SUFFIX if readout != "patch" else ""))
+    shifts = [0.0] * len(a.balls)
     if start is None:
         ks = initial_stiffness(a)
         active = set(range(len(a.cpoints)))
     else:
         same = [b["theta"] for b in start.balls] == [b[0] for b in a.balls]
         ks = [b["k"] for b in start.balls] if same else initial_stiffness(a)
+        if same and start.readout == readout == "section":
+            shifts = [b["shift"] for b in start.balls]
         active = set()
         for i, c in enumerate(a.cpoints):
             near = min(start.cp_state,
@@ -582,11 +688,11 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
     converged = False
     for it in range(1, MAX_PASSES + 1):
         job = f"{job0}_p{it:02d}"
-        dt, reused = _run(a, workdir, job, ks, active, reuse)
+        dt, reused = _run(a, workdir, job, ks, active, reuse, shifts=shifts)
         total += dt
         all_reused &= reused
         blk = read_last(workdir / f"{job}.dat")
-        ev = evaluate(a, blk, ks, active)
+        ev = evaluate(a, blk, ks, active, shifts)
         pmax = max(max(b["p"] for b in ev["balls"]), 1e-9)
         mism = max(abs(b["p"] - b["law"]) for b in ev["balls"]) / pmax
         new_active = {i for i, g in enumerate(ev["gaps"]) if g < 0.0}
@@ -613,6 +719,8 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
             else:
                 new_ks.append(share * K_BALL ** (2 / 3) * b["p"] ** (1 / 3))
         ks, active = new_ks, new_active
+        if readout == "section":
+            shifts = [b["offset"] for b in ev["balls"]]
         if total > budget:
             print(f"    stopped: {total:.0f} ccx seconds > the budget {budget:.0f}",
                   file=sys.stderr, flush=True)
@@ -620,9 +728,9 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
     if ccx_contact_check:
         # ccx's own contact with the converged ball springs: checks the penalty contact
         job = f"{job0}_ccxcontact"
-        dt, reused = _run(a, workdir, job, ks, active, reuse, contact="ccx")
+        dt, reused = _run(a, workdir, job, ks, active, reuse, contact="ccx", shifts=shifts)
         blk = read_last(workdir / f"{job}.dat")
-        evc = evaluate(a, blk, ks, set())
+        evc = evaluate(a, blk, ks, set(), shifts)
         evc["seconds"], evc["reused"] = dt, reused
         evc["contact_x"] = _ccx_contact_resultant(a, blk)
         evc["pts"] = _ccx_contact_points(blk)
@@ -633,16 +741,16 @@ def solve(mesh: Mesh, rust: Rust, workdir: Path, reuse: bool,
     res = Result(mesh, rust.model, total, all_reused, len(cyl) - len(a.aux_nodes),
                  sum(len(v) for v in a.m.elsets.values()) + len(a.ring_elems),
                  len([h for h in history if "pass" in h]), history, ev["w"], ev["balls"],
-                 ev["press"], ev["statics"], ev["max_pen"], converged, patch)
+                 ev["press"], ev["statics"], ev["max_pen"], converged, patch, readout)
     res.cp_state = [(c[4], c[5], i in active) for i, c in enumerate(a.cpoints)]
     res.ccx_check = next((h["ccx_contact"] for h in history if "ccx_contact" in h), None)
     return res
 
 
 def _run(a: Assembly, workdir: Path, job: str, ks, active, reuse: bool,
-         contact: str = "penalty") -> tuple[float, bool]:
+         contact: str = "penalty", shifts: "list[float] | None" = None) -> tuple[float, bool]:
     inp, new = workdir / f"{job}.inp", workdir / f"{job}.new"
-    write_deck(a, new, ks, active, contact)
+    write_deck(a, new, ks, active, contact, shifts)
     log, secs = workdir / f"{job}.log", workdir / f"{job}.seconds"
     if (reuse and inp.exists() and inp.read_text() == new.read_text() and log.exists()
             and "Job finished" in log.read_text() and secs.exists()):
@@ -681,8 +789,10 @@ def _ccx_contact_resultant(a: Assembly, blk) -> float:
     return cx
 
 
-def evaluate(a: Assembly, blk, ks: list[float], active: set[int]) -> dict:
+def evaluate(a: Assembly, blk, ks: list[float], active: set[int],
+             shifts: "list[float] | None" = None) -> dict:
     cyl = a.m.cyl
+    shifts = shifts or [0.0] * len(a.balls)
 
     def disp(setname: str) -> dict[int, tuple]:
         return {int(r[0]): tuple(r[1:4]) for r in blk[("displacements", setname)]}
@@ -693,21 +803,36 @@ def evaluate(a: Assembly, blk, ks: list[float], active: set[int]) -> dict:
 
     w = sorted((cyl[n][2], ur(n, u)) for n, u in disp("GEN0").items())
     up = {n: ur(n, u) for n, u in disp("PATCH").items()}
+    if ("displacements", "SECTION") in blk:
+        up.update({n: ur(n, u) for n, u in disp("SECTION").items()})
     uaux = {n: u[0] for n, u in disp("AUX").items()}
+    uf = {n: ur(n, u) for n, u in disp("FACES").items()}
+
+    def edge(p: float) -> float:
+        ids = a.edges[round(p, 9)]
+        return sum(uf[n] for n in ids) / len(ids)
     balls = []
     fb = [0.0, 0.0]
-    for (th, share, aux, wts), k in zip(a.balls, ks):
-        # the patch's mean u_r: the auxiliary node's x where the equation is active (7
-        # digits of itself), from the patch nodes otherwise
-        u_ref = uaux[aux] if k > 0 else sum(v * up[n] for n, v in wts.items())
+    for (th, share, aux, wts), k, rw, sh in zip(a.balls, ks, a.read_weights, shifts):
+        # the angular part of the patch's offset: the ring's edges' mean u_r averaged with
+        # the load's weights over its angles, less its value at theta_j
+        smear = sum(v * edge(cyl[n][1]) for n, v in wts.items()) - edge(math.radians(th))
+        # the tied mean u_r (the patch's; the section's for section-load): the auxiliary
+        # node's x where the equation is active (7 digits of itself), from the nodes
+        # otherwise
+        u_tied = uaux[aux] if k > 0 else sum(v * up[n] for n, v in wts.items())
+        # u_ref: what the approach is read against (the tied mean, or the section's)
+        u_ref = u_tied if rw is wts else sum(v * up[n] for n, v in rw.items())
         delta = a.rust.cam(th) - u_ref
-        pq = k * delta  # the force the quarter's ring receives from this ball
+        # the force the quarter's ring receives from this ball: the spring's, whose
+        # ground is moved by the cam and the shift
+        pq = k * (a.rust.cam(th) + sh - u_tied)
         balls.append({"theta": th, "share": share, "k": k, "delta": delta,
-                      "p": pq / share + 0.0, "law": K_BALL * max(delta, 0.0) ** 1.5})
-        for n, v in wts.items():  # on the ring: radial at each patch node
+                      "p": pq / share + 0.0, "law": K_BALL * max(delta, 0.0) ** 1.5,
+                      "shift": sh, "offset": u_tied - u_ref, "smear": smear})
+        for n, v in wts.items():  # on the ring: radial at each loaded node
             fb[0] += pq * v * math.cos(cyl[n][1])
             fb[1] += pq * v * math.sin(cyl[n][1])
-    uf = {n: ur(n, u) for n, u in disp("FACES").items()}
     gaps, fc = [], [0.0, 0.0]
     pts_p: dict[int, list[float]] = {}
     max_pen = 0.0
@@ -812,7 +937,7 @@ def main() -> int:
     ap.add_argument("--mesh", "--meshes", dest="meshes", default="coarse,main,fine",
                     help="comma-separated meshes, coarse to fine (default coarse,main,fine)")
     ap.add_argument("--quick", action="store_true", help="the coarse mesh only, no "
-                    "side studies")
+                    "side studies, one readout")
     ap.add_argument("--sm-mesh", default="main", help="mesh of the FE run with the "
                     "semi-momentless model's cam ('none' to skip; default main)")
     ap.add_argument("--patch-mesh", default="main", help="mesh of the ball-patch size "
@@ -826,6 +951,13 @@ def main() -> int:
                     "study ('none' to skip; default coarse)")
     ap.add_argument("--no-thick", dest="thick", action="store_false", help="skip the "
                     "main mesh with more layers through the thickness")
+    ap.add_argument("--ball-readout", choices=("patch", "section"), default="section",
+                    help="what a ball's approach is read against: 'patch' the mean u_r over "
+                    "the loaded patch (the first versions), 'section' the mean u_r over the "
+                    "ring's cross-section at the ball (the force still on the patch); the "
+                    "acceptance and the side studies use it (default section)")
+    ap.add_argument("--no-compare", dest="compare", action="store_false", help="do not "
+                    "solve the other readout (on the meshes, the patch study and the cage)")
     ap.add_argument("--budget", type=float, default=2400.0, help="stop a mesh's fixed "
                     "point after this many ccx seconds (reported as not converged; "
                     "default 2400)")
@@ -842,7 +974,7 @@ def main() -> int:
     if opts.quick:
         opts.meshes, opts.sm_mesh, opts.patch_mesh = "coarse", "none", "none"
         opts.cage_meshes, opts.thick, opts.ccx_contact_mesh = "none", False, "none"
-        opts.penalty_mesh = "none"
+        opts.penalty_mesh, opts.compare = "none", False
     names = [x for x in opts.meshes.split(",") if x]
     for n in names:
         if n not in MESHES:
@@ -858,73 +990,102 @@ def main() -> int:
     t0 = time.perf_counter()
     rust = {m: run_rust(exe, m) for m in MODELS}
     # a diagnostic, not the model checked: the revolution model with more bore rows
-    # across the bearing width than its default 3 (the 0° ball's load moves with them)
+    # across the bearing width than its default 5 (the 0° ball's load moves with them)
     rust["rows"] = run_rust(exe, "revolution", extra=(f"numerics.bore_width_hats={ROWS_DIAG}",))
-    results: dict[str, Result] = {}
-    side: dict[str, Result] = {}
+    primary = opts.ball_readout
+    global JOB_SUFFIX
+    JOB_SUFFIX = "" if opts.compare else "_alone"
+    # the patch readout first: the section readout starts from its solution on each mesh
+    readouts = [r for r in ("patch", "section") if r == primary or opts.compare]
+    res: dict[str, dict[str, Result]] = {ro: {} for ro in readouts}  # per readout, mesh
+    sides: dict[str, dict[str, Result]] = {ro: {} for ro in readouts}
     missing: list[str] = []
+
+    def say(text: str) -> None:
+        print(f"  solving {text} ...", file=sys.stderr, flush=True)
+
+    def start_of(ro: str, name: str, prev: "Result | None") -> "Result | None":
+        """Every section-readout solve starts from the patch readout's solution on its
+        mesh (when solved), the others from the previous mesh's."""
+        return res["patch"].get(name, prev) if ro != "patch" and "patch" in res else prev
     try:
-        prev = None
-        for name in names:
-            print(f"  solving {name} (cam of revolution) ...", file=sys.stderr, flush=True)
-            try:
-                results[name] = solve(MESHES[name], rust["revolution"], workdir, reuse,
-                                      ccx_contact_check=(name == opts.ccx_contact_mesh),
-                                      start=prev, budget=opts.budget)
-                prev = results[name]
-            except (RuntimeError, KeyError, OSError) as exc:
-                missing.append(f"mesh {name}: {str(exc).splitlines()[0]}")
+        for ro in readouts:
+            results, side = res[ro], sides[ro]
+            prev = None
+            for name in names:
+                say(f"{name} (cam of revolution, readout {ro})")
+                try:
+                    results[name] = solve(MESHES[name], rust["revolution"], workdir, reuse,
+                                          ccx_contact_check=(ro == primary
+                                                             and name == opts.ccx_contact_mesh),
+                                          start=start_of(ro, name, prev), budget=opts.budget,
+                                          readout=ro)
+                    prev = results[name]
+                except (RuntimeError, KeyError, OSError) as exc:
+                    missing.append(f"mesh {name} (readout {ro}): {str(exc).splitlines()[0]}")
+                    continue
+                if ro == primary and name == opts.sm_mesh:
+                    say(f"{name} (cam of semi-momentless, readout {ro})")
+                    side["sm"] = solve(MESHES[name], rust["semi-momentless"], workdir, reuse,
+                                       start=results[name], budget=opts.budget, readout=ro)
+                if name == opts.patch_mesh:
+                    st = start_of(ro, name, results[name])
+                    for key, patch in PATCH_STUDY.items():
+                        say(f"{name} with the patch {key} (readout {ro})")
+                        side[key] = solve(MESHES[name], rust["revolution"], workdir, reuse,
+                                          patch=patch, tag=f"_patch{key}", start=st,
+                                          budget=opts.budget, readout=ro)
+                    if ro == "section":  # the limit: no patch, the force over the section
+                        say(f"{name} with the force over the section (readout section-load)")
+                        side["section-load"] = solve(MESHES[name], rust["revolution"], workdir,
+                                                     reuse, start=st, budget=opts.budget,
+                                                     readout="section-load")
+            if ro != primary:
                 continue
-            if name == opts.sm_mesh:
-                print(f"  solving {name} (cam of semi-momentless) ...", file=sys.stderr,
-                      flush=True)
-                side["sm"] = solve(MESHES[name], rust["semi-momentless"], workdir, reuse,
-                                   start=results[name], budget=opts.budget)
-            if name == opts.patch_mesh:
-                for key, patch in PATCH_STUDY.items():
-                    print(f"  solving {name} with the patch {key} ...", file=sys.stderr,
-                          flush=True)
-                    side[key] = solve(MESHES[name], rust["revolution"], workdir, reuse,
-                                      patch=patch, tag=f"_patch{key}", start=results[name],
-                                      budget=opts.budget)
-        if opts.thick and "main" in results:
-            print("  solving main-thick (layers only) ...", file=sys.stderr, flush=True)
-            side["thick"] = solve(MESHES["main-thick"], rust["revolution"], workdir, reuse,
-                                  start=results["main"], budget=opts.budget)
-        if opts.penalty_mesh in results:
-            global PENALTY
-            keep = PENALTY
-            try:
-                for pen in PENALTY_STUDY:
-                    print(f"  solving {opts.penalty_mesh} with the penalty {pen:g} ...",
-                          file=sys.stderr, flush=True)
-                    PENALTY = pen
-                    side[f"pen{pen:g}"] = solve(MESHES[opts.penalty_mesh], rust["revolution"],
-                                                workdir, reuse, tag=f"_pen{pen:g}",
-                                                budget=opts.budget)
-            finally:
-                PENALTY = keep
-        cage_names = [n for n in opts.cage_meshes.split(",") if n in results]
+            if opts.thick and "main" in results:
+                say(f"main-thick (layers only, readout {ro})")
+                side["thick"] = solve(MESHES["main-thick"], rust["revolution"], workdir, reuse,
+                                      start=results["main"], budget=opts.budget, readout=ro)
+            if opts.penalty_mesh in results:
+                global PENALTY
+                keep = PENALTY
+                try:
+                    for pen in PENALTY_STUDY:
+                        say(f"{opts.penalty_mesh} with the penalty {pen:g} (readout {ro})")
+                        PENALTY = pen
+                        side[f"pen{pen:g}"] = solve(MESHES[opts.penalty_mesh],
+                                                    rust["revolution"], workdir, reuse,
+                                                    tag=f"_pen{pen:g}", budget=opts.budget,
+                                                    readout=ro)
+                finally:
+                    PENALTY = keep
+        cage_names = [n for n in opts.cage_meshes.split(",") if n in res[primary]]
         if cage_names:
             rust["cage"] = run_rust(exe, "revolution", CAGE)
             rust["cage-sm"] = run_rust(exe, "semi-momentless", CAGE)
-            prev = None
-            for name in cage_names:
-                print(f"  solving {name} with the cage at {CAGE:g}° ...", file=sys.stderr,
-                      flush=True)
-                prev = side[f"cage-{name}"] = solve(
-                    MESHES[name], rust["cage"], workdir, reuse, tag=f"_cage{CAGE:g}",
-                    start=prev or results[name], budget=opts.budget)
+            for ro in readouts:
+                prev = None
+                for name in cage_names:
+                    if name not in res[ro]:
+                        continue
+                    say(f"{name} with the cage at {CAGE:g}° (readout {ro})")
+                    start = prev or res[ro][name]
+                    if ro != "patch" and f"cage-{name}" in sides.get("patch", {}):
+                        start = sides["patch"][f"cage-{name}"]
+                    prev = sides[ro][f"cage-{name}"] = solve(
+                        MESHES[name], rust["cage"], workdir, reuse, tag=f"_cage{CAGE:g}",
+                        start=start, budget=opts.budget, readout=ro)
     finally:
         if cleanup:
             shutil.rmtree(workdir, ignore_errors=True)
+    results, side = res[primary], sides[primary]
     t_total = time.perf_counter() - t0
     if not results:
         print("no FE result", file=sys.stderr)
         return 1
     best = results[list(results)[-1]]
     warnings: list[str] = []
-    text = render(results, best, side, rust, t_total, missing, warnings)
+    text = render(results, best, side, rust, t_total, missing, warnings, res, sides, primary)
     print(text)
     if not opts.no_doc:
         (repo / "docs" / "validation-assembled.md").write_text(text)
@@ -938,18 +1099,258 @@ ROWS_DIAG = 7  # bore rows across the width of the diagnostic model run
 PENALTY_STUDY = (1.0e5, 1.0e7)  # contact penalties of the side study, N/mm^3
 CAGE = 7.5  # the cage angle of the check without balls on the symmetry planes
 # the ball-patch study: (half-width in z mm, half-angle deg)
-PATCH_STUDY = {"small": (1.0, 1.25), "large": (4.0, 5.0)}
+PATCH_STUDY = {"small": (1.0, 1.25), "large": (4.0, 5.0), "tiny": (0.5, 0.625)}
+
+
+READOUT_NAME = {"patch": "patch-mean readout", "section": "section readout",
+                "section-load": "force over the section"}
+D_BALL, F_OUTER = 11.112, 0.525  # paper-1: ball diameter (mm), outer groove radius / D_w
+
+
+def hertz_semi_axes(p: float) -> tuple[float, float]:
+    """The outer-race contact ellipse (mm): semi-axis across the race (axial) and along
+    it, at the load p (N), Hamrock & Brewe (1983): k = (R_y/R_x)^(2/pi),
+    E(k) = 1 + (pi/2 - 1) R_x/R_y; the raceway radius R_IN (no groove in the FE ring,
+    the bearing's groove ratio across it)."""
+    rx = 1.0 / (2.0 / D_BALL - 1.0 / R_IN)
+    ry = 1.0 / (2.0 / D_BALL - 1.0 / (F_OUTER * D_BALL))
+    k = (ry / rx) ** (2.0 / PI)
+    ell = 1.0 + (PI / 2.0 - 1.0) * rx / ry
+    rr = 1.0 / (1.0 / rx + 1.0 / ry)
+    e_red = E_BR / (1.0 - NU_BR ** 2)  # 2 / ((1 - nu^2)/E + (1 - nu^2)/E)
+    a = (6.0 * k * k * ell * p * rr / (PI * e_red)) ** (1.0 / 3.0)
+    b = (6.0 * ell * p * rr / (PI * k * e_red)) ** (1.0 / 3.0)
+    return a, b
+
+
+def acceptance(r: Result, rev: Rust):
+    """w(front) and the loaded balls' loads of the revolution model against FE result r:
+    (dw, {theta: deviation}, unloaded balls unloaded in the model too, ok_w, ok_p)."""
+    loaded = [b for b in r.balls if b["p"] > 0.05 * max(x["p"] for x in r.balls)]
+    dw = rev.w(0.0) / r.w0 - 1
+    devs = {b["theta"]: rev.ball_load(b["theta"]) / b["p"] - 1 for b in loaded}
+    zero_ok = all(rev.ball_load(b["theta"]) == 0.0 for b in r.balls if b["p"] <= 0.0)
+    return (dw, devs, zero_ok, abs(dw) <= ACCEPT,
+            max(abs(v) for v in devs.values()) <= ACCEPT and zero_ok)
+
+
+def render_readout(res, sides, primary, rust, thetas, best) -> str:
+    """The section "The ball readout": the patch study of each readout, the force over
+    the section, the patch's offset from the section, the meshes, the argument."""
+    rev = rust["revolution"]
+    loaded = [t for t in thetas if rev.ball_load(t) > 0]
+    study: dict[str, list[Result]] = {}
+    for ro in ("patch", "section"):
+        sd = sides.get(ro, {})
+        keys = [k for k in PATCH_STUDY if k in sd]
+        if not keys:
+            continue
+        base = res.get(ro, {}).get(sd[keys[0]].mesh.name)
+        study[ro] = sorted([r for r in [base] + [sd[k] for k in keys] if r is not None],
+                           key=lambda r: r.patch)
+    sl = sides.get("section", {}).get("section-load")
+    if not study:
+        return "(not run)"
+    mesh = next(iter(study.values()))[0].mesh.name
+
+    def plab(r: Result) -> str:
+        return f"±{r.patch[0]:g} mm × ±{r.patch[1]:g}°"
+
+    def cells(r: Result) -> list[str]:
+        out = []
+        for t in loaded:
+            fe = r.ball(t)["p"]
+            out.append(f"{fe:.1f} ({sr.pct(rev.ball_load(t), fe, 1)})")
+        worst = max(abs(rev.ball_load(t) / r.ball(t)["p"] - 1) for t in loaded)
+        return out + [f"{100 * worst:.1f} %"]
+    rows = []
+    for ro, rs in study.items():
+        for r in rs:
+            rows.append([READOUT_NAME[ro], plab(r), f"{r.w0:.5f}"] + cells(r))
+    if sl is not None:
+        rows.append([READOUT_NAME["section-load"], "none: over the section", f"{sl.w0:.5f}"]
+                    + cells(sl))
+    rows.append(["revolution (the model)", "-", f"{rev.w(0.0):.5f}"]
+                + [f"{rev.ball_load(t):.1f}" for t in loaded] + ["-"])
+    t_a = sr.fmt_table(["readout", f"patch (mesh {mesh})", "w(0) mm"]
+                       + [f"FE P({t:g}°) N (rev vs FE)" for t in loaded]
+                       + ["largest rev vs FE"], rows)
+
+    def spread(rs: list[Result]) -> tuple[float, float]:
+        """Largest (max - min) / value at the default patch over the loaded balls, over
+        all the patches and over the two smallest."""
+        base = next((r for r in rs if r.patch == (PATCH_DZ, PATCH_DPHI)), rs[0])
+        full = max((max(r.ball(t)["p"] for r in rs) - min(r.ball(t)["p"] for r in rs))
+                   / base.ball(t)["p"] for t in loaded)
+        two = max(abs(rs[1].ball(t)["p"] - rs[0].ball(t)["p"]) / base.ball(t)["p"]
+                  for t in loaded) if len(rs) > 1 else 0.0
+        return full, two
+    spreads = {ro: spread(rs) for ro, rs in study.items()}
+    lines = [f"{READOUT_NAME[ro]}: up to {100 * f:.1f} % over the {len(study[ro])} patches, "
+             f"{100 * t:.1f} % between the two smallest" for ro, (f, t) in spreads.items()]
+    t_spread = "How far the loaded balls' FE loads move with the patch: " + "; ".join(lines) + "."
+    # the patch's offset from the section (section runs)
+    t_off = "(not run)"
+    if "section" in study:
+        orows = []
+        allth = [b["theta"] for b in study["section"][0].balls]
+        for r in study["section"]:
+            orows.append([plab(r)] + [f"{1000 * r.ball(t)['offset']:+.2f} "
+                                      f"({1000 * r.ball(t)['smear']:+.2f})" for t in allth])
+        t_off = sr.fmt_table([f"patch (mesh {mesh})"] + [f"{t:g}°" for t in allth], orows)
+    # both readouts on every mesh
+    mrows = []
+    for ro in ("patch", "section"):
+        for name, r in res.get(ro, {}).items():
+            mrows.append([name, READOUT_NAME[ro], f"{r.w0:.5f}"] + cells(r)
+                         + [str(r.passes), f"{r.seconds:.0f}" + (" (reused)" if r.reused else "")])
+    t_mesh = sr.fmt_table(["mesh", "readout", "w(0) mm"]
+                          + [f"FE P({t:g}°) N (rev vs FE)" for t in loaded]
+                          + ["largest rev vs FE", "passes", "ccx s"], mrows)
+    mesh_notes = []
+    for ro in ("patch", "section"):
+        rs = list(res.get(ro, {}).values())
+        for r0, r1 in zip(rs, rs[1:]):
+            d = max(abs(r1.ball(t)["p"] / r0.ball(t)["p"] - 1) for t in loaded)
+            mesh_notes.append(f"{READOUT_NAME[ro]}, {r0.mesh.name} → {r1.mesh.name}: "
+                              f"{100 * d:.2f} %")
+    # the numbers of the argument
+    sec = study.get("section", [])
+    dflt = next((r for r in sec if r.patch == (PATCH_DZ, PATCH_DPHI)), None)
+    p0 = best.ball(loaded[0])["p"]
+    pmax = max(best.ball(t)["p"] for t in loaded)
+    tmax = max(loaded, key=lambda t: best.ball(t)["p"])
+    (a0, b0), (a1, b1) = hertz_semi_axes(p0), hertz_semi_axes(pmax)
+    arg = []
+    est, bow = "", ""
+    if sec:
+        u0 = rev.cam(loaded[0]) - sec[0].ball(loaded[0])["delta"]  # the section's u_r at 0°
+        est = ("u″ ≈ −4 u at the major axis: " + ", ".join(
+            f"{-4 * 1000 * u0 * math.radians(d) ** 2 / 6:+.2f} µm for ±{d:g}°"
+            for d in sorted({r.patch[1] for r in sec}))
+            + f", against δ ≈ {1000 * sec[0].ball(loaded[0])['delta']:.1f} µm there")
+        un = [b for b in (dflt or sec[0]).balls if b["p"] <= 0]
+        if un:
+            bow = (f" (at the unloaded balls, {un[0]['theta']:g}–{un[-1]['theta']:g}°, the "
+                   f"raceway under the patch lies up to "
+                   f"{1000 * max(abs(b['offset'] - b['smear']) for b in un):.1f} µm from the "
+                   f"section mean, the angular part removed)")
+    if dflt is not None:
+        b_0 = dflt.ball(loaded[0])
+        arg.append(f"At the {loaded[0]:g}° ball, the ±{PATCH_DPHI:g}° patch's mean lies "
+                   f"{1000 * b_0['offset']:+.2f} µm from the section's ({1000 * b_0['smear']:+.2f} µm "
+                   f"of it the angular mean of the ring's edges), against δ = "
+                   f"{1000 * b_0['delta']:.2f} µm.")
+    small = min((r for rs in study.values() for r in rs), key=lambda r: r.patch)
+    arg.append(f"The smallest patch studied, ±{small.patch[0]:g} × "
+               f"±{R_IN * math.radians(small.patch[1]):.2f} mm (across × along the race), "
+               f"is still {R_IN * math.radians(small.patch[1]) / b0:.0f} times the contact's "
+               f"length along the race.")
+    if "section" in spreads and "patch" in spreads:
+        fp, tp = spreads["patch"]
+        fs, ts = spreads["section"]
+        if fs < fp:
+            arg.append(f"The section readout cuts the patch dependence of the loads from "
+                       f"{100 * fp:.1f} % to {100 * fs:.1f} % over the patches studied, and "
+                       f"from {100 * tp:.1f} % to {100 * ts:.1f} % between the two smallest. "
+                       f"It does not remove it: what remains is where the force acts (a "
+                       f"patch of ±{study['section'][-1].patch[1]:g}° spreads the ball over "
+                       f"{2 * study['section'][-1].patch[1] / (360.0 / N_BALLS):.0%} of the "
+                       f"ball spacing and bends the ring between the balls differently), "
+                       f"and it shrinks with the patch instead of growing.")
+        else:
+            arg.append(f"The section readout does **not** reduce the patch dependence: "
+                       f"{100 * fs:.1f} % over the patches studied against {100 * fp:.1f} % "
+                       f"with the patch-mean readout ({100 * ts:.1f} % against "
+                       f"{100 * tp:.1f} % between the two smallest).")
+    if sl is not None and sec:
+        d = max(abs(sl.ball(t)["p"] / sec[0].ball(t)["p"] - 1) for t in loaded)
+        arg.append(f"With no patch at all (the force spread over the section, "
+                   f"work-conjugate with the section readout in one potential) the loads are "
+                   f"within {100 * d:.1f} % of the section readout on the smallest patch: "
+                   f"the patch load with the section's δ, which is not one potential, makes "
+                   f"no artefact of its own.")
+    return f"""**Why Hertz's δ is an approach of distant points.** Hertz solved two elastic
+half-spaces pressed together by P: the pressure p(x, y) = p0 √(1 − x²/a² − y²/b²) on the
+ellipse gives each surface point of the contact a displacement u(x, y) = (1 − ν²)/(π E) ∫
+p/|r − r′| dA′, and the condition that the two deformed surfaces touch across the
+ellipse, u1 + u2 = δ − (the gap of the undeformed profiles), fixes a, b and δ. So δ is
+the approach of the two bodies as wholes: of two points, one in each body, far from
+the contact compared with a and b (at infinity for the half-spaces; in a finite body,
+at a distance small against the body but large against the contact), where the local
+field, which decays like 1/r, has died out. The indentation of both bodies under the ball — the whole local compliance
+— is inside K δ^1.5 (here K is two such contacts in series; on the outer race the ellipse
+is about {a0:.2f} × {b0:.2f} mm at {p0:.0f} N and {a1:.2f} × {b1:.2f} mm at {pmax:.0f} N
+({tmax:g}° ball), semi-axes across × along the race). What a structural model must add
+is the displacement of the ring **without** that local field at the ball: for a curved
+beam, the displacement of its section, which is what the Rust model's ring gives (its
+section translates and twists, it does not deform; the ball sits at mid-width, where the
+twist moves nothing radially).
+
+The first versions read δ = A f(θ_j) − ū_r with ū_r the mean u_r over the loaded patch
+(the **patch-mean readout**, `--ball-readout patch`). That differs from the section's
+displacement in two ways, both set by the patch rather than the structure: (i) it holds
+the FE's own indentation under the patch, a second copy of what the law holds, growing
+like P/(E s) as the patch size s shrinks; (ii) it averages the ring's displacement over the
+patch's angles instead of taking it at θ_j, which for the ring's nearly cos 2φ shape is
+about u″ Δφ²/6 ({est}), vanishing as the patch shrinks. Besides, the FE ring's section
+is not rigid: across the width its u_r is the twist (linear, it cancels in both means)
+plus a bowing{bow}. So the patch-mean loads have no limit as the patch shrinks to the
+real contact: (i) diverges while (ii) goes away (on a given mesh (i) stops growing at the
+element size, and the loads then depend on the mesh instead).
+
+The **section readout** (`--ball-readout section`): ū_r is the mean of u_r over the
+ring's whole cross-section (r {R_IN}–{R_BORE} mm, z {Z0_RING:g}–{Z1_RING:g} mm) on the plane
+φ = θ_j (consistent weights of the C3D20 shape functions on that plane), the FE section's
+radial translation (the least-squares rigid motion of the section, at mid-width), like
+the model's beam: that is the like-for-like quantity, while the FE section's bowing at
+the ball is a property of the solid ring that the beam does not have ("Solid ring vs
+curved beam" below). The force stays a uniform pressure on the patch,
+where the ball presses. Work-conjugacy: the auxiliary node stays tied to the patch mean,
+on which the force acts, so each pass is a symmetric linear solve in which the spring's
+force does work on the displacement of the patch it loads; the spring's ground is moved
+by s_j = ū_patch − ū_section of the last pass, so that at the fixed point the spring's force
+is k_j (A f − ū_section) = K δ^1.5 with δ read against the section (s_j, a few µm against the ring's
+{1000 * abs(best.ball(loaded[0])['delta'] - rev.cam(loaded[0])):.0f} µm at the {loaded[0]:g}° ball, settles in a few passes). That is not the minimum of one potential
+(the force acts on the patch, the approach is read on the section), and it is not meant to
+be: it is a Hertz contact on a structure, the force at the contact, the approach of distant
+points. The work-conjugate alternative — the auxiliary node tied to the section mean and
+the force spread over the section with the same weights — puts part of the ball's force
+straight onto the ring's outer surface, into the bore contact; it is run once below as the
+limit with no patch at all ("force over the section").
+
+The loads (FE, with the revolution model's deviation from FE in brackets):
+
+{t_a}
+
+{t_spread} {' '.join(arg)}
+
+The patch's offset from the section, ū_r(patch) − ū_r(section) in µm, from the section
+runs (in brackets its angular part: the mean u_r of the ring's two edges, z = {Z0_RING:g} and
+{Z1_RING:g} mm, where the twist cancels and the ball's local field has died out, averaged
+with the patch's weights over its angles, less its value at θ_j; the rest is the
+indentation under the patch and the bowing of the section — at the unloaded balls,
+60–90°, the bowing alone):
+
+{t_off}
+
+Both readouts on every mesh (default patch; the section readout starts from the
+patch-mean solution of the same mesh):
+
+{t_mesh}
+
+Mesh changes of the loaded balls' loads: {'; '.join(mesh_notes) or '(one mesh only)'}."""
 
 
 def vec(v) -> str:
     return "(" + ", ".join(f"{x:.2f}" for x in v[:2]) + ")"
 
 
-def render(results, best: Result, side, rust, t_total, missing, warnings) -> str:
+def render(results, best: Result, side, rust, t_total, missing, warnings, res=None, sides=None,
+           primary: str = "patch") -> str:
     rev, sm = rust["revolution"], rust["semi-momentless"]
     fe_sm = side.get("sm")
     scale = sm.amplitude / rev.amplitude
-    loaded = [b for b in best.balls if b["p"] > 0.05 * max(x["p"] for x in best.balls)]
 
     def rel(x, ref):
         return sr.pct(x, ref, 1) if abs(ref) > 1e-9 else ("0 = 0" if abs(x) < 1e-9 else "-")
@@ -977,39 +1378,55 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
                            "rev vs FE", f"revolution, {ROWS_DIAG} bore rows (diagnostic)",
                            "vs FE", sm_head, "semi-momentless", "s-m vs FE"], rows)
     # acceptance (revolution model against FE on the finest mesh)
-    dw = rev.w(0.0) / best.w0 - 1
-    devs = {b["theta"]: rev.ball_load(b["theta"]) / b["p"] - 1 for b in loaded}
+    dw, devs, zero_ok, ok_w, ok_p = acceptance(best, rev)
     dp_th = max(devs, key=lambda t: abs(devs[t]))
     dp = devs[dp_th]
-    zero_ok = all(rev.ball_load(b["theta"]) == 0.0 for b in best.balls if b["p"] <= 0.0)
-    ok_w, ok_p = abs(dw) <= ACCEPT, abs(dp) <= ACCEPT and zero_ok
     ok = ok_w and ok_p
     if not ok:
-        warnings.append(f"acceptance (5 %): revolution w(front) {100 * dw:+.2f} %, largest "
-                        f"ball-load deviation {100 * dp:+.1f} % (ball at {dp_th:g}°)")
-    if not all(r.converged for r in list(results.values()) + list(side.values())):
-        warnings.append("a fixed point did not converge (see the convergence table)")
+        warnings.append(f"acceptance (5 %, readout {primary}): revolution w(front) "
+                        f"{100 * dw:+.2f} %, largest ball-load deviation {100 * dp:+.1f} % "
+                        f"(ball at {dp_th:g}°)")
+    every = [r for d in (res or {}).values() for r in d.values()]
+    every += [r for d in (sides or {}).values() for r in d.values()]
+    if not all(r.converged for r in every + list(results.values()) + list(side.values())):
+        warnings.append("a fixed point did not converge (see the convergence tables)")
     # balls detail
     brow = []
+    offs = best.readout == "section"
     for b in best.balls:
         brow.append([f"{b['theta']:g}", f"{b['share']:g}", f"{1000 * rev.cam(b['theta']):.1f}",
-                     f"{1000 * b['delta']:.3f}", f"{b['k']:.1f}", f"{b['p']:.1f}",
-                     f"{b['law']:.1f}", f"{1000 * rev.ball_deflection(b['theta']):.3f}",
-                     f"{rev.ball_load(b['theta']):.1f}"])
+                     f"{1000 * b['delta']:.3f}"]
+                    + ([f"{1000 * b['offset']:.3f}"] if offs else [])
+                    + [f"{b['k']:.1f}", f"{b['p']:.1f}",
+                       f"{b['law']:.1f}", f"{1000 * rev.ball_deflection(b['theta']):.3f}",
+                       f"{rev.ball_load(b['theta']):.1f}"])
+    where = {"patch": "patch", "section": "section", "section-load": "section"}[best.readout]
     t_balls = sr.fmt_table(["θ deg", "share in the quarter", "cam A f(θ) µm",
-                            "FE δ = A f − ū_r(patch) µm", "k (quarter) N/mm",
-                            "FE P = k δ / share N", "K δ^1.5 N", "revolution δ µm",
-                            "revolution P N"], brow)
+                            f"FE δ = A f − ū_r({where}) µm"]
+                           + (["ū_r(patch) − ū_r(section) µm"] if offs else [])
+                           + ["k (quarter) N/mm",
+                              "FE P = k δ / share N", "K δ^1.5 N", "revolution δ µm",
+                              "revolution P N"], brow)
     # lift-off
     lrow = []
+    model_rows = {float(r["z_mm"]) for r in rev.data["bore_rows"]}
     for z in ROWS:
         fe = face_lift(best, z)
-        mdl = quarter(rev.lift_off(z)) if z in MODEL_ROWS else None
-        mds = quarter(sm.lift_off(z)) if z in MODEL_ROWS else None
+        mdl = quarter(rev.lift_off(z)) if z in model_rows else None
+        mds = quarter(sm.lift_off(z)) if z in model_rows else None
         lrow.append([f"{z:g}", fmt_intervals(fe), fmt_intervals(mdl) if mdl is not None else "-",
                      fmt_intervals(mds) if mds is not None else "-"])
     t_lift = sr.fmt_table(["row z mm", "FE: faces with zero contact pressure, φ deg",
                            "revolution", "semi-momentless"], lrow)
+    from_patch = bool(res) and "patch" in res and primary != "patch"
+    start_text = ("the patch-mean readout's solution of the same mesh (its own start: the "
+                  "Rust model's loads and a closed contact on the first mesh, the previous "
+                  "mesh's solution on the next ones)" if from_patch else
+                  "the Rust model's loads and a closed contact on the first mesh, the "
+                  "previous mesh's solution on the next ones")
+    start_note = ("Each mesh starts from the patch-mean readout's solution of the same mesh"
+                  if from_patch else "Each mesh after the first starts from the previous "
+                  "one's solution")
     # convergence
     thetas = [b["theta"] for b in best.balls if b["p"] > 0 or rev.ball_load(b["theta"]) > 0]
     crow = []
@@ -1038,8 +1455,7 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
                      f"loads by up to {100 * dmax:.2f} %")
     conv_note = ("Changes: " + "; ".join(notes) + ". (main-thick: the main mesh's sizes "
                  "with 3/5 layers through h1/h0 and 4 through the ring, so the layers "
-                 "alone.) Each mesh after the first starts from the previous one's "
-                 "solution, hence its few passes.") if notes else ""
+                 f"alone.) {start_note}, hence the few passes.") if notes else ""
     # statics
     st = best.statics
     ring_res = [sum(st[k][i] for k in ("balls on ring", "contact on ring", "ring supports"))
@@ -1080,49 +1496,59 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
                   f"model, was wrong by this factor.")
     else:
         t_cc = "(not run)"
-    # patch study
-    prow = []
-    base_p = results.get(next((r.mesh.name for k, r in side.items() if k in PATCH_STUDY),
-                              best.mesh.name))
-    for key, r in [("as above", base_p)] + [(k, side[k]) for k in PATCH_STUDY if k in side]:
-        if r is None:
-            continue
-        prow.append([f"{key}: ±{r.patch[0]:g} mm × ±{r.patch[1]:g}°", f"{r.w0:.5f}"]
-                    + [f"{r.ball(t)['p']:.1f}" for t in thetas])
-    t_patch = (sr.fmt_table(["patch (mesh " + (base_p.mesh.name if base_p else "-") + ")",
-                             "w(0) mm"] + [f"P({t:g}°) N" for t in thetas], prow)
-               if len(prow) > 1 else "(not run)")
-    cage_rows = []
-    cage_res = [(k, r) for k, r in side.items() if k.startswith("cage-")]
-    for k, r in cage_res:
-        cr, cs = rust["cage"], rust["cage-sm"]
-        for lab, z in (("w(z = 0)", 0.0), (f"w(z_b = {ZB:g})", ZB), ("w(z = 30)", 30.0)):
-            cage_rows.append([r.mesh.name, f"{lab}, φ = 0, mm", f"{r.w_at(z):.4f}",
-                              f"{cr.w(z):.4f}", rel(cr.w(z), r.w_at(z)), f"{cs.w(z):.4f}"])
-        for b in r.balls:
-            th = b["theta"]
-            cage_rows.append([r.mesh.name, f"ball at {th:g}°, N", f"{b['p']:.1f}",
-                              f"{cr.ball_load(th):.1f}", rel(cr.ball_load(th), b["p"]),
-                              f"{cs.ball_load(th):.1f}"])
+    t_readout = render_readout(res or {primary: results}, sides or {primary: side}, primary,
+                               rust, thetas, best)
+    cage_ros = [ro for ro in ("patch", "section") if ro in (sides or {primary: side})
+                and any(k.startswith("cage-") for k in (sides or {primary: side})[ro])]
+    cage_ros.sort(key=lambda ro: ro != primary)
+    cage_by = {ro: {k[5:]: r for k, r in (sides or {primary: side})[ro].items()
+                    if k.startswith("cage-")} for ro in cage_ros}
+    cage_res = [(f"cage-{n}", r) for n, r in cage_by.get(primary, {}).items()]
     if cage_res:
-        rlast = cage_res[-1][1]
-        cl = [b for b in rlast.balls if b["p"] > 0.05 * max(x["p"] for x in rlast.balls)]
-        cdev = max((rust["cage"].ball_load(b["theta"]) / b["p"] - 1 for b in cl), key=abs)
-        t_cage = (sr.fmt_table(["mesh", "reading", "FE (revolution cam)", "revolution",
-                                "rev vs FE", "semi-momentless (model only)"], cage_rows)
-                  + f"\n\nLargest ball-load deviation of the revolution model here "
-                    f"({rlast.mesh.name}): {100 * cdev:+.1f} %; w(0) "
-                    f"{100 * (rust['cage'].w(0.0) / rlast.w0 - 1):+.2f} %. Passes / ccx s: "
-                  + ", ".join(f"{r.mesh.name} {r.passes} / {r.seconds:.0f}" for _, r in cage_res)
-                  + ".")
+        cr, cs = rust["cage"], rust["cage-sm"]
+        cage_rows = []
+        for name, r in cage_by[primary].items():
+            others = [cage_by[ro].get(name) for ro in cage_ros]
+            for lab, z in (("w(z = 0)", 0.0), (f"w(z_b = {ZB:g})", ZB), ("w(z = 30)", 30.0)):
+                row = [name, f"{lab}, φ = 0, mm", f"{cr.w(z):.4f}", f"{cs.w(z):.4f}"]
+                for o in others:
+                    row += ([f"{o.w_at(z):.4f}", rel(cr.w(z), o.w_at(z))] if o else ["-", "-"])
+                cage_rows.append(row)
+            for b in r.balls:
+                th = b["theta"]
+                row = [name, f"ball at {th:g}°, N", f"{cr.ball_load(th):.1f}",
+                       f"{cs.ball_load(th):.1f}"]
+                for o in others:
+                    row += ([f"{o.ball(th)['p']:.1f}", rel(cr.ball_load(th), o.ball(th)["p"])]
+                            if o else ["-", "-"])
+                cage_rows.append(row)
+        head = ["mesh", "reading", "revolution", "semi-momentless (model only)"]
+        for ro in cage_ros:
+            head += [f"FE, {READOUT_NAME[ro]}", "rev vs FE"]
+
+        def cdev(r):
+            cl = [b for b in r.balls if b["p"] > 0.05 * max(x["p"] for x in r.balls)]
+            return max((cr.ball_load(b["theta"]) / b["p"] - 1 for b in cl), key=abs)
+        last = list(cage_by[primary])[-1]
+        t_cage = (sr.fmt_table(head, cage_rows)
+                  + f"\n\nLargest ball-load deviation of the revolution model here ("
+                  + "; ".join(f"{last} mesh, {READOUT_NAME[ro]}: "
+                              f"{100 * cdev(cage_by[ro][last]):+.1f} %, w(0) "
+                              f"{100 * (cr.w(0.0) / cage_by[ro][last].w0 - 1):+.2f} %"
+                              for ro in cage_ros if last in cage_by[ro])
+                  + "). Passes / ccx s: "
+                  + "; ".join(f"{READOUT_NAME[ro]}: " + ", ".join(
+                      f"{n} {r.passes} / {r.seconds:.0f}" for n, r in cage_by[ro].items())
+                      for ro in cage_ros) + ".")
     else:
         t_cage = "(not run)"
     stat_max = max(abs(x) for x in ring_res[:2] + fs_res[:2])
     conv_last = notes[-1].split("loads by up to ")[-1] if notes else "(one mesh only)"
     cc_max = (f"{100 * max(abs(bc['p'] / b['p'] - 1) for b, bc in zip(rc.balls, cc['balls']) if b['p'] > 0):.1f} %"
               if cc is not None else "(not run)")
-    ccx_all = sum(r.seconds for r in list(results.values()) + list(side.values()))
-    ccx_all += sum(r.ccx_check["seconds"] for r in results.values() if r.ccx_check)
+    uniq = {id(r): r for r in every + list(results.values()) + list(side.values())}
+    ccx_all = sum(r.seconds for r in uniq.values())
+    ccx_all += sum(r.ccx_check["seconds"] for r in uniq.values() if r.ccx_check)
     pen_rows = []
     pen_res = sorted([(float(k[3:]), r) for k, r in side.items() if k.startswith("pen")]
                      + [(PENALTY, results[r.mesh.name]) for k, r in side.items()
@@ -1141,6 +1567,48 @@ def render(results, best: Result, side, rust, t_total, missing, warnings) -> str
                f"{', '.join(f'{t:g}° {100 * v:+.1f} %' for t, v in devs.items())} "
                f"({'all within' if ok_p else 'not all within'} 5 %; balls FE finds unloaded are "
                f"{'unloaded' if zero_ok else 'not all unloaded'} in the model too)")
+    readout_text = {
+        "patch": (f"ū_r the ring's mean radial displacement over the loaded patch (the "
+                  f"patch-mean readout, `--ball-readout patch`)"),
+        "section": (f"ū_r the mean radial displacement of the ring's whole cross-section on "
+                    f"the plane φ = θ_j (the section readout, `--ball-readout section`; "
+                    f"the spring's ground is moved by s_j = ū_patch − ū_section of the last "
+                    f"pass, so that its force is k_j δ with δ read on the section; why: "
+                    f"\"The ball readout\" below)")}[primary]
+    other_verdict = ""
+    for ro, rr in (res or {}).items():
+        if ro == primary or not rr:
+            continue
+        r_o = rr[list(rr)[-1]]
+        dw_o, devs_o, zero_o, okw_o, okp_o = acceptance(r_o, rev)
+        other_verdict += (
+            f"\n\nWith the {READOUT_NAME[ro]} (`--ball-readout {ro}`) on the {r_o.mesh.name} "
+            f"mesh it would be **{'met' if okw_o and okp_o else 'not met'}**: w(front) "
+            f"{100 * dw_o:+.2f} %, ball loads "
+            f"{', '.join(f'{t:g}° {100 * v:+.1f} %' for t, v in devs_o.items())}. "
+            + ("The acceptance is read with the section readout: the patch mean counts the "
+               "ring's local indentation a second time and averages its displacement over "
+               "the patch's angles (argued below)." if primary == "section" else
+               "The acceptance is read with the patch-mean readout (see below why the "
+               "section readout is not used)."))
+    patch_unc = "not studied"
+    sdp = (sides or {}).get(primary, side)
+    pst = [r for k, r in sdp.items() if k in PATCH_STUDY]
+    base_pp = results.get(pst[0].mesh.name) if pst else None
+    if pst and base_pp is not None:
+        allp = [base_pp] + pst
+        tl = [t for t in thetas if rev.ball_load(t) > 0]
+        u = max((max(r.ball(t)["p"] for r in allp) - min(r.ball(t)["p"] for r in allp))
+                / base_pp.ball(t)["p"] for t in tl)
+        patch_unc = (f"the loads move by up to {100 * u:.1f} % over patches of "
+                     f"±{min(r.patch[0] for r in allp):g} to ±{max(r.patch[0] for r in allp):g} mm")
+    patch_cause = ("With the section readout the FE δ no longer holds the ring's "
+                   "indentation under the patch nor the patch's angular mean, but the "
+                   "force is still spread over it: " + patch_unc + " (\"The ball "
+                   "readout\"), shrinking with the patch." if primary == "section" else
+                   "The ring's local compliance under the patch and the patch's angular "
+                   "mean enter the FE δ (the model has the Hertz law only): " + patch_unc
+                   + ", so the FE ball loads are only as sharp as the patch.")
     sm_note = (f"The semi-momentless column is compared with an FE run on the {fe_sm.mesh.name} "
                f"mesh with that model's own cam (A = {sm.amplitude} mm, "
                f"{100 * (scale - 1):+.2f} % of the revolution model's)."
@@ -1156,10 +1624,10 @@ behind this page (when first solved, 1 thread, nice 10, on a shared 2-core machi
 in `--workdir`).
 
 Acceptance (issue 12, 4b: front-face w and the ball loads within 5 % of FE, on the
-finest mesh solved, {best.mesh.name}): {verdict}. The FE side: statics closed to
+finest mesh solved, {best.mesh.name}, {READOUT_NAME[primary]}): {verdict}. The FE side: statics closed to
 {stat_max:.3f} N (ring and flexspline, quarter), the ball loads' last mesh change
 {conv_last}, ccx's own contact within {cc_max} of ours on the ball loads; its remaining
-uncertainty is the ball patch (a few per cent, below).
+uncertainty is the ball patch ({patch_unc}, "The ball readout" below).{other_verdict}
 
 ## What was wrong with the first version, and how we know
 
@@ -1200,14 +1668,14 @@ are closed with every force: balls, contact, symmetry-plane and end reactions (b
   contact, the symmetry planes and one u_z node.
 * Balls at 0°, 15°, …, 90° (those on the symmetry planes with half the law and half a
   patch): P = K δ^1.5 for δ > 0, 0 otherwise, K = {K_SI:g} N/m^1.5 = {K_BALL:.5g} N/mm^1.5,
-  δ = A f(θ_j) − ū_r, ū_r the ring's mean radial displacement over the patch
-  z_b ± {PATCH_DZ:g} mm, θ_j ± {PATCH_DPHI:g}° (consistent weights of a uniform pressure, an
-  `*EQUATION` to an auxiliary node, so the ball force reaches the ring as a uniform
-  pressure on the patch). Each pass the ball is a **linear** spring (SPRING1 on the
-  auxiliary node) of secant stiffness k_j = share K δ_j^½, and the cam enters as the
-  force k_j A f(θ_j) on that node (a spring to a ground moved by the cam, written
-  exactly, which avoids finding 1). The ball force is then k_j δ_j, read from the
-  auxiliary node's displacement. The revolution model's cam for all runs except the
+  δ = A f(θ_j) − ū_r, {readout_text}. The ball force reaches the ring as a uniform
+  pressure on the patch z_b ± {PATCH_DZ:g} mm, θ_j ± {PATCH_DPHI:g}° (consistent weights,
+  an `*EQUATION` tying an auxiliary node to the patch's mean u_r). Each pass the ball is a
+  **linear** spring (SPRING1 on the auxiliary node) of secant stiffness k_j = share K δ_j^½,
+  and the cam enters as the force k_j (A f(θ_j) + s_j) on that node (a spring to a ground
+  moved by the cam, written exactly, which avoids finding 1; s_j = 0 with the patch-mean
+  readout). The ball force is then k_j (A f + s_j − ū_patch), read from the auxiliary
+  node's displacement. The revolution model's cam for all runs except the
   semi-momentless one.
 * Contact ring ↔ bore: frictionless, unilateral, zero initial gap; a penalty of
   {PENALTY:g} N/mm³ at the 3 × 3 Gauss points of each pair of coincident faces (an
@@ -1220,15 +1688,14 @@ are closed with every force: balls, contact, symmetry-plane and end reactions (b
   closed gap. Converged when the active set does not change (or the points that still
   flip would carry or drop ≤ {100 * FLIP_TOL:g} % of the contact force: a point at a contact
   edge with a gap ~0 can flip for ever) and |k δ − K δ^1.5| ≤ {100 * BALL_TOL:g} % of the
-  largest load. Start: the Rust model's loads and a closed
-  contact on the first mesh, the previous mesh's solution on the next ones.
+  largest load. Start: {start_text}.
   History on the {best.mesh.name} mesh (pass: contact points changed / law mismatch): {hist}.
 * The first version's ccx surface-to-surface contact is kept as a cross-check (below).
 
 ## FE against the Rust model
 
 {sm_note} The column "revolution, {ROWS_DIAG} bore rows" is a diagnostic, not the model
-checked: the same model with `--set numerics.bore_width_hats={ROWS_DIAG}` (default 3; A =
+checked: the same model with `--set numerics.bore_width_hats={ROWS_DIAG}` (default 5; A =
 {rw.amplitude} mm, FE not re-run for that {100 * (rw.amplitude / rev.amplitude - 1):+.2f} %
 change of the cam, which moves the FE loads by about as much).
 
@@ -1270,12 +1737,9 @@ runs from the other side:
 
 {t_cage}
 
-## Sensitivity to the ball patch
+## The ball readout: the patch mean or the section
 
-The ball force is spread over a patch of the raceway; the ring's local compliance
-under it adds to the Hertz approach (the model has the Hertz law only):
-
-{t_patch}
+{t_readout}
 
 ## What is left
 
@@ -1286,8 +1750,9 @@ under it adds to the Hertz approach (the model has the Hertz law only):
   NLGEOM off; the FE contact is a penalty (penetration ≤ {1000 * best.max_pen:.3f} µm).
 * The lift-off rows use element faces (mean of their points), not the model's hat rows.
   They differ clearly: in FE the ring bears mostly on its edge rows (z = 3 and 27) and
-  on the ball plane, with contact at different angles front and back, a pattern three
-  hats across the width (the model's default) cannot take up.
+  on the ball plane, with contact at different angles front and back; the model's
+  {len(rev.data['bore_rows'])} rows (z = {', '.join(f"{float(r['z_mm']):g}" for r in rev.data['bore_rows'])} mm in its JSON) follow that pattern only in part
+  (table above).
 
 ## Likely causes of the remaining differences
 
@@ -1301,9 +1766,7 @@ under it adds to the Hertz approach (the model has the Hertz law only):
   column) {rw.ball_load(0.0):.1f} N ({100 * (rw.ball_load(0.0) / rev.ball_load(0.0) - 1):+.2f} %). docs/elasticity.md refines the rows
   (1 / 3 / 5 / 7 / 9 / 13 rows: 106.6 / 186.9 / 176.2 / 176.1 / 176.1 / 176.0 N at the
   0° ball, bare rim, L = 58 mm): three rows were 6 % off, five are within 0.2 % of 13.
-* **The ball patch.** The ring's local compliance under the patch enters the FE δ
-  (the model has the Hertz law only). The patch study moves the loads by several
-  per cent, so the FE ball loads are only as sharp as the patch: a few per cent.
+* **The ball patch.** {patch_cause}
 * Solid ring vs curved beam: the FE section deforms across the width (the bore rows
   see it), the model's section only translates and twists.
 """
