@@ -1238,7 +1238,8 @@ def render_readout(res, sides, primary, rust, thetas, best) -> str:
     if dflt is not None:
         b_0 = dflt.ball(loaded[0])
         arg.append(f"At the {loaded[0]:g}° ball, the ±{PATCH_DPHI:g}° patch's mean lies "
-                   f"{1000 * b_0['offset']:+.2f} µm from the section's ({1000 * b_0['smear']:+.2f} µm "
+                   f"{1000 * b_0['offset']:+.2f} µm from the section's "
+                   f"({1000 * b_0['smear']:+.2f} µm "
                    f"of it the angular mean of the ring's edges), against δ = "
                    f"{1000 * b_0['delta']:.2f} µm.")
     small = min((r for rs in study.values() for r in rs), key=lambda r: r.patch)
@@ -1270,6 +1271,7 @@ def render_readout(res, sides, primary, rust, thetas, best) -> str:
                    f"within {100 * d:.1f} % of the section readout on the smallest patch: "
                    f"the patch load with the section's δ, which is not one potential, makes "
                    f"no artefact of its own.")
+    u_ring = 1000 * abs(best.ball(loaded[0])["delta"] - rev.cam(loaded[0]))
     return f"""**Why Hertz's δ is an approach of distant points.** Hertz solved two elastic
 half-spaces pressed together by P: the pressure p(x, y) = p0 √(1 − x²/a² − y²/b²) on the
 ellipse gives each surface point of the contact a displacement u(x, y) = (1 − ν²)/(π E) ∫
@@ -1278,8 +1280,8 @@ ellipse, u1 + u2 = δ − (the gap of the undeformed profiles), fixes a, b and �
 the approach of the two bodies as wholes: of two points, one in each body, far from
 the contact compared with a and b (at infinity for the half-spaces; in a finite body,
 at a distance small against the body but large against the contact), where the local
-field, which decays like 1/r, has died out. The indentation of both bodies under the ball — the whole local compliance
-— is inside K δ^1.5 (here K is two such contacts in series; on the outer race the ellipse
+field, which decays like 1/r, has died out. The indentation of both bodies under the
+ball — the whole local compliance — is inside K δ^1.5 (here K is two such contacts in series; on the outer race the ellipse
 is about {a0:.2f} × {b0:.2f} mm at {p0:.0f} N and {a1:.2f} × {b1:.2f} mm at {pmax:.0f} N
 ({tmax:g}° ball), semi-axes across × along the race). What a structural model must add
 is the displacement of the ring **without** that local field at the ball: for a curved
@@ -1310,9 +1312,9 @@ where the ball presses. Work-conjugacy: the auxiliary node stays tied to the pat
 on which the force acts, so each pass is a symmetric linear solve in which the spring's
 force does work on the displacement of the patch it loads; the spring's ground is moved
 by s_j = ū_patch − ū_section of the last pass, so that at the fixed point the spring's force
-is k_j (A f − ū_section) = K δ^1.5 with δ read against the section (s_j, a few µm against the ring's
-{1000 * abs(best.ball(loaded[0])['delta'] - rev.cam(loaded[0])):.0f} µm at the {loaded[0]:g}° ball, settles in a few passes). That is not the minimum of one potential
-(the force acts on the patch, the approach is read on the section), and it is not meant to
+is k_j (A f − ū_section) = K δ^1.5 with δ read against the section (s_j, a few µm
+against the ring's {u_ring:.0f} µm at the {loaded[0]:g}° ball, settles in a few passes). That
+is not the minimum of one potential (the force acts on the patch, the approach is read on the section), and it is not meant to
 be: it is a Hertz contact on a structure, the force at the contact, the approach of distant
 points. The work-conjugate alternative — the auxiliary node tied to the section mean and
 the force spread over the section with the same weights — puts part of the ball's force
@@ -1410,6 +1412,7 @@ def render(results, best: Result, side, rust, t_total, missing, warnings, res=No
     # lift-off
     lrow = []
     model_rows = {float(r["z_mm"]) for r in rev.data["bore_rows"]}
+    model_rows_txt = ", ".join(f"{z:g}" for z in sorted(model_rows))
     for z in ROWS:
         fe = face_lift(best, z)
         mdl = quarter(rev.lift_off(z)) if z in model_rows else None
@@ -1601,7 +1604,8 @@ def render(results, best: Result, side, rust, t_total, missing, warnings, res=No
         u = max((max(r.ball(t)["p"] for r in allp) - min(r.ball(t)["p"] for r in allp))
                 / base_pp.ball(t)["p"] for t in tl)
         patch_unc = (f"the loads move by up to {100 * u:.1f} % over patches of "
-                     f"±{min(r.patch[0] for r in allp):g} to ±{max(r.patch[0] for r in allp):g} mm")
+                     f"±{min(r.patch[0] for r in allp):g} to "
+                     f"±{max(r.patch[0] for r in allp):g} mm")
     patch_cause = ("With the section readout the FE δ no longer holds the ring's "
                    "indentation under the patch nor the patch's angular mean, but the "
                    "force is still spread over it: " + patch_unc + " (\"The ball "
@@ -1624,7 +1628,8 @@ behind this page (when first solved, 1 thread, nice 10, on a shared 2-core machi
 in `--workdir`).
 
 Acceptance (issue 12, 4b: front-face w and the ball loads within 5 % of FE, on the
-finest mesh solved, {best.mesh.name}, {READOUT_NAME[primary]}): {verdict}. The FE side: statics closed to
+finest mesh solved, {best.mesh.name}, {READOUT_NAME[primary]}): {verdict}. The FE side:
+statics closed to
 {stat_max:.3f} N (ring and flexspline, quarter), the ball loads' last mesh change
 {conv_last}, ccx's own contact within {cc_max} of ours on the ball loads; its remaining
 uncertainty is the ball patch ({patch_unc}, "The ball readout" below).{other_verdict}
@@ -1751,8 +1756,8 @@ runs from the other side:
 * The lift-off rows use element faces (mean of their points), not the model's hat rows.
   They differ clearly: in FE the ring bears mostly on its edge rows (z = 3 and 27) and
   on the ball plane, with contact at different angles front and back; the model's
-  {len(rev.data['bore_rows'])} rows (z = {', '.join(f"{float(r['z_mm']):g}" for r in rev.data['bore_rows'])} mm in its JSON) follow that pattern only in part
-  (table above).
+  {len(rev.data['bore_rows'])} rows (z = {model_rows_txt} mm in its JSON) follow that
+  pattern only in part (table above).
 
 ## Likely causes of the remaining differences
 
