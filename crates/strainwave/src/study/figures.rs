@@ -86,7 +86,7 @@ pub enum Resolution {
     /// the efficiencies at X_b = 4.34, docs/loaded.md), 6 generator positions, seven
     /// torques.
     Study,
-    /// A smoke run (CI): 48 harmonics, 48 bore hats, 4 face hats, 2 positions, one
+    /// A smoke run (CI): 32 harmonics, 32 bore hats, 4 face hats, 2 positions, one
     /// torque (800 N·m), two values of each varied shape parameter. Its conclusions
     /// mean nothing.
     Quick,
@@ -103,8 +103,8 @@ impl Resolution {
                 "numerics.generator_positions=6",
             ],
             Resolution::Quick => &[
-                "numerics.harmonics=48",
-                "numerics.bore_hats=48",
+                "numerics.harmonics=32",
+                "numerics.bore_hats=32",
                 "numerics.face_hats=4",
                 "numerics.generator_positions=2",
             ],
