@@ -70,6 +70,19 @@ fn virtual_work_holds_on_average_over_the_generator_angle() {
     assert!(err.abs() < 0.02, "default resolution: {err:+.4}");
 }
 
+/// paper-1 at the tested drive's effective X_b = 4.306 (the calibration of
+/// `study::figures::EFFECTIVE_SHIFT_CIRCULAR`), study resolution.
+fn tested_drive() -> Drive {
+    let sets = [
+        "numerics.harmonics=64",
+        "numerics.bore_hats=64",
+        "numerics.face_hats=6",
+        "gears.shift_circular=4.306",
+    ]
+    .map(String::from);
+    presets::find("paper-1").unwrap().load(&sets).unwrap().drive
+}
+
 /// Why the period mean misses M_c/|U|: the contact snaps. On paper-1 at the tested
 /// drive's effective X_b = 4.306 (800 N·m, study resolution) two equilibria coexist
 /// for ψ in about 9.85 … 10.2° (docs/loaded.md, "Virtual work over the period"):
@@ -80,15 +93,7 @@ fn virtual_work_holds_on_average_over_the_generator_angle() {
 /// drops onto the other branch and releases energy that no loss term books.
 #[test]
 fn the_contact_snaps_with_hysteresis_over_a_tooth_period() {
-    let sets: Vec<String> = [
-        "numerics.harmonics=64",
-        "numerics.bore_hats=64",
-        "numerics.face_hats=6",
-        "gears.shift_circular=4.306",
-    ]
-    .map(String::from)
-    .to_vec();
-    let d = presets::find("paper-1").unwrap().load(&sets).unwrap().drive;
+    let d = tested_drive();
     let model = LoadedModel::new(&d).unwrap();
     let path = |degs: &[f64]| -> Vec<LoadedState> {
         let mut prev: Option<LoadedState> = None;
@@ -137,15 +142,7 @@ fn the_contact_snaps_with_hysteresis_over_a_tooth_period() {
 /// what the period mean of M_d exceeds M_c/|U| by (docs/loaded.md).
 #[test]
 fn the_work_balance_closes_with_the_energy_released_at_the_snap() {
-    let sets: Vec<String> = [
-        "numerics.harmonics=64",
-        "numerics.bore_hats=64",
-        "numerics.face_hats=6",
-        "gears.shift_circular=4.306",
-    ]
-    .map(String::from)
-    .to_vec();
-    let d = presets::find("paper-1").unwrap().load(&sets).unwrap().drive;
+    let d = tested_drive();
     let model = LoadedModel::new(&d).unwrap();
     let torque = 800.0;
     let out = torque / strainwave::kinematics::gear_ratio(&d).abs();
