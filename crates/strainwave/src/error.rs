@@ -244,3 +244,32 @@ impl Error {
 
 /// Result with the library's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn running_out_of_rounds_is_told_apart_from_a_singular_system() {
+        let rounds = Error::LinearisationNoConvergence {
+            rounds: 100,
+            psi_deg: 0.2,
+            torque_nm: 1200.0,
+            gap_error_um: 2e-4,
+            direction_change: 1.8e-3,
+        };
+        assert!(rounds.is_non_convergence());
+        let newton = Error::NoConvergence {
+            method: "active-set".into(),
+            iterations: 50,
+            residual: 1e-3,
+            changes: 2,
+        };
+        // Wrapped with the state it happened at, it is still a non-convergence.
+        let wrapped = newton.at_state("loaded drive", 0.1, 0.0, 800.0);
+        assert!(matches!(wrapped, Error::SolveFailed { .. }));
+        assert!(wrapped.is_non_convergence());
+        let bad = Error::invalid("load.output_torque_nm", -1.0, "must not be negative");
+        assert!(!bad.is_non_convergence());
+    }
+}
