@@ -232,7 +232,9 @@ fn deform_json_has_the_documented_keys_and_plots_are_written() {
 }
 
 /// Fast loaded-drive overrides: reduced resolution, interference removed.
-const FAST: [&str; 8] = [
+/// Reduced resolution for the commands (the warm chain, `branch_steps` 0: these test
+/// the command line, not the branch rule).
+const FAST: [&str; 10] = [
     "--set",
     "numerics.harmonics=48",
     "--set",
@@ -241,6 +243,8 @@ const FAST: [&str; 8] = [
     "gears.shift_circular=4.34",
     "--set",
     "numerics.generator_positions=2",
+    "--set",
+    "numerics.branch_steps=0",
 ];
 
 #[test]
@@ -707,6 +711,8 @@ const FIT_RESOLUTION: &[&str] = &[
     "numerics.face_hats=4",
     "--set",
     "numerics.generator_positions=2",
+    "--set",
+    "numerics.branch_steps=0",
     "--set",
     "gears.shift_circular=4.34",
 ];

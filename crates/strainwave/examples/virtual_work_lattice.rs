@@ -1,10 +1,11 @@
-//! Virtual work on the lattice of generator positions (the averaging of
-//! `efficiency::evaluate`), for several lattice sizes: the mean cam torque from the
-//! ball forces against M_c/|U|. Run:
+//! Virtual work of the period means: the mean cam torque from the ball forces over the
+//! lattice of generator positions, exactly as `efficiency::evaluate` takes it (with the
+//! drive's `numerics.branch_steps` rule), against M_c/|U|, for several lattice sizes.
+//! Run:
 //! `cargo run --release -p strainwave --example virtual_work_lattice -- PRESET TORQUE_NM N1,N2,... [KEY=VALUE ...]`
-//! e.g. `... -- paper-2 800 12,24,48,96`.
+//! e.g. `... -- paper-1 800 6,12,24 gears.shift_circular=4.306 numerics.branch_steps=0`.
 
-use strainwave::analysis::loaded::{LoadedModel, LoadedState};
+use strainwave::analysis::loaded::LoadedModel;
 use strainwave::efficiency;
 
 fn main() -> Result<(), strainwave::Error> {
@@ -18,30 +19,24 @@ fn main() -> Result<(), strainwave::Error> {
         .filter_map(|n| n.trim().parse().ok())
         .collect();
     let sets: Vec<String> = args.iter().skip(3).cloned().collect();
-    let d = strainwave::presets::find(preset)?.load(&sets)?.drive;
-    let model = LoadedModel::new(&d)?;
-    let target = torque / strainwave::kinematics::gear_ratio(&d).abs();
+    let target = {
+        let d = strainwave::presets::find(preset)?.load(&sets)?.drive;
+        torque / strainwave::kinematics::gear_ratio(&d).abs()
+    };
     println!("{preset} at {torque} N·m, M_c/|U| = {target:.4} N·m {sets:?}");
     println!("positions  mean M_d, N·m  error  min..max M_d, N·m  seconds");
     for n in sizes {
         let clock = std::time::Instant::now();
-        let psis = efficiency::lattice(n, efficiency::periods(&model));
-        let mut prev: Option<LoadedState> = None;
-        let mut md = Vec::with_capacity(n);
-        for psi in psis {
-            let s = model.solve(psi, torque, prev.as_ref())?;
-            md.push(s.driving_torque);
-            prev = Some(s);
-        }
-        let mean = md.iter().sum::<f64>() / n as f64;
-        let (lo, hi) = md
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                (a.min(x), b.max(x))
-            });
+        let mut with_n = sets.clone();
+        with_n.push(format!("numerics.generator_positions={n}"));
+        let d = strainwave::presets::find(preset)?.load(&with_n)?.drive;
+        let model = LoadedModel::new(&d)?;
+        let (e, _) = efficiency::evaluate(&model, torque, None, |_, _| {})?;
+        let (lo, hi) = e.ripple(|p| p.driving_torque);
         println!(
-            "{n:9}  {mean:13.4}  {:+.2} %  {lo:.3}..{hi:.3}  {:.0}",
-            100.0 * (mean / target - 1.0),
+            "{n:9}  {:13.4}  {:+.2} %  {lo:.3}..{hi:.3}  {:.0}",
+            e.driving_torque,
+            100.0 * (e.driving_torque / target - 1.0),
             clock.elapsed().as_secs_f64()
         );
     }

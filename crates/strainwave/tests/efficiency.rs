@@ -11,6 +11,8 @@ fn evaluate(extra: &[&str]) -> Efficiency {
         "numerics.harmonics=64",
         "numerics.bore_hats=64",
         "numerics.generator_positions=6",
+        // The warm chain: these check the bookkeeping, not the branch rule.
+        "numerics.branch_steps=0",
         "gears.shift_circular=4.34",
     ]
     .iter()
@@ -97,6 +99,7 @@ fn a_warm_started_load_curve_agrees_with_cold_points() {
             "numerics.harmonics=48",
             "numerics.bore_hats=48",
             "numerics.generator_positions=2",
+            "numerics.branch_steps=0",
             "gears.shift_circular=4.34",
         ]
         .map(String::from)

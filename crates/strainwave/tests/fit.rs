@@ -15,6 +15,8 @@ const RESOLUTION: &[&str] = &[
     "numerics.bore_hats=32",
     "numerics.face_hats=4",
     "numerics.generator_positions=2",
+    // The warm chain: the fit is tested, not the branch rule.
+    "numerics.branch_steps=0",
     "gears.shift_circular=4.34",
 ];
 

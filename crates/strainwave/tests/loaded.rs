@@ -29,45 +29,48 @@ fn solve(model: &LoadedModel, psi_deg: f64, torque: f64) -> LoadedState {
     model.solve(psi_deg.to_radians(), torque, None).unwrap()
 }
 
-/// Mean cam torque over the lattice of generator positions of
-/// [`strainwave::efficiency::lattice`] (ball and tooth phases both covered), each
-/// position warm-started from the previous one.
-fn mean_driving_torque(model: &LoadedModel, torque: f64, positions: usize) -> f64 {
-    let psis = efficiency::lattice(positions, efficiency::periods(model));
-    let mut prev: Option<LoadedState> = None;
-    let mut sum = 0.0;
-    for psi in &psis {
-        let st = model.solve(*psi, torque, prev.as_ref()).unwrap();
-        sum += st.driving_torque;
-        prev = Some(st);
-    }
-    sum / psis.len() as f64
-}
-
 /// paper-1 at the default resolution (X_b = 4.34).
 fn default_resolution() -> Drive {
     let sets = vec!["gears.shift_circular=4.34".to_string()];
     presets::find("paper-1").unwrap().load(&sets).unwrap().drive
 }
 
-/// Relative virtual-work error of the mean cam torque.
-fn virtual_work_error(d: &Drive, torque: f64, positions: usize) -> f64 {
-    let model = LoadedModel::new(d).unwrap();
-    let u = strainwave::kinematics::gear_ratio(d).abs();
-    mean_driving_torque(&model, torque, positions) * u / torque - 1.0
+/// Relative virtual-work error of the period-mean cam torque of `efficiency::evaluate`
+/// (the drive's `numerics.branch_steps` rule), 800 N·m, at reduced resolution (32
+/// harmonics, 32 bore hats, 4 face hats) and `positions` generator positions.
+fn virtual_work_error(preset: &str, extra: &[&str], positions: usize) -> f64 {
+    let sets: Vec<String> = [
+        "numerics.harmonics=32",
+        "numerics.bore_hats=32",
+        "numerics.face_hats=4",
+    ]
+    .iter()
+    .chain(extra)
+    .map(|s| s.to_string())
+    .chain([format!("numerics.generator_positions={positions}")])
+    .collect();
+    let d = presets::find(preset).unwrap().load(&sets).unwrap().drive;
+    let model = LoadedModel::new(&d).unwrap();
+    let (e, _) = efficiency::evaluate(&model, 800.0, None, |_, _| {}).unwrap();
+    e.driving_torque / e.virtual_work_torque - 1.0
 }
 
-/// Not yet held (issue "The wedge, decided (2 of 2)"): the period mean does not converge
-/// with the generator positions. On the shell of revolution with five rows 12 / 24 / 48
-/// positions give +2.50 / −2.43 / −1.74 %; on the semi-momentless shell with three rows
-/// (the former default, on which this passed) +1.67 / −3.87 / −1.61 % — the 12-position
-/// pass was luck. M_d ripples by −19 … +13 % over ψ and jumps where a contact snaps
-/// (docs/loaded.md, "Virtual work over the period").
+/// Virtual work on the period means (issue "The wedge, decided (2 of 2)"): with the
+/// least-potential rule (`numerics.branch_steps` = 4, the default) the mean M_d meets
+/// M_c/|U| within 2 % on paper-1 (the tested drive's X_b = 4.306) and on paper-2 (X_b
+/// raised to −0.295 for the same 0.020 mm of interference: fast solves), measured
+/// +0.12 % and −0.27 % at 12 positions. The warm chain (0 steps) gave +0.75 % and
+/// −0.27 % there, +3.02 % and −1.82 % at 6: it takes whichever branch its start leads
+/// to (docs/loaded.md, "Virtual work over the period", with the refinement table).
 #[test]
-#[ignore = "the period mean does not converge with the positions yet (docs/loaded.md)"]
 fn virtual_work_holds_on_average_over_the_generator_angle() {
-    let err = virtual_work_error(&default_resolution(), 800.0, 12);
-    assert!(err.abs() < 0.02, "default resolution: {err:+.4}");
+    for (preset, shift) in [
+        ("paper-1", "gears.shift_circular=4.306"),
+        ("paper-2", "gears.shift_circular=-0.295"),
+    ] {
+        let err = virtual_work_error(preset, &[shift], 12);
+        assert!(err.abs() < 0.02, "{preset}: {err:+.4}");
+    }
 }
 
 /// paper-1 at the tested drive's effective X_b = 4.306 (the calibration of
@@ -410,14 +413,16 @@ fn paper_presets_solve_at_the_nominal_load() {
     }
 }
 
-/// The paper presets' virtual work (slow; `--ignored`): the numbers are in
-/// docs/loaded.md.
+/// The paper presets' virtual work at their printed interference, the wedge (slow,
+/// minutes; `--ignored`): the numbers are in docs/loaded.md.
 #[test]
 #[ignore]
 fn virtual_work_holds_on_the_paper_presets() {
     for name in ["paper-1", "paper-2"] {
         let d = presets::find(name).unwrap().load(&[]).unwrap().drive;
-        let err = virtual_work_error(&d, 800.0, 24);
+        let model = LoadedModel::new(&d).unwrap();
+        let (e, _) = efficiency::evaluate(&model, 800.0, None, |_, _| {}).unwrap();
+        let err = e.driving_torque / e.virtual_work_torque - 1.0;
         assert!(err.abs() < 0.02, "{name}: {err:+.4}");
     }
 }

@@ -433,6 +433,10 @@ pub struct Numerics {
     /// Generator positions over one period of the ball pattern for the averages of the
     /// driving torque and the efficiencies.
     pub generator_positions: i64,
+    /// Warm steps over half a tooth period by which each generator position is
+    /// approached from either side; the period means take the state of the lower total
+    /// potential (0: each position warm from the previous one, no choice of branch).
+    pub branch_steps: i64,
     /// Contact solver: `active-set` or `restoring-forces`.
     pub solver: Solver,
     /// Relative tolerance of the contact solver.
@@ -451,6 +455,7 @@ impl Default for Numerics {
             bore_width_hats: 5,
             face_hats: 8,
             generator_positions: 12,
+            branch_steps: 4,
             solver: Solver::ActiveSet,
             tolerance: 1e-10,
         }

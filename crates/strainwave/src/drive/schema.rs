@@ -92,6 +92,7 @@ pub const KEYS: &[KeyDoc] = &[
     k("numerics.bore_width_hats", "", "rows of bore hats across the bearing width, edge to edge (default 5: the ball loads converge to 1 % there, docs/elasticity.md; 1 makes the bore pressure uniform across the width, the outer ring then cannot twist)"),
     k("numerics.face_hats", "", "hat functions of each tooth's line load along the face width, nodes from the front to the back face (default 8: M_d within 1.5 % of 21 hats at X_b = 4.34, where 6 were 12 % off; docs/loaded.md)"),
     k("numerics.generator_positions", "", "generator positions over one period of the ball pattern for the averages of M_d and the efficiencies (default 12)"),
+    k("numerics.branch_steps", "", "warm steps over half a tooth period by which each generator position is approached from either side, the period means taking the state of the lower total potential E − M_c θ where the two differ (default 4: the period mean of M_d then meets virtual work to 0.3–0.7 % on paper-1 at X_b = 4.306, docs/loaded.md; 0: each position warm from the previous one, whichever equilibrium that reaches)"),
     k("numerics.solver", "", "contact solver: `active-set` (default) or `restoring-forces` (the paper's)"),
     k("numerics.tolerance", "", "relative tolerance of the contact solver (default 1e-10)"),
 ];

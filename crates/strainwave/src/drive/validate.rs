@@ -231,6 +231,7 @@ impl Drive {
             2,
             720,
         )?;
+        count("numerics.branch_steps", n.branch_steps, 0, 64)?;
         within("numerics.tolerance", n.tolerance, 0.0, 1e-2, "")?;
         let half = self.bearing.width_mm / 2.0;
         if f.bearing_position_mm - half < 0.0 || f.bearing_position_mm + half > f.length_mm {

@@ -11,6 +11,16 @@
 //! mean of a smooth periodic function over such a lattice converges much faster
 //! than over a line of samples.
 //!
+//! **Which equilibrium.** With interference the contact can have two equilibria at
+//! one ψ (hysteresis over part of each tooth period; docs/loaded.md, "Virtual work over
+//! the period"). The drive turning forward follows one until it ends and then snaps,
+//! releasing energy that no loss term books, so a warm chain's mean M_d misses
+//! M_c/|U| by the snaps it happens to take. With `numerics.branch_steps` = k > 0 each
+//! position is approached from both sides, from ψ ∓ P_t/2 in k warm steps, and the
+//! state of the lower total potential Π = E − M_c θ is taken: along the path of least Π
+//! the potential is continuous, so its mean M_d meets virtual work. k = 0 keeps the
+//! plain chain (each position warm from the previous one).
+//!
 //! At each position the mesh friction (eq. 7) needs a second state a small turn
 //! Δψ = P_t/8 later; it is solved warm from the first.
 
@@ -141,7 +151,7 @@ pub fn evaluate(
     let mut prev: Option<LoadedState> = start.cloned();
     let mut first: Option<LoadedState> = None;
     for (i, &psi) in psis.iter().enumerate() {
-        let s0 = solve_warm_or_cold(model, psi, torque, prev.as_ref())?;
+        let s0 = position_state(model, psi, torque, prev.as_ref(), per.1)?;
         let s1 = solve_warm_or_cold(model, psi + dpsi, torque, Some(&s0))?;
         let friction = mesh::friction_work(model, &s0, &s1);
         let useful = torque * out_rate * dpsi;
@@ -185,6 +195,41 @@ pub fn evaluate(
             "must be at least 2",
         )),
     }
+}
+
+/// The state taken at generator position ψ: with `numerics.branch_steps` = k > 0, the
+/// lower-Π of the two states reached from ψ − P_t/2 and from ψ + P_t/2 in k warm steps
+/// each (the first step from `start`); with k = 0, the solve warm from `start`.
+fn position_state(
+    model: &LoadedModel,
+    psi: f64,
+    torque: f64,
+    start: Option<&LoadedState>,
+    tooth_period: f64,
+) -> Result<LoadedState> {
+    let k = model.drive.numerics.branch_steps.max(0) as usize;
+    if k == 0 {
+        return solve_warm_or_cold(model, psi, torque, start);
+    }
+    // ψ − P_t/2 and ψ + P_t/2 are one tooth period apart: the same mesh phase, the
+    // ball pattern 2–7 % of its period on; the second start is solved warm from the
+    // first.
+    let arrive = |side: f64, from: Option<&LoadedState>| -> Result<(LoadedState, LoadedState)> {
+        let at = |j: usize| psi + side * 0.5 * tooth_period * (1.0 - j as f64 / k as f64);
+        let first = solve_warm_or_cold(model, at(0), torque, from)?;
+        let mut s = solve_warm_or_cold(model, at(1), torque, Some(&first))?;
+        for j in 2..=k {
+            s = solve_warm_or_cold(model, at(j), torque, Some(&s))?;
+        }
+        Ok((first, s))
+    };
+    let (first, forward) = arrive(-1.0, start)?;
+    let (_, backward) = arrive(1.0, Some(&first))?;
+    Ok(if backward.potential() < forward.potential() {
+        backward
+    } else {
+        forward
+    })
 }
 
 /// A solve warm-started from `start`, and, if that does not converge, cold: a warm start

@@ -84,7 +84,10 @@ pub enum Resolution {
     /// What `reproduce` runs: 64 harmonics, 64 bore hats, 6 face hats (the default
     /// is 8; 6 keep the full run shorter, at ≈ 10 % in M_d at one angle but < 1 % in
     /// the efficiencies at X_b = 4.34, docs/loaded.md), 6 generator positions, seven
-    /// torques.
+    /// torques, and each position warm from the previous one (`branch_steps` 0, not
+    /// the default least-potential rule, which costs 5–6 times as much: on drive 1 at
+    /// 800 N·m it moves η_H by +0.004 and η_mesh by +0.007 at X_b = 4.306 and by
+    /// +0.004 and −0.012 at 3.95; docs/loaded.md).
     Study,
     /// A smoke run (CI): 32 harmonics, 32 bore hats, 4 face hats, 2 positions, one
     /// torque (800 N·m), two values of each varied shape parameter. Its conclusions
@@ -101,12 +104,14 @@ impl Resolution {
                 "numerics.bore_hats=64",
                 "numerics.face_hats=6",
                 "numerics.generator_positions=6",
+                "numerics.branch_steps=0",
             ],
             Resolution::Quick => &[
                 "numerics.harmonics=32",
                 "numerics.bore_hats=32",
                 "numerics.face_hats=4",
                 "numerics.generator_positions=2",
+                "numerics.branch_steps=0",
             ],
         };
         s.iter().map(|x| x.to_string()).collect()
