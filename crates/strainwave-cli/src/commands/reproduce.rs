@@ -23,7 +23,7 @@ pub struct Args {
     /// Exit with an error if any of the paper's conclusions is not held.
     #[arg(long)]
     pub check: bool,
-    /// A fast smoke run at reduced resolution and three torques (not for conclusions).
+    /// A fast smoke run at reduced resolution and one torque (not for conclusions).
     #[arg(long)]
     pub quick: bool,
     /// Worker threads (default: one per core).
