@@ -199,7 +199,8 @@ pub fn evaluate(
 
 /// The state taken at generator position ψ: with `numerics.branch_steps` = k > 0, the
 /// lower-Π of the two states reached from ψ − P_t/2 and from ψ + P_t/2 in k warm steps
-/// each (the first step from `start`); with k = 0, the solve warm from `start`.
+/// each (the first step from `start`; a side that does not converge is dropped); with
+/// k = 0, the solve warm from `start`.
 fn position_state(
     model: &LoadedModel,
     psi: f64,
@@ -223,13 +224,16 @@ fn position_state(
         }
         Ok((first, s))
     };
-    let (first, forward) = arrive(-1.0, start)?;
-    let (_, backward) = arrive(1.0, Some(&first))?;
-    Ok(if backward.potential() < forward.potential() {
-        backward
-    } else {
-        forward
-    })
+    // A side whose path does not converge is dropped; the position fails only if both
+    // do (the first side's error is reported).
+    let forward = arrive(-1.0, start);
+    let from = forward.as_ref().ok().map(|(first, _)| first).or(start);
+    let backward = arrive(1.0, from);
+    match (forward, backward) {
+        (Ok((_, f)), Ok((_, b))) => Ok(if b.potential() < f.potential() { b } else { f }),
+        (Ok((_, one)), Err(_)) | (Err(_), Ok((_, one))) => Ok(one),
+        (Err(e), Err(_)) => Err(e),
+    }
 }
 
 /// A solve warm-started from `start`, and, if that does not converge, cold: a warm start
