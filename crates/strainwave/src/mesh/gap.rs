@@ -104,7 +104,7 @@ pub struct MeshSetup<'a> {
     pub samples: usize,
 }
 
-impl MeshSetup<'_> {
+impl<'a> MeshSetup<'a> {
     /// The same setup with the windup changed by `delta`.
     pub fn clone_with_windup(&self, delta: f64) -> Self {
         MeshSetup {
@@ -260,61 +260,39 @@ impl MeshSetup<'_> {
     /// The rounded gap equals the exact one wherever the two branches differ by more
     /// than `width`, and exceeds it (max) or falls below it (min) by at most `width`/4.
     pub fn contact_gap_smoothed(&self, pose: &ToothPose, flank: Flank, width: f64) -> f64 {
-        self.probe(pose, flank, width, false).value()
+        self.contact_gap_search(pose, flank, width).value()
     }
 
     /// [`Self::contact_gap_smoothed`] at `pose`, with the structure of the result
     /// frozen for evaluating it at nearby poses without a search: see [`GapProbe`].
-    pub fn contact_gap_probe(&self, pose: &ToothPose, flank: Flank, width: f64) -> GapProbe<'_> {
-        self.probe(pose, flank, width, true)
+    pub fn contact_gap_probe(&self, pose: &ToothPose, flank: Flank, width: f64) -> GapProbe<'a> {
+        self.contact_gap_search(pose, flank, width).probe()
     }
 
-    /// [`Self::contact_gap_probe`]; with `polish`, the minimiser r* of branch (a) is
-    /// refined beyond the search's tolerance by a second golden-section search inside
-    /// the first one's last bracket. (Where r* sits in a rounding band the gap at a
-    /// fixed r has a large ∂²d/∂r∂p, ≈ 1/width, and the frozen gradient's error
-    /// ∂²d/∂r∂p·δr from the search's δr ≈ 10⁻¹⁰ m was ~10⁻⁴ of the gradient — enough to
-    /// break the mirror symmetry of the two flanks' loads at zero torque.)
-    fn probe(&self, pose: &ToothPose, flank: Flank, width: f64, polish: bool) -> GapProbe<'_> {
+    /// The search behind [`Self::contact_gap_smoothed`] and [`Self::contact_gap_probe`]
+    /// at `pose`, kept so that a gap searched once can be probed later without a second
+    /// search (the probe only adds the polish of the minimiser, see
+    /// [`GapSearch::probe`]).
+    pub fn contact_gap_search(&self, pose: &ToothPose, flank: Flank, width: f64) -> GapSearch<'a> {
         let frame = FlankFrame::new(self.geometry, pose, flank, width);
         let (radial, tip_gap) = frame.tip_corner(pose);
-        let radially_clear = radial >= 0.0;
         // Radially clear by more than ten rounding widths: out of mesh; the radial
         // clearance (this hides the jump of the nearest tooth space half a pitch away,
         // and no contact is possible there).
-        let (shape, value) = if width > 0.0 && radial >= 10.0 * width {
-            (Shape::Radial, radial)
+        let (fit, value) = if width > 0.0 && radial >= 10.0 * width {
+            (None, radial)
         } else {
-            let mut fit = self.flank_search(&frame, pose);
-            if let (true, Some((r, _)), Some([a, b])) = (polish, fit.point, fit.bracket) {
-                let f = |r: f64| frame.point_gap(pose, r, true);
-                let (better, at, _) = golden_argmin(&f, a, b);
-                if better <= f(r) {
-                    fit.point = Some((at, frame.point_gap_with(pose, at, true, None).1));
-                }
-            }
-            let (value, outer) = frame.combine(radial, tip_gap, fit.value, radially_clear, None);
-            let shape = Shape::Flank {
-                point: fit.point,
-                corner: fit.corner,
-                join: fit.join,
-                outer,
-                radially_clear,
-            };
-            (shape, value)
+            let fit = self.flank_search(&frame, pose);
+            let (value, outer) = frame.combine(radial, tip_gap, fit.value, radial >= 0.0, None);
+            (Some((fit, outer)), value)
         };
-        let mut probe = GapProbe {
+        GapSearch {
             frame,
-            shape,
+            pose: *pose,
+            radial,
+            fit,
             value,
-            offset: 0.0,
-        };
-        // The frozen gap at the base differs from the searched one where r* was
-        // polished (by ½ ∂²d/∂r² δr², ≲ 10⁻¹⁴ m); shift it onto the searched value.
-        if polish {
-            probe.offset = value - probe.eval(pose);
         }
-        probe
     }
 
     /// Gaps of every tooth at the given axial stations.
@@ -346,6 +324,73 @@ impl MeshSetup<'_> {
             stations: stations.to_vec(),
             teeth,
         }
+    }
+}
+
+/// A contact gap searched at one pose ([`MeshSetup::contact_gap_search`]): its value
+/// and what the flank search found, from which [`GapSearch::probe`] builds the
+/// [`GapProbe`] without searching again.
+#[derive(Debug, Clone, Copy)]
+pub struct GapSearch<'a> {
+    frame: FlankFrame<'a>,
+    /// The pose searched.
+    pose: ToothPose,
+    /// The flexspline tip corner's radial clearance g_r, m.
+    radial: f64,
+    /// The flank search and the piece of the rounded max of the flank gap and the
+    /// radial clearance; `None` where the tooth is radially clear (by ten widths).
+    fit: Option<(FlankFit, Piece)>,
+    /// The contact gap, m.
+    value: f64,
+}
+
+impl<'a> GapSearch<'a> {
+    /// The gap: [`MeshSetup::contact_gap_smoothed`] at the searched pose.
+    pub fn value(&self) -> f64 {
+        self.value
+    }
+
+    /// The [`GapProbe`] at the searched pose: the search's branches frozen, with the
+    /// minimiser r* of branch (a) refined beyond the search's tolerance by a second
+    /// golden-section search inside the first one's last bracket. (Where r* sits in a
+    /// rounding band the gap at a fixed r has a large ∂²d/∂r∂p, ≈ 1/width, and the
+    /// frozen gradient's error ∂²d/∂r∂p·δr from the search's δr ≈ 10⁻¹⁰ m was ~10⁻⁴ of
+    /// the gradient — enough to break the mirror symmetry of the two flanks' loads at
+    /// zero torque.) Equal, bit for bit, to a probe searched afresh at that pose.
+    pub fn probe(&self) -> GapProbe<'a> {
+        let (frame, pose) = (self.frame, &self.pose);
+        let Some((mut fit, outer)) = self.fit else {
+            return GapProbe {
+                frame,
+                shape: Shape::Radial,
+                value: self.value,
+                offset: 0.0,
+            };
+        };
+        if let (Some((r, _)), Some([a, b])) = (fit.point, fit.bracket) {
+            let f = |r: f64| frame.point_gap(pose, r, true);
+            let (better, at, _) = golden_argmin(&f, a, b);
+            if better <= f(r) {
+                fit.point = Some((at, frame.point_gap_with(pose, at, true, None).1));
+            }
+        }
+        let shape = Shape::Flank {
+            point: fit.point,
+            corner: fit.corner,
+            join: fit.join,
+            outer,
+            radially_clear: self.radial >= 0.0,
+        };
+        let mut probe = GapProbe {
+            frame,
+            shape,
+            value: self.value,
+            offset: 0.0,
+        };
+        // The frozen gap at the base differs from the searched one where r* was
+        // polished (by ½ ∂²d/∂r² δr², ≲ 10⁻¹⁴ m); shift it onto the searched value.
+        probe.offset = self.value - probe.eval(pose);
+        probe
     }
 }
 

@@ -13,21 +13,22 @@ use crate::flexspline::response::{
 };
 use crate::flexspline::revolution::RevolutionDeflection;
 use crate::mesh::field::{DisplacementField, MidSurface};
-use crate::mesh::gap::Flank;
+use crate::mesh::gap::{Flank, GapSearch};
 
 /// A displacement field that remembers the points it was asked for: within one
 /// linearisation round the same tooth sections are evaluated many times (both flanks,
 /// the finite differences, the quadrature of neighbouring hats), and the field checked
 /// after a solve is the reference of the next round. It also remembers the contact
-/// gaps and gap linearisations of tooth sections in it (the hats of neighbouring face
-/// nodes share their quadrature points, and chord rounds ask again for the gaps the
-/// check of the last solve found); those depend on the mesh setup as well, which is
-/// the same wherever one field is used (the setup follows from the field's rim
-/// windup).
+/// gap searches and gap linearisations of tooth sections in it (the hats of
+/// neighbouring face nodes share their quadrature points, chord rounds ask again for
+/// the gaps the check of the last solve found, and a fresh round linearises where that
+/// check searched: its probe reuses the search); those depend on the mesh setup as
+/// well, which is the same wherever one field is used (the setup follows from the
+/// field's rim windup).
 pub(super) struct Cached<'a> {
     inner: LoadedField<'a>,
     memo: RefCell<HashMap<(u64, u64), MidSurface>>,
-    gaps: RefCell<HashMap<Section, f64>>,
+    searches: RefCell<HashMap<Section, GapSearch<'a>>>,
     points: RefCell<HashMap<Section, [f64; 5]>>,
 }
 
@@ -39,24 +40,24 @@ impl<'a> Cached<'a> {
         Cached {
             inner,
             memo: Default::default(),
-            gaps: Default::default(),
+            searches: Default::default(),
             points: Default::default(),
         }
     }
 
-    /// The contact gap of tooth `tooth`'s `flank` at station z, from the memo or
-    /// `compute`.
-    pub(super) fn gap(
+    /// The contact gap search of tooth `tooth`'s `flank` at station z, from the memo
+    /// or `compute`.
+    pub(super) fn search(
         &self,
         (tooth, flank, z): (usize, Flank, f64),
-        compute: impl FnOnce() -> f64,
-    ) -> f64 {
+        compute: impl FnOnce() -> GapSearch<'a>,
+    ) -> GapSearch<'a> {
         let key = (tooth, flank, z.to_bits());
-        if let Some(&g) = self.gaps.borrow().get(&key) {
+        if let Some(&g) = self.searches.borrow().get(&key) {
             return g;
         }
         let g = compute();
-        self.gaps.borrow_mut().insert(key, g);
+        self.searches.borrow_mut().insert(key, g);
         g
     }
 

@@ -80,7 +80,7 @@ use crate::flexspline::revolution::{Amplitudes, Channel};
 use crate::geometry::DriveGeometry;
 use crate::kinematics;
 use crate::mesh::field::{DisplacementField, MidSurface};
-use crate::mesh::gap::{Flank, MeshSetup};
+use crate::mesh::gap::{Flank, GapSearch, MeshSetup};
 use crate::mesh::pose::ToothPose;
 use field::Cached;
 pub use field::LoadedField;
@@ -726,16 +726,36 @@ impl LoadedModel {
         setup.contact_gap_smoothed(pose, flank, self.contact_smoothing)
     }
 
+    /// The contact gap search of tooth section (tooth, flank, z) in `field`
+    /// ([`MeshSetup::contact_gap_search`] with this model's rounding width), from the
+    /// field's memo or searched.
+    fn section_search<'a>(
+        &self,
+        setup: &MeshSetup<'a>,
+        field: &Cached<'a>,
+        (tooth, flank, z): (usize, Flank, f64),
+    ) -> GapSearch<'a> {
+        field.search((tooth, flank, z), || {
+            let pose = setup.pose(tooth, z, field).0;
+            setup.contact_gap_search(&pose, flank, self.contact_smoothing)
+        })
+    }
+
     /// Exact contact gap of a node ([`MeshSetup::contact_gap`], hat-weighted over its
     /// face hat).
-    fn node_gap(&self, setup: &MeshSetup, field: &Cached, node: ToothNode) -> Option<f64> {
+    fn node_gap<'a>(
+        &self,
+        setup: &MeshSetup<'a>,
+        field: &Cached<'a>,
+        node: ToothNode,
+    ) -> Option<f64> {
         let m = node.hat;
         let sum: f64 = hat_quadrature(&self.face_nodes, m)
             .iter()
             .map(|&(z, w)| {
-                w * field.gap((node.tooth, node.flank, z), || {
-                    self.gap_of(setup, &setup.pose(node.tooth, z, field).0, node.flank)
-                })
+                w * self
+                    .section_search(setup, field, (node.tooth, node.flank, z))
+                    .value()
             })
             .sum();
         Some(sum / self.face_weights[m])
@@ -800,11 +820,17 @@ impl LoadedModel {
     /// change of ḡ for a section displacement uniform over the hat — the Jacobian of
     /// the Galerkin gap, which makes the forces derivable from the strain energy.
     ///
-    /// The pointwise gap is searched once, at the state; the differences evaluate it
-    /// with the minimising flank point and the branches found there frozen
+    /// The pointwise gap is searched once, at the state (or taken from the search of
+    /// the field's last gap check, [`Self::section_search`]); the differences evaluate
+    /// it with the minimising flank point and the branches found there frozen
     /// ([`crate::mesh::gap::GapProbe`]): by the envelope theorem that is the gap's
     /// derivative, and it spares eight searches per quadrature point.
-    fn linearise(&self, setup: &MeshSetup, field: &Cached, node: ToothNode) -> Option<Linear> {
+    fn linearise<'a>(
+        &self,
+        setup: &MeshSetup<'a>,
+        field: &Cached<'a>,
+        node: ToothNode,
+    ) -> Option<Linear> {
         let from_major = setup.tooth_angles(node.tooth).1;
         let mut sum = [0.0; 5];
         for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
@@ -829,21 +855,19 @@ impl LoadedModel {
 
     /// The gap of a node's tooth section at face station z and its derivatives:
     /// [g, ∂g/∂w, ∂g/∂v, ∂g/∂γ, ∂g/∂θ] (see [`Self::linearise`]).
-    fn point_linearisation(
+    fn point_linearisation<'a>(
         &self,
-        setup: &MeshSetup,
-        field: &dyn DisplacementField,
+        setup: &MeshSetup<'a>,
+        field: &Cached<'a>,
         node: ToothNode,
         z: f64,
     ) -> [f64; 5] {
         let (center, from_major) = setup.tooth_angles(node.tooth);
         let r = self.geometry.mid_radius;
         let d = field.at(from_major, z);
-        let probe = setup.contact_gap_probe(
-            &ToothPose::new(center, r, &d),
-            node.flank,
-            self.contact_smoothing,
-        );
+        let probe = self
+            .section_search(setup, field, (node.tooth, node.flank, z))
+            .probe();
         let slope = field.slope(from_major, z);
         let [dw, dv, dg, windup] =
             pose_gradient(center, r, d, slope, GAP_STEPS, &|pose| probe.eval(pose));
@@ -939,6 +963,7 @@ impl LoadedModel {
         h: f64,
     ) -> f64 {
         let (fm, rm) = self.state_field(mid);
+        let fm = Cached::new(fm);
         let (fa, ra) = self.state_field(a);
         let (fb, rb) = self.state_field(b);
         let (sm, sa, sb) = (
