@@ -180,8 +180,10 @@ impl<'a> MeshSetup<'a> {
             }
             let before = best;
             let mid = radius(i);
-            let edge = |far: f64| -> f64 {
-                if fs_point_gap(far).is_finite() {
+            // The neighbour's sample j, or the annulus' edge between it and sample i.
+            let edge = |j: usize| -> f64 {
+                let far = radius(j);
+                if sampled[j].is_finite() {
                     return far;
                 }
                 let (mut inside, mut outside) = (mid, far);
@@ -195,8 +197,8 @@ impl<'a> MeshSetup<'a> {
                 }
                 inside
             };
-            let lo = edge(radius(i.saturating_sub(1)));
-            let hi = edge(radius((i + 1).min(n - 1)));
+            let lo = edge(i.saturating_sub(1));
+            let hi = edge((i + 1).min(n - 1));
             // (Not rounded between local minima: which samples are local minima
             // changes discretely, so a rounding would switch on and off.)
             let (refined, at, bracket) = golden_argmin(&fs_point_gap, lo, hi);

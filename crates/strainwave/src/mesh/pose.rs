@@ -23,7 +23,10 @@ pub struct ToothPose {
     /// Deformed mid-surface point.
     pub root: Point,
     /// Rotation of the tooth axis (counter-clockwise).
-    pub rotation: f64,
+    rotation: f64,
+    /// (sin, cos) of `rotation`, for [`ToothPose::place`] and [`ToothPose::unplace`]
+    /// (a flank search places one pose some fifty times).
+    turn: (f64, f64),
 }
 
 impl ToothPose {
@@ -41,7 +44,13 @@ impl ToothPose {
             root0,
             root,
             rotation: d.rotation,
+            turn: d.rotation.sin_cos(),
         }
+    }
+
+    /// Rotation of the tooth axis (counter-clockwise), rad.
+    pub fn rotation(&self) -> f64 {
+        self.rotation
     }
 
     /// Where a point of the undeformed tooth (polar radius `r`, polar angle `theta`
@@ -49,7 +58,7 @@ impl ToothPose {
     pub fn place(&self, r: f64, theta: f64) -> Point {
         let p0 = [r * theta.cos(), r * theta.sin()];
         let d = [p0[0] - self.root0[0], p0[1] - self.root0[1]];
-        let (s, c) = self.rotation.sin_cos();
+        let (s, c) = self.turn;
         [
             self.root[0] + c * d[0] - s * d[1],
             self.root[1] + s * d[0] + c * d[1],
@@ -59,7 +68,7 @@ impl ToothPose {
     /// The inverse of [`ToothPose::place`]: the undeformed-tooth point that lands on `p`.
     pub fn unplace(&self, p: Point) -> Point {
         let d = [p[0] - self.root[0], p[1] - self.root[1]];
-        let (s, c) = self.rotation.sin_cos();
+        let (s, c) = self.turn;
         [
             self.root0[0] + c * d[0] + s * d[1],
             self.root0[1] - s * d[0] + c * d[1],
@@ -80,7 +89,15 @@ pub fn polar(p: Point) -> (f64, f64) {
 /// Wraps an angle into (−π, π].
 pub fn wrap(a: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
-    let x = (a + PI).rem_euclid(TAU) - PI;
+    let y = a + PI;
+    // rem_euclid is exact, so y itself where it is already in [0, 2π) (the fmod behind
+    // it is slow, and gap angles are nearly always there).
+    let r = if (0.0..TAU).contains(&y) {
+        y
+    } else {
+        y.rem_euclid(TAU)
+    };
+    let x = r - PI;
     if x <= -PI {
         x + TAU
     } else {

@@ -37,7 +37,7 @@ impl FlankScreen {
             return false;
         };
         let moved = (pose.root[0] - root[0]).hypot(pose.root[1] - root[1])
-            + (pose.rotation + pose.center_angle - turn).abs() * self.reach;
+            + (pose.rotation() + pose.center_angle - turn).abs() * self.reach;
         gap.is_finite() && gap - 2.0 * moved >= limit
     }
 
@@ -45,6 +45,6 @@ impl FlankScreen {
         if self.last.len() <= slot {
             self.last.resize(slot + 1, None);
         }
-        self.last[slot] = Some((gap, pose.root, pose.rotation + pose.center_angle));
+        self.last[slot] = Some((gap, pose.root, pose.rotation() + pose.center_angle));
     }
 }
