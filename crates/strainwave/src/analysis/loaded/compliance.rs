@@ -40,10 +40,18 @@ impl LoadedModel {
             }
         }
         self.node_node_compliance(&mut c, nb + nh, nodes, lin, &q);
+        // The bore hats' (cos, sin) factors by harmonic with the hats contiguous, so
+        // that the sums over the harmonics below run for all hats of a row at once
+        // (each still adding its terms in the order of the harmonics).
+        let nk = hat_trig.len();
+        let (tc, ts): (Vec<f64>, Vec<f64>) = (0..=harmonics)
+            .flat_map(|k| hat_trig.iter().map(move |t| t[k]))
+            .unzip();
+        let mut sums = vec![0.0; nk];
         for a in 0..nt {
             let ma = nodes[a].hat;
-            // Tooth node a's weights per bore row and harmonic, then one dot product
-            // per bore node.
+            // Tooth node a's weights per bore row and harmonic, then their sums with
+            // each bore node's harmonic factors.
             let wa: Vec<Vec<(f64, f64)>> = (0..rows)
                 .map(|l| {
                     q[a].iter()
@@ -61,14 +69,19 @@ impl LoadedModel {
                         .collect()
                 })
                 .collect();
-            for h in 0..nh {
-                let sum: f64 = wa[h % rows]
-                    .iter()
-                    .zip(&hat_trig[h / rows])
-                    .map(|(w, t)| w.0 * t.0 + w.1 * t.1)
-                    .sum();
-                c[(nb + nh + a, nb + h)] = sum;
-                c[(nb + h, nb + nh + a)] = sum;
+            // Bore node h = k · rows + l: hat k, row l.
+            for (l, wl) in wa.iter().enumerate() {
+                sums.fill(-0.0);
+                for ((w, cos), sin) in wl.iter().zip(tc.chunks(nk)).zip(ts.chunks(nk)) {
+                    for ((acc, cs), sn) in sums.iter_mut().zip(cos).zip(sin) {
+                        *acc += w.0 * cs + w.1 * sn;
+                    }
+                }
+                for (k, &sum) in sums.iter().enumerate() {
+                    let h = k * rows + l;
+                    c[(nb + nh + a, nb + h)] = sum;
+                    c[(nb + h, nb + nh + a)] = sum;
+                }
             }
         }
         c

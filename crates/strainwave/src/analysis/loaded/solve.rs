@@ -144,7 +144,7 @@ impl LoadedModel {
                 Some((on, c)) if chord && on == nodes => c,
                 _ => self.contact_compliance(&base.compliance, &nodes, &lin, &hat_trig),
             };
-            assembled = Some((nodes.clone(), c.clone()));
+            let assembled_on = nodes.clone();
             // The ring's free unknowns (translation, tilt), then the windup.
             let ring = base.coupling.ncols();
             let mut coupling = Mat::<f64>::zeros(n, ring + 1);
@@ -308,6 +308,8 @@ impl LoadedModel {
                     linearisation_error: err,
                 });
             }
+            // The problem's compliance, for the next round if it is a chord round.
+            assembled = Some((assembled_on, problem.compliance));
             // Unless mixed, the state just checked is the next round's reference.
             if !mixed {
                 carried = Some((field, rim));
