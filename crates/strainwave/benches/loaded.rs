@@ -1,6 +1,7 @@
 //! Cost of one loaded-drive analysis (issue 4) and of a load sweep that reuses the
 //! load-independent model, on paper drive 1 at X_b = 4.34 (see docs/loaded.md for why
-//! not the preset's X_b), and how one analysis grows with the resolution.
+//! not the preset's X_b), how one analysis grows with the resolution, and one solve at
+//! the wedge (the preset's X_b).
 //!
 //! Run: `cargo bench -p strainwave --bench loaded`. Numbers are in docs/performance.md.
 
@@ -80,4 +81,24 @@ fn analyze_resolution(bencher: Bencher, set: &str) {
         let model = LoadedModel::new(divan::black_box(&d)).unwrap();
         model.solve(0.0, 800.0, None).unwrap().driving_torque
     });
+}
+
+/// One cold solve at the wedge: paper-1 at its printed interference, where hundreds of
+/// tooth nodes are in contact, at 800 N·m and the resolution of the profiled
+/// `efficiency` run in docs/performance.md (64 harmonics, 64 bore hats, 6 face hats);
+/// the model is built outside the timing.
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn solve_wedge(bencher: Bencher) {
+    let sets = [
+        "numerics.harmonics=64",
+        "numerics.bore_hats=64",
+        "numerics.face_hats=6",
+    ]
+    .map(String::from);
+    let d = strainwave::presets::find("paper-1")
+        .and_then(|p| p.load(&sets))
+        .expect("paper-1 loads")
+        .drive;
+    let model = LoadedModel::new(&d).unwrap();
+    bencher.bench(|| model.solve(0.0, 800.0, None).unwrap().driving_torque);
 }
