@@ -30,10 +30,9 @@ fn evaluate(extra: &[&str]) -> Efficiency {
 fn input_power_is_output_power_plus_both_losses() {
     // P_in = M_in ω_h with M_in = M_d0 + L_bearing + L_mesh, and each efficiency is the
     // ratio of its means (eqs. 5 and 7). That the mean lossless cam torque M_d0 equals
-    // M_c/|U| (virtual work) is a separate claim: along the drive's rotation the
-    // contact snaps and releases energy, so it does not hold to 2 % on the default
-    // (docs/loaded.md, "Virtual work over the period"; the ignored test in
-    // tests/loaded.rs).
+    // M_c/|U| (virtual work) is a separate claim, which the warm chain of these tests
+    // does not meet (the contact snaps): the next test checks it with the
+    // least-potential rule (docs/loaded.md, "Virtual work over the period").
     let e = evaluate(&[]);
     assert_eq!(
         e.input_torque(),
@@ -55,6 +54,25 @@ fn input_power_is_output_power_plus_both_losses() {
     let n = e.positions.len() as f64;
     let md: f64 = e.positions.iter().map(|p| p.driving_torque).sum::<f64>() / n;
     assert!((md - e.driving_torque).abs() < 1e-12 * md);
+}
+
+#[test]
+fn with_the_least_potential_rule_input_power_is_output_power_plus_both_losses() {
+    // P_in = M_in ω_h, P_out = M_c ω_out: with each position's state of least potential
+    // (`numerics.branch_steps` = 4, the default) the mean lossless cam torque meets
+    // M_c/|U| (measured −0.38 % here; the warm chain of the other tests +3.55 %), so the
+    // input balances the output and the two losses, and without losses η = 1 by
+    // virtual work, not by definition.
+    let e = evaluate(&["numerics.branch_steps=4"]);
+    let balance = e.virtual_work_torque + e.bearing_loss + e.mesh_loss;
+    let rel = e.input_torque() / balance - 1.0;
+    assert!(
+        rel.abs() < 0.02,
+        "input {} against {balance}: {rel:+.4}",
+        e.input_torque()
+    );
+    let lossless = e.virtual_work_torque / e.driving_torque;
+    assert!((lossless - 1.0).abs() < 0.02, "{lossless}");
 }
 
 #[test]
