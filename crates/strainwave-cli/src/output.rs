@@ -42,7 +42,7 @@ pub fn calibrations(input: &Input) -> Vec<(String, String)> {
         input
             .overrides
             .iter()
-            .any(|o| o.split_once('=').is_some_and(|(key, _)| key.trim() == k))
+            .any(|o| strainwave::drive::overrides::key(o) == Some(k))
     };
     let defaults = strainwave::drive::schema::CALIBRATIONS
         .iter()

@@ -65,24 +65,31 @@ fn virtual_work_error(preset: &str, extra: &[&str], positions: usize) -> f64 {
 #[test]
 fn virtual_work_holds_on_average_over_the_generator_angle() {
     for (preset, shift) in [
-        ("paper-1", "gears.shift_circular=4.306"),
-        ("paper-2", "gears.shift_circular=-0.295"),
+        ("paper-1", effective_shift()),
+        ("paper-2", "gears.shift_circular=-0.295".to_string()),
     ] {
-        let err = virtual_work_error(preset, &[shift], 12);
+        let err = virtual_work_error(preset, &[&shift], 12);
         assert!(err.abs() < 0.02, "{preset}: {err:+.4}");
     }
+}
+
+/// The override of the tested drive's effective X_b (4.306, a calibration).
+fn effective_shift() -> String {
+    format!(
+        "gears.shift_circular={}",
+        strainwave::study::figures::EFFECTIVE_SHIFT_CIRCULAR
+    )
 }
 
 /// paper-1 at the tested drive's effective X_b = 4.306 (the calibration of
 /// `study::figures::EFFECTIVE_SHIFT_CIRCULAR`), study resolution.
 fn tested_drive() -> Drive {
     let sets = [
-        "numerics.harmonics=64",
-        "numerics.bore_hats=64",
-        "numerics.face_hats=6",
-        "gears.shift_circular=4.306",
-    ]
-    .map(String::from);
+        "numerics.harmonics=64".to_string(),
+        "numerics.bore_hats=64".to_string(),
+        "numerics.face_hats=6".to_string(),
+        effective_shift(),
+    ];
     presets::find("paper-1").unwrap().load(&sets).unwrap().drive
 }
 

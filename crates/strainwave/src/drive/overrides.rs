@@ -17,6 +17,11 @@ pub fn parse_value(raw: &str) -> toml::Value {
     }
 }
 
+/// The dotted key of a `dotted.key=value` override (trimmed), if it has an `=`.
+pub fn key(assignment: &str) -> Option<&str> {
+    assignment.split_once('=').map(|(k, _)| k.trim())
+}
+
 /// Applies one `dotted.key=value` override to a drive table.
 ///
 /// The key must be one of [`schema::KEYS`]; an unknown key is an error that lists the
@@ -62,6 +67,15 @@ mod tests {
         assert_eq!(parse_value("cos2"), toml::Value::String("cos2".into()));
         assert_eq!(parse_value("\"cup\""), toml::Value::String("cup".into()));
         assert!(parse_value("nan").as_float().is_some_and(f64::is_nan));
+    }
+
+    #[test]
+    fn the_key_of_an_override_is_trimmed() {
+        assert_eq!(
+            key(" mesh.friction_coefficient =0.05"),
+            Some("mesh.friction_coefficient")
+        );
+        assert_eq!(key("no-equals"), None);
     }
 
     #[test]

@@ -6,6 +6,19 @@ use faer::Mat;
 use super::{harmonic_loads, kappa, Linear, LoadedModel, ToothNode};
 
 impl LoadedModel {
+    /// The harmonic loads q^c_{a,k} (cosine, sine; per channel c) of a unit force along
+    /// each tooth node's gap gradient ∇g_a, for k = 0 … the generator's harmonics.
+    pub(super) fn node_harmonic_loads(&self, lin: &[Linear]) -> Vec<Vec<[(f64, f64); 2]>> {
+        let r = self.geometry.mid_radius;
+        lin.iter()
+            .map(|l| {
+                (0..=self.generator.harmonics())
+                    .map(|k| harmonic_loads(k, r, l.angle, l.grad, self.channels))
+                    .collect()
+            })
+            .collect()
+    }
+
     /// The compliance matrix of the balls, bore hats and tooth nodes: the generator's
     /// (balls and hats) bordered by the tooth nodes' rows — node–node through the face
     /// responses of each harmonic plus the wall's torsion, node–hat through the band
@@ -23,16 +36,8 @@ impl LoadedModel {
         let n = nb + nh + nt;
         let r = self.geometry.mid_radius;
         let harmonics = g.harmonics();
-        // Harmonic loads of each tooth node (unit force along ∇g), per channel.
         let ch = self.channels;
-        let q: Vec<Vec<[(f64, f64); 2]>> = lin
-            .iter()
-            .map(|l| {
-                (0..=harmonics)
-                    .map(|k| harmonic_loads(k, r, l.angle, l.grad, ch))
-                    .collect()
-            })
-            .collect();
+        let q = self.node_harmonic_loads(lin);
         let mut c = Mat::<f64>::zeros(n, n);
         for i in 0..nb + nh {
             for j in 0..nb + nh {

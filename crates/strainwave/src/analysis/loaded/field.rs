@@ -204,28 +204,32 @@ impl<'a> LoadedField<'a> {
             (sums != [0.0; 6]).then_some((n, sums))
         })
     }
+
+    /// The Fourier series at (φ, z) from the station's harmonic sums, each harmonic
+    /// added by `add` (its value or its slope along φ).
+    fn series(
+        &self,
+        phi: f64,
+        z: f64,
+        add: fn(&mut [f64; 4], usize, HarmonicSums, (f64, f64)),
+    ) -> MidSurface {
+        let mut acc = [0.0; 4];
+        let mut trig = HarmonicTrig::new(phi);
+        for &(n, sums) in self.sums(z).iter() {
+            add(&mut acc, n, sums, trig.at(n));
+        }
+        mid_surface(acc, self.model.geometry.mid_radius)
+    }
 }
 
 impl DisplacementField for LoadedField<'_> {
     /// Bore and tooth loads summed per harmonic, then one harmonic term each.
     fn at(&self, phi: f64, z: f64) -> MidSurface {
-        let r = self.model.geometry.mid_radius;
-        let mut acc = [0.0; 4];
-        let mut trig = HarmonicTrig::new(phi);
-        for &(n, sums) in self.sums(z).iter() {
-            add_harmonic_sums(&mut acc, n, sums, trig.at(n));
-        }
-        mid_surface(acc, r)
+        self.series(phi, z, add_harmonic_sums)
     }
 
     /// In closed form, harmonic by harmonic.
     fn slope(&self, phi: f64, z: f64) -> MidSurface {
-        let r = self.model.geometry.mid_radius;
-        let mut acc = [0.0; 4];
-        let mut trig = HarmonicTrig::new(phi);
-        for &(n, sums) in self.sums(z).iter() {
-            add_harmonic_slope(&mut acc, n, sums, trig.at(n));
-        }
-        mid_surface(acc, r)
+        self.series(phi, z, add_harmonic_slope)
     }
 }

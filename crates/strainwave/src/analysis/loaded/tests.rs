@@ -307,16 +307,8 @@ fn node_node_compliance_is_the_pairwise_sum() {
             pull: [0.0; 4],
         })
         .collect();
-    let harmonics = model.generator.harmonics();
     let ch = model.channels;
-    let q: Vec<Vec<[(f64, f64); 2]>> = lin
-        .iter()
-        .map(|l| {
-            (0..=harmonics)
-                .map(|k| harmonic_loads(k, r, l.angle, l.grad, ch))
-                .collect()
-        })
-        .collect();
+    let q = model.node_harmonic_loads(&lin);
     let mut c = faer::Mat::<f64>::zeros(nodes.len(), nodes.len());
     model.node_node_compliance(&mut c, 0, &nodes, &lin, &q);
     for a in 0..nodes.len() {
