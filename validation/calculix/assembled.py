@@ -108,7 +108,11 @@ ZB = 15.0  # ball plane
 BW = 24.0  # bearing width
 Z0_RING, Z1_RING = ZB - BW / 2, ZB + BW / 2  # 3, 27
 N_BALLS = 24
-K_SI = 1.115e10  # N/m^1.5, two Hertz contacts in series
+# The bearing's groove ratios of the check, pinned in the Rust calls: K_SI below is
+# the Hertz constant they give (the presets now hold the calibrated 0.51 / 0.51 of
+# docs/calibration.md, a fit of the efficiency, not of the elasticity this checks).
+GROOVES = (0.515, 0.525)  # inner, outer: r/D_w
+K_SI = 1.115e10  # N/m^1.5, two Hertz contacts in series, at GROOVES
 K_BALL = K_SI * 1e-3 ** 1.5  # N/mm^1.5
 PATCH_DZ = 2.0  # the ball patch: z_b +- 2 mm
 PATCH_DPHI = 2.5  # and theta_j +- 2.5 deg
@@ -200,11 +204,14 @@ class Rust:
 
 
 def run_rust(exe: str, model: str, cage: float = 0.0, extra: tuple[str, ...] = ()) -> Rust:
-    # The FE cup's length and ball plane, whatever the model's defaults (the default
-    # length is a calibration that may move).
+    # The FE cup's length and ball plane and the bearing's grooves, whatever the
+    # model's defaults (the default length and the presets' grooves are calibrations
+    # that may move).
     args = [exe, "deform", "--preset", "paper-1", "--set", "flexspline.teeth_rule=none",
             "--set", f"flexspline.model={model}",
             "--set", f"flexspline.length_mm={L}", "--set", f"flexspline.bearing_position_mm={ZB}",
+            "--set", f"bearing.groove_ratio_inner={GROOVES[0]}",
+            "--set", f"bearing.groove_ratio_outer={GROOVES[1]}",
             "--step-deg", "1", "--json"]
     for e in extra:
         args += ["--set", e]
@@ -1104,7 +1111,7 @@ PATCH_STUDY = {"small": (1.0, 1.25), "large": (4.0, 5.0), "tiny": (0.5, 0.625)}
 
 READOUT_NAME = {"patch": "patch-mean readout", "section": "section readout",
                 "section-load": "force over the section"}
-D_BALL, F_OUTER = 11.112, 0.525  # paper-1: ball diameter (mm), outer groove radius / D_w
+D_BALL, F_OUTER = 11.112, GROOVES[1]  # paper-1: ball diameter (mm), outer groove radius / D_w
 
 
 def hertz_semi_axes(p: float) -> tuple[float, float]:
