@@ -303,6 +303,20 @@ mod tests {
     }
 
     #[test]
+    fn the_held_interference_gives_back_the_effective_shift_on_drive_1() {
+        // Figure 5's first curve is drive 1 as tested (w_0/m = 0.9): re-choosing X_b for
+        // the held interference must return the calibrated 4.306, and that interference
+        // is a tenth of the nominal one.
+        let f = paper_figures(Resolution::Quick).unwrap().remove(3);
+        assert_eq!(f.id, "fig5");
+        let held = f.study.hold_interference.unwrap();
+        assert!(held > 0.0 && held < 0.05e-3, "{held}");
+        let (d, inter) = f.study.drive(&f.study.points()[0]).unwrap();
+        assert!((d.gears.shift_circular - EFFECTIVE_SHIFT_CIRCULAR).abs() < 1e-6);
+        assert!((inter - held).abs() < 1e-9, "{inter} {held}");
+    }
+
+    #[test]
     fn figure_8_moves_the_tip_with_the_shift() {
         // d_a = 164.3 + 2 m ΔX_g with m = 0.8 mm.
         for res in [Resolution::Study, Resolution::Quick] {
