@@ -127,9 +127,13 @@ fn a_warm_started_load_curve_agrees_with_cold_points() {
     };
     assert_eq!(study.curves(), [vec![0, 1]]);
     let points = study.points();
-    let mut order = Vec::new();
-    let curve = study.evaluate_curve(&points, |r| order.push(r.point.values[0].clone()));
-    assert_eq!(order, ["400", "800"], "ascending torque");
+    let finished = std::sync::Mutex::new(Vec::new());
+    let curve = study.evaluate_curve(&points, |r| {
+        finished.lock().unwrap().push(r.point.values[0].clone())
+    });
+    let mut finished = finished.into_inner().unwrap();
+    finished.sort();
+    assert_eq!(finished, ["400", "800"], "`done` once per point");
     for (row, point) in curve.iter().zip(&points) {
         assert_eq!(&row.point, point);
         let warm = row.result.as_ref().unwrap();

@@ -131,15 +131,52 @@ pub fn lattice(n: usize, (ball, tooth): (f64, f64)) -> Vec<f64> {
 }
 
 /// Solves the drive at the lattice positions and evaluates the efficiencies.
-/// `progress` is called after each position.
+/// `progress` is called after each position. Returns the efficiency and the first
+/// position's state (a warm start for the next torque of a sweep).
+///
+/// The first position is solved from `start`, each next one warm from the one
+/// before ([`first_position`], [`evaluate_from`]); the friction states, which
+/// nothing else starts from, are solved in parallel with that chain (rayon), so the
+/// result is the same whatever the number of threads.
 pub fn evaluate(
     model: &LoadedModel,
     torque: f64,
     start: Option<&LoadedState>,
-    mut progress: impl FnMut(usize, usize),
+    progress: impl FnMut(usize, usize),
 ) -> Result<(Efficiency, LoadedState)> {
+    let first = first_position(model, torque, start)?;
+    let eff = evaluate_from(model, torque, &first, progress)?;
+    Ok((eff, first))
+}
+
+/// The state at the first lattice position under `torque`, solved from `start`: what
+/// [`evaluate_from`] continues from, and the warm start of the next torque.
+pub fn first_position(
+    model: &LoadedModel,
+    torque: f64,
+    start: Option<&LoadedState>,
+) -> Result<LoadedState> {
+    let per = periods(model);
+    let psi = lattice(positions(model), per)[0];
+    position_state(model, psi, torque, start, per.1)
+}
+
+/// The number of generator positions of `model`'s lattice (at least 2).
+fn positions(model: &LoadedModel) -> usize {
+    model.drive.numerics.generator_positions.max(2) as usize
+}
+
+/// [`evaluate`] from the first position's state (from [`first_position`] under the
+/// same torque): the other positions in a chain, each warm from the one before, and
+/// at each the friction state a turn Δψ on, solved in parallel with the chain.
+pub fn evaluate_from(
+    model: &LoadedModel,
+    torque: f64,
+    first: &LoadedState,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<Efficiency> {
     let d = &model.drive;
-    let n = d.numerics.generator_positions.max(2) as usize;
+    let n = positions(model);
     let per = periods(model);
     let psis = lattice(n, per);
     let dpsi = per.1 / 8.0;
@@ -147,35 +184,52 @@ pub fn evaluate(
     let out_rate = 1.0 / u;
     let g = &model.generator;
     let rolling = rolling::Rolling::new(d, g.outer_race_radius);
+    // Each position's friction work once its two states are solved.
+    let friction_at = |s0: &LoadedState| -> Result<f64> {
+        let s1 = solve_warm_or_cold(model, s0.psi + dpsi, torque, Some(s0))?;
+        Ok(mesh::friction_work(model, s0, &s1))
+    };
+    let mut states: Vec<LoadedState> = Vec::with_capacity(n);
+    let mut frictions: Vec<Option<Result<f64>>> = (0..n).map(|_| None).collect();
+    let chain = rayon::in_place_scope(|scope| -> Result<()> {
+        let mut slots = frictions.iter_mut();
+        let mut prev = first.clone();
+        for (i, &psi) in psis.iter().enumerate() {
+            let s0 = if i == 0 {
+                prev.clone()
+            } else {
+                position_state(model, psi, torque, Some(&prev), per.1)?
+            };
+            let slot = slots.next().expect("one slot per position");
+            let own = s0.clone();
+            scope.spawn(move |_| *slot = Some(friction_at(&own)));
+            prev = s0.clone();
+            states.push(s0);
+            progress(i + 1, n);
+        }
+        Ok(())
+    });
+    chain?;
     let mut positions = Vec::with_capacity(n);
-    let mut prev: Option<LoadedState> = start.cloned();
-    let mut first: Option<LoadedState> = None;
-    for (i, &psi) in psis.iter().enumerate() {
-        let s0 = position_state(model, psi, torque, prev.as_ref(), per.1)?;
-        let s1 = solve_warm_or_cold(model, psi + dpsi, torque, Some(&s0))?;
-        let friction = mesh::friction_work(model, &s0, &s1);
+    for (s0, friction) in states.iter().zip(frictions) {
+        let friction = friction.expect("every spawned friction state has run")?;
         let useful = torque * out_rate * dpsi;
         let bearing_loss = rolling.loss_moment(&s0.ball_loads);
         positions.push(Position {
-            psi,
+            psi: s0.psi,
             driving_torque: s0.driving_torque,
             bearing_loss,
             mesh_loss: friction / dpsi,
             eta_generator: rolling::generator_efficiency(s0.driving_torque, bearing_loss),
             eta_mesh: mesh::mesh_efficiency(useful, friction),
         });
-        if first.is_none() {
-            first = Some(s0.clone());
-        }
-        prev = Some(s0);
-        progress(i + 1, n);
     }
     let mean = |f: &dyn Fn(&Position) -> f64| positions.iter().map(f).sum::<f64>() / n as f64;
     let driving_torque = mean(&|p| p.driving_torque);
     let bearing_loss = mean(&|p| p.bearing_loss);
     let mesh_loss = mean(&|p| p.mesh_loss);
     let useful = torque * out_rate;
-    let eff = Efficiency {
+    Ok(Efficiency {
         torque,
         driving_torque,
         virtual_work_torque: torque * out_rate,
@@ -185,16 +239,7 @@ pub fn evaluate(
         eta_mesh: mesh::mesh_efficiency(useful, mesh_loss),
         positions,
         periods: per,
-    };
-    // The first position's state: a warm start for the next torque of a sweep.
-    match first {
-        Some(f) => Ok((eff, f)),
-        None => Err(crate::Error::invalid(
-            "numerics.generator_positions",
-            n as f64,
-            "must be at least 2",
-        )),
-    }
+    })
 }
 
 /// The state taken at generator position ψ: with `numerics.branch_steps` = k > 0, the

@@ -228,11 +228,15 @@ impl Study {
     /// Evaluates a load curve — points that differ only in the output torque, as
     /// grouped by [`Self::curves`] — and returns its rows in the given order. The
     /// drive, the interference calibration and the elastic model come from the first
-    /// point and serve every torque; the torques are solved in ascending order, each
-    /// warm-started from the previous solved torque. A point that cannot be evaluated
-    /// (bad drive, no convergence) carries the error text; the next torque then starts
-    /// from the last solved one. `done` is called after each point.
-    pub fn evaluate_curve(&self, points: &[Point], mut done: impl FnMut(&Row)) -> Vec<Row> {
+    /// point and serve every torque. The torques are taken in ascending order: each
+    /// torque's first generator position is solved warm from the previous torque's
+    /// first position ([`efficiency::first_position`]), and the rest of each torque's
+    /// positions ([`efficiency::evaluate_from`]) run in parallel with the next torques
+    /// (rayon), so the rows are the same whatever the number of threads. A point that
+    /// cannot be evaluated (bad drive, no convergence) carries the error text; the
+    /// next torque starts from the last torque whose first position converged. `done`
+    /// is called after each point, in the order they finish.
+    pub fn evaluate_curve(&self, points: &[Point], done: impl Fn(&Row) + Sync) -> Vec<Row> {
         let failed = |point: &Point, why: String| Row {
             point: point.clone(),
             shift_circular: f64::NAN,
@@ -249,7 +253,7 @@ impl Study {
             Ok(b) => b,
             Err(e) => {
                 let rows: Vec<Row> = points.iter().map(|p| failed(p, e.to_string())).collect();
-                rows.iter().for_each(&mut done);
+                rows.iter().for_each(&done);
                 return rows;
             }
         };
@@ -263,19 +267,7 @@ impl Study {
         let mut order: Vec<usize> = (0..points.len()).collect();
         let key = |i: &usize| torques[*i].as_ref().map_or(f64::INFINITY, |t| *t);
         order.sort_by(|a, b| key(a).total_cmp(&key(b)));
-        let mut rows: Vec<Option<Row>> = vec![None; points.len()];
-        let mut start = None;
-        for i in order {
-            let result = match &torques[i] {
-                Err(e) => Err(e.to_string()),
-                Ok(t) => match efficiency::evaluate(&model, *t, start.as_ref(), |_, _| {}) {
-                    Ok((eff, state)) => {
-                        start = Some(state);
-                        Ok(eff)
-                    }
-                    Err(e) => Err(e.to_string()),
-                },
-            };
+        let row = |i: usize, result: std::result::Result<Efficiency, String>| {
             let row = Row {
                 point: points[i].clone(),
                 shift_circular: model.drive.gears.shift_circular,
@@ -283,8 +275,34 @@ impl Study {
                 result,
             };
             done(&row);
-            rows[i] = Some(row);
-        }
+            row
+        };
+        let mut rows: Vec<Option<Row>> = vec![None; points.len()];
+        let (model, row) = (&model, &row);
+        rayon::in_place_scope(|scope| {
+            let mut start: Option<crate::analysis::loaded::LoadedState> = None;
+            let mut slots: Vec<(usize, &mut Option<Row>)> = rows.iter_mut().enumerate().collect();
+            slots.sort_by_key(|(i, _)| order.iter().position(|j| j == i));
+            for (i, slot) in slots {
+                let t = match &torques[i] {
+                    Err(e) => {
+                        *slot = Some(row(i, Err(e.to_string())));
+                        continue;
+                    }
+                    Ok(t) => *t,
+                };
+                match efficiency::first_position(model, t, start.as_ref()) {
+                    Err(e) => *slot = Some(row(i, Err(e.to_string()))),
+                    Ok(s0) => {
+                        start = Some(s0.clone());
+                        scope.spawn(move |_| {
+                            let result = efficiency::evaluate_from(model, t, &s0, |_, _| {});
+                            *slot = Some(row(i, result.map_err(|e| e.to_string())));
+                        });
+                    }
+                }
+            }
+        });
         rows.into_iter().flatten().collect()
     }
 }
