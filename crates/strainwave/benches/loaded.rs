@@ -1,7 +1,8 @@
 //! Cost of one loaded-drive analysis (issue 4) and of a load sweep that reuses the
 //! load-independent model, on paper drive 1 at X_b = 4.34 (see docs/loaded.md for why
 //! not the preset's X_b), how one analysis grows with the resolution, and one solve at
-//! the wedge (the preset's X_b).
+//! the wedge (the preset's X_b), a further load step, and one period-mean efficiency
+//! at the study resolution.
 //!
 //! Run: `cargo bench -p strainwave --bench loaded`. Numbers are in docs/performance.md.
 
@@ -101,4 +102,41 @@ fn solve_wedge(bencher: Bencher) {
         .drive;
     let model = LoadedModel::new(&d).unwrap();
     bencher.bench(|| model.solve(0.0, 800.0, None).unwrap().driving_torque);
+}
+
+/// A further load step on the same drive: 800 N·m warm-started from the state at
+/// 720 N·m (solved outside the timing), as a load curve takes it.
+#[divan::bench(sample_count = 10, sample_size = 1)]
+fn load_step(bencher: Bencher) {
+    let model = LoadedModel::new(&drive(&[])).unwrap();
+    let before = model.solve(0.0, 720.0, None).unwrap();
+    bencher.bench(|| {
+        model
+            .solve(0.0, 800.0, Some(divan::black_box(&before)))
+            .unwrap()
+            .driving_torque
+    });
+}
+
+/// One period-mean efficiency (eqs. 1–9 over the lattice of generator positions) as
+/// `reproduce` takes it for figure 2's calibrated curve: drive 1 at the effective
+/// X_b = 4.306, 800 N·m, the study resolution (six positions, each warm from the
+/// last); the model is built outside the timing. The friction states run on the
+/// global rayon pool (one thread per core).
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn period_mean_efficiency(bencher: Bencher) {
+    use strainwave::study::figures::{Resolution, EFFECTIVE_SHIFT_CIRCULAR};
+    let mut sets = Resolution::Study.overrides();
+    sets.push(format!("gears.shift_circular={EFFECTIVE_SHIFT_CIRCULAR}"));
+    let d = strainwave::presets::find("paper-1")
+        .and_then(|p| p.load(&sets))
+        .expect("paper-1 loads")
+        .drive;
+    let model = LoadedModel::new(&d).unwrap();
+    bencher.bench(|| {
+        strainwave::efficiency::evaluate(&model, 800.0, None, |_, _| {})
+            .unwrap()
+            .0
+            .eta_generator
+    });
 }

@@ -22,13 +22,16 @@ impl LoadedModel {
     /// The compliance matrix of the balls, bore hats and tooth nodes: the generator's
     /// (balls and hats) bordered by the tooth nodes' rows — node–node through the face
     /// responses of each harmonic plus the wall's torsion, node–hat through the band
-    /// responses — for unit forces along each node's gap gradient.
+    /// responses — for unit forces along each node's gap gradient. Every entry is
+    /// written, so `reuse` (a finished round's matrix of the same size, if any) saves
+    /// the allocation and its zeroing.
     pub(super) fn contact_compliance(
         &self,
         base: &Mat<f64>,
         nodes: &[ToothNode],
         lin: &[Linear],
         hat_trig: &[Vec<(f64, f64)>],
+        reuse: Option<Mat<f64>>,
     ) -> Mat<f64> {
         let g = &self.generator;
         let (nb, nh, rows) = (g.balls, g.hat_nodes(), g.rows);
@@ -38,57 +41,73 @@ impl LoadedModel {
         let harmonics = g.harmonics();
         let ch = self.channels;
         let q = self.node_harmonic_loads(lin);
-        let mut c = Mat::<f64>::zeros(n, n);
-        for i in 0..nb + nh {
-            for j in 0..nb + nh {
-                c[(i, j)] = base[(i, j)];
-            }
-        }
+        let mut c = match reuse {
+            Some(m) if m.nrows() == n && m.ncols() == n => m,
+            _ => Mat::<f64>::zeros(n, n),
+        };
+        c.submatrix_mut(0, 0, nb + nh, nb + nh)
+            .copy_from(base.submatrix(0, 0, nb + nh, nb + nh));
         self.node_node_compliance(&mut c, nb + nh, nodes, lin, &q);
-        // The bore hats' (cos, sin) factors by harmonic with the hats contiguous, so
-        // that the sums over the harmonics below run for all hats of a row at once
-        // (each still adding its terms in the order of the harmonics).
+        // The tooth–bore block: for tooth node a on face hat m_a and bore node
+        // h = k · rows + l (hat k, row l),
+        // C_ah = Σ_n (w^c_{a,l,n} cos_{k,n} + w^s_{a,l,n} sin_{k,n}), with
+        // w_{a,l,n} = κ_n Σ_c q^c_{a,n} B_n[c](l, m_a) the node's harmonic loads
+        // weighted by the band responses of row l on its hat, and (cos, sin)_{k,n} the
+        // bore hat's harmonic factors: one matrix product over the stacked index
+        // (n, cos/sin), (nk × 2(N+1)) · (2(N+1) × nt·rows).
         let nk = hat_trig.len();
-        let (tc, ts): (Vec<f64>, Vec<f64>) = (0..=harmonics)
-            .flat_map(|k| hat_trig.iter().map(move |t| t[k]))
-            .unzip();
-        let mut sums = vec![0.0; nk];
+        let width = 2 * (harmonics + 1);
+        let factors = Mat::<f64>::from_fn(nk, width, |k, col| {
+            let t = hat_trig[k][col / 2];
+            if col % 2 == 0 {
+                t.0
+            } else {
+                t.1
+            }
+        });
+        let mut weights = Mat::<f64>::zeros(width, nt * rows);
         for a in 0..nt {
             let ma = nodes[a].hat;
-            // Tooth node a's weights per bore row and harmonic, then their sums with
-            // each bore node's harmonic factors.
-            let wa: Vec<Vec<(f64, f64)>> = (0..rows)
-                .map(|l| {
-                    q[a].iter()
-                        .enumerate()
-                        .map(|(k, qa)| {
-                            let scale = kappa(k, r);
-                            qa[..ch].iter().zip(&self.band_on_face[k]).fold(
-                                (0.0, 0.0),
-                                |acc, (q, bof)| {
-                                    let w = bof[l][ma] * scale;
-                                    (acc.0 + q.0 * w, acc.1 + q.1 * w)
-                                },
-                            )
-                        })
-                        .collect()
-                })
-                .collect();
-            // Bore node h = k · rows + l: hat k, row l.
-            for (l, wl) in wa.iter().enumerate() {
-                sums.fill(-0.0);
-                for ((w, cos), sin) in wl.iter().zip(tc.chunks(nk)).zip(ts.chunks(nk)) {
-                    for ((acc, cs), sn) in sums.iter_mut().zip(cos).zip(sin) {
-                        *acc += w.0 * cs + w.1 * sn;
-                    }
-                }
-                for (k, &sum) in sums.iter().enumerate() {
-                    let h = k * rows + l;
-                    c[(nb + nh + a, nb + h)] = sum;
-                    c[(nb + h, nb + nh + a)] = sum;
+            for l in 0..rows {
+                let column = weights.col_as_slice_mut(a * rows + l);
+                for (k, qa) in q[a].iter().enumerate() {
+                    let scale = kappa(k, r);
+                    let w = qa[..ch].iter().zip(&self.band_on_face[k]).fold(
+                        (0.0, 0.0),
+                        |acc, (q, bof)| {
+                            let w = bof[l][ma] * scale;
+                            (acc.0 + q.0 * w, acc.1 + q.1 * w)
+                        },
+                    );
+                    column[2 * k] = w.0;
+                    column[2 * k + 1] = w.1;
                 }
             }
         }
+        let mut sums = Mat::<f64>::zeros(nk, nt * rows);
+        faer::linalg::matmul::matmul(
+            sums.as_mut(),
+            faer::Accum::Replace,
+            factors.as_ref(),
+            weights.as_ref(),
+            1.0,
+            faer::Par::Seq,
+        );
+        let mut block = Mat::<f64>::zeros(nh, nt);
+        for a in 0..nt {
+            let column = block.col_as_slice_mut(a);
+            for l in 0..rows {
+                for (k, &sum) in sums.col_as_slice(a * rows + l).iter().enumerate() {
+                    column[k * rows + l] = sum;
+                }
+            }
+        }
+        // The balls touch the teeth only through the bore: no direct term.
+        c.submatrix_mut(0, nb + nh, nb, nt).fill(0.0);
+        c.submatrix_mut(nb + nh, 0, nt, nb).fill(0.0);
+        c.submatrix_mut(nb, nb + nh, nh, nt).copy_from(&block);
+        c.submatrix_mut(nb + nh, nb, nt, nh)
+            .copy_from(block.transpose());
         c
     }
 
@@ -156,11 +175,23 @@ impl LoadedModel {
                     1.0,
                     Par::Seq,
                 );
+                // Entry (a, b) and its mirror, written a column at a time (the matrix
+                // is column-major). On one hat the block's own two triangles differ by
+                // rounding; both entries take its lower one.
+                let entry = |i: usize, j: usize| {
+                    let (i, j) = if ma == mb && i < j { (j, i) } else { (i, j) };
+                    block[(i, j)] + self.torsion * lin[ga[i]].windup * lin[gb[j]].windup
+                };
+                for (j, &b) in gb.iter().enumerate() {
+                    let column = c.col_as_slice_mut(offset + b);
+                    for (i, &a) in ga.iter().enumerate() {
+                        column[offset + a] = entry(i, j);
+                    }
+                }
                 for (i, &a) in ga.iter().enumerate() {
+                    let column = c.col_as_slice_mut(offset + a);
                     for (j, &b) in gb.iter().enumerate() {
-                        let v = block[(i, j)] + self.torsion * lin[a].windup * lin[b].windup;
-                        c[(offset + a, offset + b)] = v;
-                        c[(offset + b, offset + a)] = v;
+                        column[offset + b] = entry(i, j);
                     }
                 }
             }

@@ -139,10 +139,17 @@ impl LoadedModel {
             let n = nb + nh + nt;
 
             // The compliance of the contact nodes depends on the force directions only:
-            // in chord rounds on an unchanged node set it is the last round's.
+            // in chord rounds on an unchanged node set it is the last round's (and
+            // otherwise it is written over the last round's storage).
             let c = match assembled.take() {
                 Some((on, c)) if chord && on == nodes => c,
-                _ => self.contact_compliance(&base.compliance, &nodes, &lin, &hat_trig),
+                last => self.contact_compliance(
+                    &base.compliance,
+                    &nodes,
+                    &lin,
+                    &hat_trig,
+                    last.map(|(_, c)| c),
+                ),
             };
             let assembled_on = nodes.clone();
             // The ring's free unknowns (translation, tilt), then the windup.

@@ -265,11 +265,9 @@ fn the_flank_screen_changes_nothing() {
     }
 }
 
-/// The GEMM assembly of the node–node compliance is the pairwise sum it replaced,
-/// C_ab = Σ_k κ_k Σ_{c,c'} (q^c_a,k · q^c'_b,k) G_k[c,c'](m_a, m_b) + c_θ ∂_θg_a ∂_θg_b,
-/// on both load channels and for nodes on the same and on different face hats.
-#[test]
-fn node_node_compliance_is_the_pairwise_sum() {
+/// A model at reduced resolution (both load channels) and five tooth nodes on the
+/// same and on different face hats, with made-up force directions.
+fn compliance_fixture() -> (LoadedModel, Vec<ToothNode>, Vec<Linear>) {
     let d = crate::presets::find("paper-1")
         .unwrap()
         .load(&[
@@ -283,7 +281,6 @@ fn node_node_compliance_is_the_pairwise_sum() {
         model.channels, 2,
         "the shell of revolution has both channels"
     );
-    let r = model.geometry.mid_radius;
     let nz = model.face_nodes.len();
     let nodes: Vec<ToothNode> = [(3, 0), (3, nz - 1), (40, 2), (77, 2), (120, nz / 2)]
         .iter()
@@ -307,6 +304,17 @@ fn node_node_compliance_is_the_pairwise_sum() {
             pull: [0.0; 4],
         })
         .collect();
+    (model, nodes, lin)
+}
+
+/// The GEMM assembly of the node–node compliance is the pairwise sum it replaced,
+/// C_ab = Σ_k κ_k Σ_{c,c'} (q^c_a,k · q^c'_b,k) G_k[c,c'](m_a, m_b) + c_θ ∂_θg_a ∂_θg_b,
+/// on both load channels and for nodes on the same and on different face hats.
+#[test]
+fn node_node_compliance_is_the_pairwise_sum() {
+    let (model, nodes, lin) = compliance_fixture();
+    let r = model.geometry.mid_radius;
+    let nz = model.face_nodes.len();
     let ch = model.channels;
     let q = model.node_harmonic_loads(&lin);
     let mut c = faer::Mat::<f64>::zeros(nodes.len(), nodes.len());
@@ -330,6 +338,60 @@ fn node_node_compliance_is_the_pairwise_sum() {
                 err <= 1e-12 * sum.abs().max(c[(0, 0)].abs()),
                 "({a}, {b}): {} vs {sum}",
                 c[(a, b)]
+            );
+        }
+    }
+}
+
+/// The matrix-product assembly of the tooth–bore block of the contact compliance is
+/// the harmonic sum C_ah = Σ_n κ_n Σ_c B_n[c](l, m_a) (q^c_{a,n} · (cos, sin)_{k,n})
+/// for bore node h = k · rows + l, on both sides of the diagonal; the balls' and
+/// hats' block is the generator's; and a reused storage gives the same matrix.
+#[test]
+fn tooth_bore_compliance_is_the_harmonic_sum() {
+    let (model, nodes, lin) = compliance_fixture();
+    let g = &model.generator;
+    let (nb, nh, rows) = (g.balls, g.hat_nodes(), g.rows);
+    let r = model.geometry.mid_radius;
+    let base = g
+        .problem_with_hats(model.cam_amplitude, 0.0, 0.0)
+        .compliance;
+    let trig = model.hat_trig_at(0.0);
+    let c = model.contact_compliance(&base, &nodes, &lin, &trig, None);
+    let q = model.node_harmonic_loads(&lin);
+    let scale = c[(nb + nh, nb + nh)].abs();
+    for (a, node) in nodes.iter().enumerate() {
+        for h in 0..nh {
+            let (k, l) = (h / rows, h % rows);
+            let mut sum = 0.0;
+            for (n, qn) in q[a].iter().enumerate() {
+                for (cc, qc) in qn[..model.channels].iter().enumerate() {
+                    let w = model.band_on_face[n][cc][l][node.hat] * kappa(n, r);
+                    sum += w * (qc.0 * trig[k][n].0 + qc.1 * trig[k][n].1);
+                }
+            }
+            for v in [c[(nb + nh + a, nb + h)], c[(nb + h, nb + nh + a)]] {
+                assert!(
+                    (v - sum).abs() <= 1e-12 * scale,
+                    "node {a}, bore node {h}: {v} vs {sum}"
+                );
+            }
+        }
+    }
+    for i in 0..nb + nh {
+        for j in 0..nb + nh {
+            assert_eq!(c[(i, j)], base[(i, j)]);
+        }
+    }
+    let filled = faer::Mat::<f64>::from_fn(c.nrows(), c.ncols(), |_, _| f64::NAN);
+    let again = model.contact_compliance(&base, &nodes, &lin, &trig, Some(filled));
+    for i in 0..c.nrows() {
+        for j in 0..c.ncols() {
+            assert!(
+                again[(i, j)] == c[(i, j)],
+                "({i}, {j}) of a reused storage: {} vs {}",
+                again[(i, j)],
+                c[(i, j)]
             );
         }
     }
