@@ -35,6 +35,7 @@
 //! the tooth height and s_m/p_m the tooth's share of the pitch at mid-height, and not to
 //! its circumferential bending or hoop stiffness (D and the n = 0 hoop term use h_0).
 
+use rayon::prelude::*;
 use std::sync::Arc;
 
 use super::axisymmetric::{AxisymmetricShell, TubeBending};
@@ -470,19 +471,23 @@ impl FlexsplineResponse {
             }
             FlexsplineModel::Revolution => {
                 let m = Arc::new(meridian(drive, geometry)?);
-                for n in 0..=harmonics {
-                    if n == 1 && f.kind == FlexsplineKind::Pipe {
-                        // A pipe has no support against n = 1: it is held by the teeth.
-                        systems.push(System::Local(0.0));
-                        continue;
-                    }
-                    let holds = revolution_holds(drive, &m, n);
-                    systems.push(System::Revolution(Box::new(RevolutionHarmonic::new(
-                        n,
-                        Arc::clone(&m),
-                        &holds,
-                    )?)));
-                }
+                // Each harmonic's shell is its own system: built in parallel (rayon),
+                // in order.
+                systems = (0..=harmonics)
+                    .into_par_iter()
+                    .map(|n| {
+                        if n == 1 && f.kind == FlexsplineKind::Pipe {
+                            // A pipe has no support against n = 1: it is held by the teeth.
+                            return Ok(System::Local(0.0));
+                        }
+                        let holds = revolution_holds(drive, &m, n);
+                        Ok(System::Revolution(Box::new(RevolutionHarmonic::new(
+                            n,
+                            Arc::clone(&m),
+                            &holds,
+                        )?)))
+                    })
+                    .collect::<Result<_>>()?;
             }
             FlexsplineModel::SemiMomentless => {
                 let mut segments = vec![ShellSegment {
@@ -546,6 +551,7 @@ impl FlexsplineResponse {
             face_width: b,
         };
         out.responses = (0..=harmonics)
+            .into_par_iter()
             .map(|n| out.rows.iter().map(|row| out.solve(n, &row.load)).collect())
             .collect::<Result<_>>()?;
         Ok(out)

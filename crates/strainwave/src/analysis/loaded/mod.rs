@@ -68,6 +68,7 @@ use std::borrow::Cow;
 use std::f64::consts::{PI, TAU};
 
 use faer::Mat;
+use rayon::prelude::*;
 
 use super::anderson::Anderson;
 use super::complementarity::{Law, Problem, Solution};
@@ -571,10 +572,10 @@ impl LoadedModel {
         };
         let channels = if fs.folds_tangential() { 1 } else { 2 };
         let radius = fs.radius;
-        let mut face_responses = Vec::with_capacity(harmonics + 1);
-        let mut face_influence = Vec::with_capacity(harmonics + 1);
-        let mut band_on_face = Vec::with_capacity(harmonics + 1);
-        for n in 0..=harmonics {
+        // Each harmonic's face responses, influences and band responses on the face
+        // hats are its own: computed in parallel (rayon), in order.
+        type PerHarmonic = (Vec<Vec<Response>>, Vec<Vec<f64>>, Vec<Vec<Vec<f64>>>);
+        let per_harmonic = |n: usize| -> Result<PerHarmonic> {
             let resp: Vec<Vec<Response>> = CHANNELS[..channels]
                 .iter()
                 .map(|&c| (0..nz).map(|m| fs.solve_channel(n, &hat(m), c)).collect())
@@ -608,21 +609,30 @@ impl LoadedModel {
                         .collect()
                 })
                 .collect();
-            band_on_face.push(
-                (0..channels)
-                    .map(|c| {
-                        (0..fs.rows.len())
-                            .map(|l| {
-                                (0..nz)
-                                    .map(|m| mean(m, &|z| conjugate(fs.row_amplitudes(n, l, z), c)))
-                                    .collect()
-                            })
-                            .collect()
-                    })
-                    .collect(),
-            );
+            let band = (0..channels)
+                .map(|c| {
+                    (0..fs.rows.len())
+                        .map(|l| {
+                            (0..nz)
+                                .map(|m| mean(m, &|z| conjugate(fs.row_amplitudes(n, l, z), c)))
+                                .collect()
+                        })
+                        .collect()
+                })
+                .collect();
+            Ok((resp, g, band))
+        };
+        let all: Vec<PerHarmonic> = (0..=harmonics)
+            .into_par_iter()
+            .map(per_harmonic)
+            .collect::<Result<_>>()?;
+        let mut face_responses = Vec::with_capacity(harmonics + 1);
+        let mut face_influence = Vec::with_capacity(harmonics + 1);
+        let mut band_on_face = Vec::with_capacity(harmonics + 1);
+        for (resp, g, band) in all {
             face_responses.push(resp);
             face_influence.push(g);
+            band_on_face.push(band);
         }
         let f = &drive.flexspline;
         let e = f.young_modulus_mpa * 1e6;
