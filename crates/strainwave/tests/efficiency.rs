@@ -110,21 +110,7 @@ fn a_warm_started_load_curve_agrees_with_cold_points() {
     // load curve in ascending torque, each torque warm-started from the last, must give
     // what each torque gives on its own (the study's continuation is only a speed-up
     // there), and the rows come back in the grid's order.
-    use strainwave::study::{Study, Vary};
-    let study = Study {
-        base: presets::find("paper-1").unwrap().text.to_string(),
-        fixed: [
-            "numerics.harmonics=48",
-            "numerics.bore_hats=48",
-            "numerics.generator_positions=2",
-            "numerics.branch_steps=0",
-            "gears.shift_circular=4.34",
-        ]
-        .map(String::from)
-        .to_vec(),
-        vary: vec![Vary::parse("load.output_torque_nm=800,400").unwrap()],
-        hold_interference: None,
-    };
+    let study = curve_study(2, "800,400");
     assert_eq!(study.curves(), [vec![0, 1]]);
     let points = study.points();
     let finished = std::sync::Mutex::new(Vec::new());
@@ -150,4 +136,41 @@ fn a_warm_started_load_curve_agrees_with_cold_points() {
             );
         }
     }
+}
+
+/// Paper drive 1 at X_b = 4.34 and reduced resolution, `positions` generator
+/// positions, the output torques `torques` (a list) as one load curve.
+fn curve_study(positions: usize, torques: &str) -> strainwave::study::Study {
+    use strainwave::study::{Study, Vary};
+    Study {
+        base: presets::find("paper-1").unwrap().text.to_string(),
+        fixed: vec![
+            "numerics.harmonics=48".into(),
+            "numerics.bore_hats=48".into(),
+            format!("numerics.generator_positions={positions}"),
+            "numerics.branch_steps=0".into(),
+            "gears.shift_circular=4.34".into(),
+        ],
+        vary: vec![Vary::parse(&format!("load.output_torque_nm={torques}")).unwrap()],
+        hold_interference: None,
+    }
+}
+
+#[test]
+fn a_load_curve_is_the_same_on_one_and_two_threads() {
+    // A curve runs each position's friction state and each torque's later positions
+    // as parallel tasks (issue: the main job in a minute); every solve has fixed
+    // inputs, so the rows are bit for bit the same whatever the pool.
+    let study = curve_study(3, "600,300,900");
+    let points = study.points();
+    let on = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| study.evaluate_curve(&points, |_| {}))
+    };
+    let (one, two) = (on(1), on(2));
+    assert!(one.iter().all(|r| r.result.is_ok()), "{one:?}");
+    assert_eq!(one, two);
 }
