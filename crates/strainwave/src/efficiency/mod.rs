@@ -131,7 +131,8 @@ pub fn lattice(n: usize, (ball, tooth): (f64, f64)) -> Vec<f64> {
 }
 
 /// Solves the drive at the lattice positions and evaluates the efficiencies.
-/// `progress` is called after each position. Returns the efficiency and the first
+/// `progress` is called after each position's state (its friction state may still
+/// be running). Returns the efficiency and the first
 /// position's state (a warm start for the next torque of a sweep).
 ///
 /// The first position is solved from `start`, each next one warm from the one
