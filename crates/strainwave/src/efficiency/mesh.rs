@@ -135,15 +135,7 @@ mod tests {
     #[test]
     fn profile_angle_is_the_involute_angle_between_the_tip_circles() {
         // paper-1: r_b = m z cos α / 2, tips 164.3 and 163.8 mm (preset choices).
-        let d = crate::presets::find("paper-1")
-            .unwrap()
-            .load(&[
-                "numerics.harmonics=32".into(),
-                "numerics.bore_hats=32".into(),
-            ])
-            .unwrap()
-            .drive;
-        let model = LoadedModel::new(&d).unwrap();
+        let model = crate::analysis::loaded::tests::reduced_paper_1();
         let rb = 0.8e-3 * 196.0 * 20f64.to_radians().cos() / 2.0;
         let r = 0.25 * (164.3e-3 + 163.8e-3);
         assert!((profile_angle(&model) - (rb / r).acos()).abs() < 1e-12);

@@ -193,19 +193,14 @@ pub fn evaluate_from(
     let mut states: Vec<LoadedState> = Vec::with_capacity(n);
     let mut frictions: Vec<Option<Result<f64>>> = (0..n).map(|_| None).collect();
     let chain = rayon::in_place_scope(|scope| -> Result<()> {
-        let mut slots = frictions.iter_mut();
-        let mut prev = first.clone();
-        for (i, &psi) in psis.iter().enumerate() {
-            let s0 = if i == 0 {
-                prev.clone()
-            } else {
-                position_state(model, psi, torque, Some(&prev), per.1)?
-            };
-            let slot = slots.next().expect("one slot per position");
+        let mut s0 = first.clone();
+        for (i, (&psi, slot)) in psis.iter().zip(frictions.iter_mut()).enumerate() {
+            if i > 0 {
+                s0 = position_state(model, psi, torque, Some(&s0), per.1)?;
+            }
             let own = s0.clone();
             scope.spawn(move |_| *slot = Some(friction_at(&own)));
-            prev = s0.clone();
-            states.push(s0);
+            states.push(s0.clone());
             progress(i + 1, n);
         }
         Ok(())

@@ -281,9 +281,9 @@ impl Study {
         let (model, row) = (&model, &row);
         rayon::in_place_scope(|scope| {
             let mut start: Option<crate::analysis::loaded::LoadedState> = None;
-            let mut slots: Vec<(usize, &mut Option<Row>)> = rows.iter_mut().enumerate().collect();
-            slots.sort_by_key(|(i, _)| order.iter().position(|j| j == i));
-            for (i, slot) in slots {
+            let mut slots: Vec<Option<&mut Option<Row>>> = rows.iter_mut().map(Some).collect();
+            for i in order {
+                let slot = slots[i].take().expect("each point once");
                 let t = match &torques[i] {
                     Err(e) => {
                         *slot = Some(row(i, Err(e.to_string())));

@@ -1043,4 +1043,4 @@ mod field;
 mod screen;
 mod solve;
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

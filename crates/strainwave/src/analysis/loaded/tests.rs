@@ -265,9 +265,8 @@ fn the_flank_screen_changes_nothing() {
     }
 }
 
-/// A model at reduced resolution (both load channels) and five tooth nodes on the
-/// same and on different face hats, with made-up force directions.
-fn compliance_fixture() -> (LoadedModel, Vec<ToothNode>, Vec<Linear>) {
+/// Paper drive 1's loaded model at reduced resolution (32 harmonics, 32 bore hats).
+pub(crate) fn reduced_paper_1() -> LoadedModel {
     let d = crate::presets::find("paper-1")
         .unwrap()
         .load(&[
@@ -276,7 +275,13 @@ fn compliance_fixture() -> (LoadedModel, Vec<ToothNode>, Vec<Linear>) {
         ])
         .unwrap()
         .drive;
-    let model = LoadedModel::new(&d).unwrap();
+    LoadedModel::new(&d).unwrap()
+}
+
+/// A model at reduced resolution (both load channels) and five tooth nodes on the
+/// same and on different face hats, with made-up force directions.
+fn compliance_fixture() -> (LoadedModel, Vec<ToothNode>, Vec<Linear>) {
+    let model = reduced_paper_1();
     assert_eq!(
         model.channels, 2,
         "the shell of revolution has both channels"
