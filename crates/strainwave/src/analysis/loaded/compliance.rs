@@ -158,14 +158,20 @@ impl LoadedModel {
                 if ga.is_empty() || gb.is_empty() {
                     continue;
                 }
-                let weighted = Mat::from_fn(gb.len(), width, |j, col| {
+                // Column (k, ca, p) of G P_mb: κ_k Σ_cb G_k[ca, cb](ma, mb) q^cb_{b,k}, a
+                // column at a time (the matrix is column-major).
+                let mut weighted = Mat::<f64>::zeros(gb.len(), width);
+                for col in 0..width {
                     let (k, ca, p) = split(col);
                     let g = &self.face_influence[k];
-                    let sum: f64 = (0..ch)
-                        .map(|cb| g[ca * ch + cb][ma * nz + mb] * part(q[gb[j]][k][cb], p))
-                        .sum();
-                    sum * kappa(k, r)
-                });
+                    let (scale, column) = (kappa(k, r), weighted.col_as_slice_mut(col));
+                    for (w, &b) in column.iter_mut().zip(gb) {
+                        let sum: f64 = (0..ch)
+                            .map(|cb| g[ca * ch + cb][ma * nz + mb] * part(q[b][k][cb], p))
+                            .sum();
+                        *w = sum * scale;
+                    }
+                }
                 let mut block = Mat::<f64>::zeros(ga.len(), gb.len());
                 matmul(
                     block.as_mut(),
@@ -176,22 +182,40 @@ impl LoadedModel {
                     Par::Seq,
                 );
                 // Entry (a, b) and its mirror, written a column at a time (the matrix
-                // is column-major). On one hat the block's own two triangles differ by
+                // is column-major), each read down a column of the block or of its
+                // transpose. On one hat the block's own two triangles differ by
                 // rounding; both entries take its lower one.
-                let entry = |i: usize, j: usize| {
-                    let (i, j) = if ma == mb && i < j { (j, i) } else { (i, j) };
-                    block[(i, j)] + self.torsion * lin[ga[i]].windup * lin[gb[j]].windup
-                };
+                let wa: Vec<f64> = ga.iter().map(|&a| lin[a].windup).collect();
+                let wb: Vec<f64> = gb.iter().map(|&b| lin[b].windup).collect();
+                let flipped = block.transpose().to_owned();
+                // On one hat the block is square, and its own transpose the mirror.
+                let same = ma == mb;
                 for (j, &b) in gb.iter().enumerate() {
+                    let direct = block.col_as_slice(j);
+                    let mirror = if same {
+                        flipped.col_as_slice(j)
+                    } else {
+                        direct
+                    };
                     let column = c.col_as_slice_mut(offset + b);
                     for (i, &a) in ga.iter().enumerate() {
-                        column[offset + a] = entry(i, j);
+                        column[offset + a] = if same && i < j {
+                            mirror[i] + self.torsion * wa[j] * wb[i]
+                        } else {
+                            direct[i] + self.torsion * wa[i] * wb[j]
+                        };
                     }
                 }
                 for (i, &a) in ga.iter().enumerate() {
+                    let direct = flipped.col_as_slice(i);
+                    let mirror = if same { block.col_as_slice(i) } else { direct };
                     let column = c.col_as_slice_mut(offset + a);
                     for (j, &b) in gb.iter().enumerate() {
-                        column[offset + b] = entry(i, j);
+                        column[offset + b] = if same && i < j {
+                            mirror[j] + self.torsion * wa[j] * wb[i]
+                        } else {
+                            direct[j] + self.torsion * wa[i] * wb[j]
+                        };
                     }
                 }
             }
