@@ -85,7 +85,7 @@ use crate::mesh::gap::{Flank, GapSearch, MeshSetup};
 use crate::mesh::pose::ToothPose;
 use field::Cached;
 pub use field::LoadedField;
-use screen::FlankScreen;
+use screen::{FlankScreen, NodeScreen};
 
 /// Flanks whose reference gap is below this join the problem at once (m).
 const CANDIDATE_GAP: f64 = 0.02e-3;
@@ -157,6 +157,10 @@ pub struct LoadedModel {
     /// have closed since they were last searched ([`FlankScreen`]); off only to check
     /// that the skipping changes nothing.
     pub screen_flanks: bool,
+    /// Whether the exact gap check skips the unloaded nodes that cannot have closed
+    /// to within [`FAR_GAP`] since it last searched them ([`NodeScreen`]; their
+    /// linear gap stands in); off only to check what the skipping changes.
+    pub screen_nodes: bool,
     /// [`hat_trig`] of the hats on the wave (offset 0), built once.
     wave_hat_trig: Vec<Vec<(f64, f64)>>,
     /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default
@@ -349,6 +353,9 @@ pub struct LoadedState {
     pub(crate) linear: Vec<Linear>,
     /// Linearisation rounds.
     pub rounds: usize,
+    /// Exact gap checks of far, unloaded nodes that the node screen spared over the
+    /// rounds ([`LoadedModel::screen_nodes`]).
+    pub screened_checks: usize,
     /// Largest difference between exact and linearised gaps of loaded nodes, m.
     pub linearisation_error: f64,
     /// Strain energy stored in the bodies and contacts, J: ½ fᵀ C f plus the Hertz
@@ -662,6 +669,7 @@ impl LoadedModel {
             contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
             material_hats: false,
             screen_flanks: true,
+            screen_nodes: true,
             wave_hat_trig: hat_trig(&generator, 0.0),
             generator,
         })
@@ -771,6 +779,25 @@ impl LoadedModel {
         Some(sum / self.face_weights[m])
     }
 
+    /// The slot of a node in the screens: (tooth · 2 + flank) · face hats + hat.
+    fn slot(&self, node: ToothNode) -> usize {
+        let f = usize::from(node.flank != Flank::BOTH[0]);
+        (node.tooth * 2 + f) * self.face_nodes.len() + node.hat
+    }
+
+    /// The poses of a node's tooth at the quadrature stations of its hat.
+    fn station_poses(
+        &self,
+        setup: &MeshSetup,
+        field: &dyn DisplacementField,
+        node: ToothNode,
+    ) -> Vec<ToothPose> {
+        hat_quadrature(&self.face_nodes, node.hat)
+            .iter()
+            .map(|&(z, _)| setup.pose(node.tooth, z, field).0)
+            .collect()
+    }
+
     /// Hat-weighted mean of the section displacement (w, v, γ) of a node's tooth.
     fn node_displacement(&self, angle: f64, hat: usize, field: &dyn DisplacementField) -> [f64; 3] {
         let mut sum = [0.0; 3];
@@ -794,10 +821,9 @@ impl LoadedModel {
         limit: f64,
         screen: &mut FlankScreen,
     ) -> Vec<ToothNode> {
-        let nz = self.face_nodes.len();
         let mut out = Vec::new();
         for k in 0..self.geometry.flexspline.z as usize {
-            for (f, flank) in Flank::BOTH.into_iter().enumerate() {
+            for flank in Flank::BOTH {
                 for (m, &z) in self.face_nodes.iter().enumerate() {
                     let node = ToothNode {
                         tooth: k,
@@ -808,7 +834,7 @@ impl LoadedModel {
                         continue;
                     }
                     let pose = setup.pose(k, z, field).0;
-                    let slot = (k * 2 + f) * nz + m;
+                    let slot = self.slot(node);
                     if self.screen_flanks && screen.clear_of(slot, &pose, limit) {
                         continue;
                     }

@@ -82,6 +82,11 @@ impl LoadedModel {
         // The field checked after a solve, when the next round starts from that state.
         let mut carried: Option<(Cached, f64)> = None;
         let mut screen = FlankScreen::new(&self.geometry);
+        let mut node_screen = NodeScreen::new(&self.geometry);
+        // Per node, the linear gap that stands in for the exact one where the last
+        // check skipped it (the next reference being the state it checked).
+        let mut predicted: Vec<Option<f64>> = Vec::new();
+        let mut screened_checks = 0;
         for round in 1..=self.max_rounds {
             let (field, rim) = match carried.take() {
                 Some(c) => c,
@@ -116,10 +121,11 @@ impl LoadedModel {
                 .enumerate()
                 .map(|(i, (&n, old))| match (old, phase) {
                     (Some(o), _) if chord || (forces[nb + nh + i] <= 0.0 && o.gap > FAR_GAP) => {
-                        Some(Linear {
-                            gap: self.node_gap(&setup, &field, n)?,
-                            ..*o
-                        })
+                        let gap = match predicted.get(i).copied().flatten() {
+                            Some(g) => g,
+                            None => self.node_gap(&setup, &field, n)?,
+                        };
+                        Some(Linear { gap, ..*o })
                     }
                     (Some(o), Phase::Polish) => {
                         let fresh = self.linearise(&setup, &field, n)?;
@@ -204,13 +210,28 @@ impl LoadedModel {
             let field = Cached::new(field);
             let setup = self.setup(psi, rim);
             let mut err: f64 = 0.0;
+            let mut skipped: Vec<Option<f64>> = vec![None; nodes.len()];
             for (a, &node) in nodes.iter().enumerate() {
-                let exact = self.node_gap(&setup, &field, node).unwrap_or(f64::INFINITY);
+                let exact = || self.node_gap(&setup, &field, node).unwrap_or(f64::INFINITY);
                 if forces[nb + nh + a] > 0.0 {
                     let linear = sol.gaps[nb + nh + a]
                         - forces[nb + nh + a] / (self.layer * self.face_weights[node.hat]);
-                    err = err.max((exact - linear).abs());
-                } else if exact < 0.0 {
+                    err = err.max((exact() - linear).abs());
+                    continue;
+                }
+                // An unloaded node: searched unless the screen shows it still clear by
+                // FAR_GAP, in which case it cannot be in overlap and its linear gap
+                // stands in for the exact one.
+                let poses = self.station_poses(&setup, &field, node);
+                let slot = self.slot(node);
+                if self.screen_nodes && node_screen.clear_of(slot, &poses, FAR_GAP) {
+                    skipped[a] = Some(sol.gaps[nb + nh + a]);
+                    screened_checks += 1;
+                    continue;
+                }
+                let exact = exact();
+                node_screen.record(slot, &poses, exact);
+                if exact < 0.0 {
                     // An unloaded node the new pose has pushed into overlap.
                     err = err.max(-exact);
                 }
@@ -268,6 +289,8 @@ impl LoadedModel {
                 forces.push(0.0);
                 lin_prev.push(None);
             }
+            // A mixed reference is not the state checked: no gap stands in there.
+            predicted = if mixed { Vec::new() } else { skipped };
             previous = if joined == 0 { Some(sol.clone()) } else { None };
             before_last = last_error;
             last_error = err;
@@ -312,6 +335,7 @@ impl LoadedModel {
                     linear: lin,
                     solution: sol,
                     rounds: round,
+                    screened_checks,
                     linearisation_error: err,
                 });
             }

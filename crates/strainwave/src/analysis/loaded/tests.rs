@@ -265,6 +265,65 @@ fn the_flank_screen_changes_nothing() {
     }
 }
 
+/// The node screen spares only checks whose answer it knows (the node is still clear
+/// by more than FAR_GAP), and the linear gap that stands in for a spared one is read
+/// only to keep the node open: with and without the screen a cold solve and a warm
+/// step give the same node sets and rounds, and forces, windup and cam torque within
+/// 10⁻⁶ (paper-1 at the printed X_b, the wedge, and at 4.34; reduced resolution), and
+/// the screen did spare checks. Not bit for bit: the complementarity solve's tolerance
+/// scales with the largest gap of any node, a spared one's too; 10⁻⁶ of the largest
+/// force is still far below what the linearisation tolerance (1 nm of gap, ≈ 0.1 N at
+/// a node) resolves.
+#[test]
+fn the_node_screen_keeps_the_states() {
+    for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
+        let sets = [
+            shift.to_string(),
+            "numerics.harmonics=32".to_string(),
+            "numerics.bore_hats=32".to_string(),
+        ];
+        let d = crate::presets::find("paper-1")
+            .unwrap()
+            .load(&sets)
+            .unwrap()
+            .drive;
+        let mut model = LoadedModel::new(&d).unwrap();
+        let run = |model: &LoadedModel| {
+            let a = model.solve(0.3f64.to_radians(), 800.0, None).unwrap();
+            let b = model.solve(0.9f64.to_radians(), 800.0, Some(&a)).unwrap();
+            [a, b]
+        };
+        let screened = run(&model);
+        model.screen_nodes = false;
+        let searched = run(&model);
+        let spared: usize = screened.iter().map(|s| s.screened_checks).sum();
+        assert!(spared > 100, "{shift}: only {spared} checks spared");
+        assert!(searched.iter().all(|s| s.screened_checks == 0));
+        for (s, t) in screened.iter().zip(&searched) {
+            assert_eq!(s.nodes, t.nodes, "{shift}");
+            assert_eq!(s.rounds, t.rounds, "{shift}");
+            let largest = t.node_forces.iter().fold(0.0f64, |m, f| m.max(f.abs()));
+            for (f, g) in s
+                .node_forces
+                .iter()
+                .zip(&t.node_forces)
+                .chain(s.ball_loads.iter().zip(&t.ball_loads))
+            {
+                assert!((f - g).abs() <= 1e-6 * largest, "{shift}: {f} against {g}");
+            }
+            assert!(
+                (s.windup - t.windup).abs() <= 1e-6 * t.windup.abs(),
+                "{shift}"
+            );
+            let torque = (s.driving_torque, t.driving_torque);
+            assert!(
+                (torque.0 - torque.1).abs() <= 1e-6 * torque.1.abs(),
+                "{shift}: {torque:?}"
+            );
+        }
+    }
+}
+
 /// Paper drive 1's loaded model at reduced resolution (32 harmonics, 32 bore hats).
 pub(crate) fn reduced_paper_1() -> LoadedModel {
     let d = crate::presets::find("paper-1")
