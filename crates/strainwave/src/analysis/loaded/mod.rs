@@ -98,6 +98,9 @@ const ANDERSON_DEPTH: usize = 6;
 /// Largest relative change of a loaded node's force direction from one round to the
 /// next at which the linearisation counts as settled ([`direction_change`]).
 const DIRECTION_TOL: f64 = 1e-3;
+/// The fresh rounds give way to the chord rounds when the direction change is not
+/// at least this much smaller than two rounds before.
+const CREEP: f64 = 0.6;
 /// Smallest weight of the fresh gradient in the polishing rounds' blend.
 const MIN_DAMPING: f64 = 1.0 / 1024.0;
 

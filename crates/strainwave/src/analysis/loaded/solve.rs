@@ -77,6 +77,8 @@ impl LoadedModel {
         let mut last_turn = f64::INFINITY;
         let mut phase = Phase::Fresh;
         let mut before_last = f64::INFINITY;
+        // The direction change of the last two rounds, oldest first.
+        let mut turns = [f64::INFINITY; 2];
         let mut anderson = Anderson::new(ANDERSON_DEPTH);
         let mut assembled: Option<(Vec<ToothNode>, Mat<f64>)> = None;
         // The field checked after a solve, when the next round starts from that state.
@@ -249,11 +251,21 @@ impl LoadedModel {
             if settled && chord {
                 phase = Phase::Polish;
             }
-            if phase == Phase::Fresh && !converged && round >= 4 && err > 0.9 * before_last {
+            // The fresh rounds alternate (contact points near the flank's switches),
+            // so the turn is compared with the one two rounds back.
+            let creeping = turned > CREEP * turns[0];
+            turns = [turns[1], turned];
+            if phase == Phase::Fresh
+                && !converged
+                && round >= 4
+                && (err > 0.9 * before_last || creeping)
+            {
                 // Contact points that jump between the flank and the tip corner make
-                // the Jacobian jump and the plain iteration cycle: from here on keep
-                // the force directions and gradients (a chord iteration; the gaps are
-                // still exact at each reference).
+                // the Jacobian jump and the plain iteration cycle, or the directions
+                // creep (at the papers' interference by ≈ 0.94 a round for 60 rounds):
+                // from here on keep the force directions and gradients (a chord
+                // iteration; the gaps are still exact at each reference), then polish
+                // them with the damped blend, which settles them in a few rounds.
                 phase = Phase::Chord;
             }
             // In the chord rounds the map reference → solved state is a fixed-point
