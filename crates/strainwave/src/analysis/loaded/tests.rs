@@ -247,22 +247,33 @@ fn frozen_gap_probe_gives_the_searched_gradient() {
 #[test]
 fn the_flank_screen_changes_nothing() {
     for shift in ["gears.shift_circular=4.34", "gears.shift_circular=4.2"] {
-        let sets = [shift.to_string(), "numerics.harmonics=64".to_string()];
-        let d = crate::presets::find("paper-1")
-            .unwrap()
-            .load(&sets)
-            .unwrap()
-            .drive;
-        let mut model = LoadedModel::new(&d).unwrap();
+        let mut model = paper_1_with(&[shift, "numerics.harmonics=64"]);
         let run = |model: &LoadedModel| {
-            let a = model.solve(0.3f64.to_radians(), 800.0, None).unwrap();
-            let b = model.solve(0.9f64.to_radians(), 800.0, Some(&a)).unwrap();
-            [a, b].map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.rounds))
+            cold_then_step(model)
+                .map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.rounds))
         };
         let screened = run(&model);
         model.screen_flanks = false;
         assert_eq!(screened, run(&model), "{shift}");
     }
+}
+
+/// Paper drive 1's loaded model with `sets`.
+fn paper_1_with(sets: &[&str]) -> LoadedModel {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let d = crate::presets::find("paper-1")
+        .unwrap()
+        .load(&sets)
+        .unwrap()
+        .drive;
+    LoadedModel::new(&d).unwrap()
+}
+
+/// A cold solve at ψ = 0.3° and a warm step to 0.9°, at 800 N·m.
+fn cold_then_step(model: &LoadedModel) -> [LoadedState; 2] {
+    let a = model.solve(0.3f64.to_radians(), 800.0, None).unwrap();
+    let b = model.solve(0.9f64.to_radians(), 800.0, Some(&a)).unwrap();
+    [a, b]
 }
 
 /// The node screen spares only checks whose answer it knows (the node is still clear
@@ -277,25 +288,10 @@ fn the_flank_screen_changes_nothing() {
 #[test]
 fn the_node_screen_keeps_the_states() {
     for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
-        let sets = [
-            shift.to_string(),
-            "numerics.harmonics=32".to_string(),
-            "numerics.bore_hats=32".to_string(),
-        ];
-        let d = crate::presets::find("paper-1")
-            .unwrap()
-            .load(&sets)
-            .unwrap()
-            .drive;
-        let mut model = LoadedModel::new(&d).unwrap();
-        let run = |model: &LoadedModel| {
-            let a = model.solve(0.3f64.to_radians(), 800.0, None).unwrap();
-            let b = model.solve(0.9f64.to_radians(), 800.0, Some(&a)).unwrap();
-            [a, b]
-        };
-        let screened = run(&model);
+        let mut model = paper_1_with(&[shift, "numerics.harmonics=32", "numerics.bore_hats=32"]);
+        let screened = cold_then_step(&model);
         model.screen_nodes = false;
-        let searched = run(&model);
+        let searched = cold_then_step(&model);
         let spared: usize = screened.iter().map(|s| s.screened_checks).sum();
         assert!(spared > 100, "{shift}: only {spared} checks spared");
         assert!(searched.iter().all(|s| s.screened_checks == 0));
@@ -326,15 +322,7 @@ fn the_node_screen_keeps_the_states() {
 
 /// Paper drive 1's loaded model at reduced resolution (32 harmonics, 32 bore hats).
 pub(crate) fn reduced_paper_1() -> LoadedModel {
-    let d = crate::presets::find("paper-1")
-        .unwrap()
-        .load(&[
-            "numerics.harmonics=32".into(),
-            "numerics.bore_hats=32".into(),
-        ])
-        .unwrap()
-        .drive;
-    LoadedModel::new(&d).unwrap()
+    paper_1_with(&["numerics.harmonics=32", "numerics.bore_hats=32"])
 }
 
 /// A model at reduced resolution (both load channels) and five tooth nodes on the
