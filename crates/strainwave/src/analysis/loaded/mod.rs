@@ -825,19 +825,24 @@ impl LoadedModel {
         screen: &mut FlankScreen,
     ) -> Vec<ToothNode> {
         let mut out = Vec::new();
-        for k in 0..self.geometry.flexspline.z as usize {
+        let z = self.geometry.flexspline.z as usize;
+        let mut taken = vec![false; z * 2 * self.face_nodes.len()];
+        for &node in nodes {
+            taken[self.slot(node)] = true;
+        }
+        for k in 0..z {
             for flank in Flank::BOTH {
-                for (m, &z) in self.face_nodes.iter().enumerate() {
+                for (m, &at) in self.face_nodes.iter().enumerate() {
                     let node = ToothNode {
                         tooth: k,
                         flank,
                         hat: m,
                     };
-                    if nodes.contains(&node) {
+                    let slot = self.slot(node);
+                    if taken[slot] {
                         continue;
                     }
-                    let pose = setup.pose(k, z, field).0;
-                    let slot = self.slot(node);
+                    let pose = setup.pose(k, at, field).0;
                     if self.screen_flanks && screen.clear_of(slot, &pose, limit) {
                         continue;
                     }
