@@ -134,7 +134,7 @@ fn period_mean_efficiency(bencher: Bencher) {
         .drive;
     let model = LoadedModel::new(&d).unwrap();
     bencher.bench(|| {
-        strainwave::efficiency::evaluate(&model, 800.0, None, |_, _| {})
+        strainwave::efficiency::evaluate(&model, 800.0, None, |_| {})
             .unwrap()
             .0
             .eta_generator

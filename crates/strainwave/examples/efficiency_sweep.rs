@@ -16,7 +16,7 @@ fn main() -> Result<(), strainwave::Error> {
     let mut start = None;
     for t in torques {
         let clock = std::time::Instant::now();
-        let (e, first) = efficiency::evaluate(&model, t, start.as_ref(), |_, _| {})?;
+        let (e, first) = efficiency::evaluate(&model, t, start.as_ref(), |_| {})?;
         let (lo, hi) = e.ripple(|p| p.eta_generator);
         println!(
             "M_c {t:6.0}: M_d0 {:.3} (vw {:.3}, {:+.2} %), L_b {:.3}, L_m {:.3} N·m; η_H {:.4} [{lo:.3}, {hi:.3}], η_mesh {:.4}, η {:.4}  ({:.1} s)",

@@ -31,7 +31,7 @@ fn main() -> Result<(), strainwave::Error> {
         with_n.push(format!("numerics.generator_positions={n}"));
         let d = strainwave::presets::find(preset)?.load(&with_n)?.drive;
         let model = LoadedModel::new(&d)?;
-        let (e, _) = efficiency::evaluate(&model, torque, None, |_, _| {})?;
+        let (e, _) = efficiency::evaluate(&model, torque, None, |_| {})?;
         let (lo, hi) = e.ripple(|p| p.driving_torque);
         println!(
             "{n:9}  {:13.4}  {:+.2} %  {lo:.3}..{hi:.3}  {:.0}",

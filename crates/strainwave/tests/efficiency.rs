@@ -21,9 +21,16 @@ fn evaluate(extra: &[&str]) -> Efficiency {
     .collect();
     let d = presets::find("paper-1").unwrap().load(&sets).unwrap().drive;
     let model = LoadedModel::new(&d).unwrap();
-    efficiency::evaluate(&model, 800.0, None, |_, _| {})
-        .unwrap()
-        .0
+    // Progress is told of every state: each position's and its friction state's.
+    let calls = std::sync::atomic::AtomicUsize::new(0);
+    let e = efficiency::evaluate(&model, 800.0, None, |total| {
+        assert_eq!(total, 12, "six positions, two states each");
+        calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    })
+    .unwrap()
+    .0;
+    assert_eq!(calls.into_inner(), 12, "progress once per state");
+    e
 }
 
 #[test]

@@ -36,7 +36,7 @@ fn model_points(d: &Drive, torques: &[f64]) -> String {
     let mut text = String::from("# made by the model\noutput_torque_nm,eta_generator,eta_mesh\n");
     let mut start = None;
     for &t in torques {
-        let (e, s) = efficiency::evaluate(&model, t, start.as_ref(), |_, _| {}).unwrap();
+        let (e, s) = efficiency::evaluate(&model, t, start.as_ref(), |_| {}).unwrap();
         start = Some(s);
         text.push_str(&format!("{t:?},{:?},{:?}\n", e.eta_generator, e.eta_mesh));
     }

@@ -51,7 +51,7 @@ fn virtual_work_error(preset: &str, extra: &[&str], positions: usize) -> f64 {
     .collect();
     let d = presets::find(preset).unwrap().load(&sets).unwrap().drive;
     let model = LoadedModel::new(&d).unwrap();
-    let (e, _) = efficiency::evaluate(&model, 800.0, None, |_, _| {}).unwrap();
+    let (e, _) = efficiency::evaluate(&model, 800.0, None, |_| {}).unwrap();
     e.driving_torque / e.virtual_work_torque - 1.0
 }
 
@@ -428,7 +428,7 @@ fn virtual_work_holds_on_the_paper_presets() {
     for name in ["paper-1", "paper-2"] {
         let d = presets::find(name).unwrap().load(&[]).unwrap().drive;
         let model = LoadedModel::new(&d).unwrap();
-        let (e, _) = efficiency::evaluate(&model, 800.0, None, |_, _| {}).unwrap();
+        let (e, _) = efficiency::evaluate(&model, 800.0, None, |_| {}).unwrap();
         let err = e.driving_torque / e.virtual_work_torque - 1.0;
         assert!(err.abs() < 0.02, "{name}: {err:+.4}");
     }

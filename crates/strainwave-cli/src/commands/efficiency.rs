@@ -43,12 +43,16 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
     let model = LoadedModel::new(drive).map_err(fail)?;
     let torque = drive.load.output_torque_nm;
+    // Each position's state and its friction state.
     let bar = progress(
-        drive.numerics.generator_positions as u64,
-        "generator positions",
+        2 * drive.numerics.generator_positions.max(2) as u64,
+        "states (two per generator position)",
     );
-    let (e, _) = efficiency::evaluate(&model, torque, None, |i, _| bar.set_position(i as u64))
-        .map_err(fail)?;
+    let (e, _) = efficiency::evaluate(&model, torque, None, |total| {
+        bar.set_length(total as u64);
+        bar.inc(1);
+    })
+    .map_err(fail)?;
     bar.finish_and_clear();
     let roll = Rolling::new(drive, model.generator.outer_race_radius);
     let eta_h = e.ripple(|p| p.eta_generator);

@@ -131,8 +131,9 @@ pub fn lattice(n: usize, (ball, tooth): (f64, f64)) -> Vec<f64> {
 }
 
 /// Solves the drive at the lattice positions and evaluates the efficiencies.
-/// `progress` is called after each position's state (its friction state may still
-/// be running). Returns the efficiency and the first
+/// `progress(total)` is called once for each state solved, of `total` = 2 × the
+/// positions (each position's state and its friction state; from several threads, in
+/// the order they finish). Returns the efficiency and the first
 /// position's state (a warm start for the next torque of a sweep).
 ///
 /// The first position is solved from `start`, each next one warm from the one
@@ -143,7 +144,7 @@ pub fn evaluate(
     model: &LoadedModel,
     torque: f64,
     start: Option<&LoadedState>,
-    progress: impl FnMut(usize, usize),
+    progress: impl Fn(usize) + Sync,
 ) -> Result<(Efficiency, LoadedState)> {
     let first = first_position(model, torque, start)?;
     let eff = evaluate_from(model, torque, &first, progress)?;
@@ -174,7 +175,7 @@ pub fn evaluate_from(
     model: &LoadedModel,
     torque: f64,
     first: &LoadedState,
-    mut progress: impl FnMut(usize, usize),
+    progress: impl Fn(usize) + Sync,
 ) -> Result<Efficiency> {
     let d = &model.drive;
     let n = positions(model);
@@ -199,9 +200,13 @@ pub fn evaluate_from(
                 s0 = position_state(model, psi, torque, Some(&s0), per.1)?;
             }
             let own = s0.clone();
-            scope.spawn(move |_| *slot = Some(friction_at(&own)));
+            let (friction_at, progress) = (&friction_at, &progress);
+            scope.spawn(move |_| {
+                *slot = Some(friction_at(&own));
+                progress(2 * n);
+            });
             states.push(s0.clone());
-            progress(i + 1, n);
+            progress(2 * n);
         }
         Ok(())
     });

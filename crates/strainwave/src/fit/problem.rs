@@ -94,7 +94,7 @@ pub fn model_values(d: &Drive, torques: &[f64]) -> Result<Values> {
     let mut start = None;
     let mut out = Vec::with_capacity(torques.len());
     for &t in torques {
-        let (e, s) = efficiency::evaluate(&model, t, start.as_ref(), |_, _| {})?;
+        let (e, s) = efficiency::evaluate(&model, t, start.as_ref(), |_| {})?;
         start = Some(s);
         out.push((e.eta_generator, e.eta_mesh));
     }

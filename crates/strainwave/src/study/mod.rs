@@ -296,7 +296,7 @@ impl Study {
                     Ok(s0) => {
                         start = Some(s0.clone());
                         scope.spawn(move |_| {
-                            let result = efficiency::evaluate_from(model, t, &s0, |_, _| {});
+                            let result = efficiency::evaluate_from(model, t, &s0, |_| {});
                             *slot = Some(row(i, result.map_err(|e| e.to_string())));
                         });
                     }
