@@ -43,11 +43,8 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
     let model = LoadedModel::new(drive).map_err(fail)?;
     let torque = drive.load.output_torque_nm;
-    // Each position's state and its friction state.
-    let bar = progress(
-        2 * drive.numerics.generator_positions.max(2) as u64,
-        "states (two per generator position)",
-    );
+    // Each position's state and its friction state; the library tells the count.
+    let bar = progress(0, "states (two per generator position)");
     let (e, _) = efficiency::evaluate(&model, torque, None, |total| {
         bar.set_length(total as u64);
         bar.inc(1);

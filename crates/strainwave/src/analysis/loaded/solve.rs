@@ -224,15 +224,20 @@ impl LoadedModel {
                 // An unloaded node: searched unless the screen shows it still clear by
                 // FAR_GAP, in which case it cannot be in overlap and its linear gap
                 // stands in for the exact one.
-                let poses = self.station_poses(&setup, &field, node);
-                let slot = self.slot(node);
-                if self.screen_nodes && node_screen.clear_of(slot, &poses, FAR_GAP) {
-                    skipped[a] = Some(sol.gaps[nb + nh + a]);
-                    screened_checks += 1;
-                    continue;
-                }
-                let exact = exact();
-                node_screen.record(slot, &poses, exact);
+                let exact = if self.screen_nodes {
+                    let poses = self.station_poses(&setup, &field, node);
+                    let slot = self.slot(node);
+                    if node_screen.clear_of(slot, &poses, FAR_GAP) {
+                        skipped[a] = Some(sol.gaps[nb + nh + a]);
+                        screened_checks += 1;
+                        continue;
+                    }
+                    let exact = exact();
+                    node_screen.record(slot, &poses, exact);
+                    exact
+                } else {
+                    exact()
+                };
                 if exact < 0.0 {
                     // An unloaded node the new pose has pushed into overlap.
                     err = err.max(-exact);
@@ -262,7 +267,7 @@ impl LoadedModel {
             {
                 // Contact points that jump between the flank and the tip corner make
                 // the Jacobian jump and the plain iteration cycle, or the directions
-                // creep (at the papers' interference by ≈ 0.94 a round for 60 rounds):
+                // creep (at the papers' interference by ≈ 0.94 a round, up to 65 rounds):
                 // from here on keep the force directions and gradients (a chord
                 // iteration; the gaps are still exact at each reference), then polish
                 // them with the damped blend, which settles them in a few rounds.
