@@ -138,8 +138,33 @@ impl LoadedModel {
                 .collect();
             let turned = direction_change(&lin_prev, &lin, &forces[nb + nh..], self.scales());
             last_turn = turned;
-            // Drop nodes that left the mesh entirely (no gap at their peak).
-            let keep: Vec<usize> = (0..nodes.len()).filter(|&i| lin[i].is_some()).collect();
+            // Drop nodes that left the mesh entirely (no gap at their peak), and, in the
+            // first round of a warm start, the inherited nodes that carry no force and
+            // are clear by more than CANDIDATE_GAP: the node set a cold start would take
+            // here. (Kept, they accumulate along a chain of positions — on paper-2 from
+            // 612 nodes to 995, 546 of them clear by more than FAR_GAP — and only cost.)
+            let inherited = round == 1 && start.is_some();
+            let keep: Vec<usize> = (0..nodes.len())
+                .filter(|&i| match lin[i] {
+                    None => false,
+                    Some(l) => !(inherited && forces[nb + nh + i] <= 0.0 && l.gap > CANDIDATE_GAP),
+                })
+                .collect();
+            if keep.len() < nodes.len() {
+                let pick = |v: &[f64]| -> Vec<f64> {
+                    let teeth = keep.iter().map(|&i| v[nb + nh + i]);
+                    v[..nb + nh].iter().copied().chain(teeth).collect()
+                };
+                forces = pick(&forces);
+                // The warm start of the complementarity solve, if it has these nodes.
+                if let Some(p) = previous.as_mut() {
+                    if p.forces.len() == nb + nh + nodes.len() {
+                        p.forces = pick(&p.forces);
+                        p.gaps = pick(&p.gaps);
+                    }
+                }
+                anderson.reset();
+            }
             let nodes_k: Vec<ToothNode> = keep.iter().map(|&i| nodes[i]).collect();
             let lin: Vec<Linear> = keep.iter().filter_map(|&i| lin[i]).collect();
             nodes = nodes_k;
