@@ -27,6 +27,7 @@ fn main() -> Result<(), strainwave::Error> {
         windup: state.rim_windup,
         psi,
         samples: d.numerics.flank_samples.max(2) as usize,
+        sample_table: None,
     };
     let (h, steps) = (1e-8, 400);
     let (mut sections, mut jumps) = (0, 0);

@@ -102,6 +102,39 @@ pub struct MeshSetup<'a> {
     pub psi: f64,
     /// Sample points along a flank.
     pub samples: usize,
+    /// The samples' radii and angles, if tabled for this geometry and `samples`
+    /// ([`FlankSamples`]; the same gaps, to rounding, without the table).
+    pub sample_table: Option<&'a FlankSamples>,
+}
+
+/// The flexspline flank's sample radii r_i, evenly from its form to its tip radius,
+/// with (sin, cos) of their polar angles from the tooth's centre line on the working
+/// side, φ_i = θ_p + inv α − inv α(r_i). They are the same for every tooth, flank and
+/// pose, so with the table a sample of the flank search costs no `acos` and no
+/// `sincos` of its own: the point is turned onto the tooth's centre line by the one
+/// rotation of the pose.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlankSamples {
+    radii: Vec<f64>,
+    angles: Vec<(f64, f64)>,
+}
+
+impl FlankSamples {
+    /// The table of `n` (at least 2) samples of `geometry`'s flexspline flank.
+    pub fn new(geometry: &DriveGeometry, n: usize) -> Self {
+        let fs = &geometry.flexspline;
+        let (fs_in, fs_out) = fs.flank_range();
+        let theta = fs.half_angle_at_pitch() + crate::geometry::involute::inv(fs.rack.alpha);
+        let n = n.max(2);
+        let radii: Vec<f64> = (0..n)
+            .map(|i| fs_in + (fs_out - fs_in) * i as f64 / (n - 1) as f64)
+            .collect();
+        let angles = radii
+            .iter()
+            .map(|&r| (theta - inv_at(fs.base_radius, r)).sin_cos())
+            .collect();
+        FlankSamples { radii, angles }
+    }
 }
 
 impl<'a> MeshSetup<'a> {
@@ -151,14 +184,22 @@ impl<'a> MeshSetup<'a> {
         let fs_point_gap = |r: f64| -> f64 { frame.point_gap(pose, r, true) };
         let n = self.samples.max(2);
         let radius = |i: usize| fs_in + (fs_out - fs_in) * i as f64 / (n - 1) as f64;
-        let sampled: Vec<f64> = (0..n).map(|i| fs_point_gap(radius(i))).collect();
+        let sampled: Vec<f64> = match self.sample_table.filter(|t| t.radii.len() == n) {
+            Some(table) => {
+                let centre = pose.center_angle.sin_cos();
+                (0..n)
+                    .map(|i| frame.sample_gap(pose, table, i, centre))
+                    .collect()
+            }
+            None => (0..n).map(|i| fs_point_gap(radius(i))).collect(),
+        };
         let mut best = sampled.iter().copied().fold(f64::INFINITY, f64::min);
         // The flank radius of `best` (the hard min below keeps a single arg-min).
         let mut best_r = sampled
             .iter()
             .position(|&g| g == best)
             .map_or(fs_in, radius);
-        // The golden-section search's final bracket around `best_r`, if it came from one.
+        // The minimiser's final bracket around `best_r`, if it came from one.
         let mut best_bracket = None;
         // Refine every local minimum of the samples between its neighbours (clamped at
         // the ends of the flank): refining only the best sample made the gap jump by
@@ -201,7 +242,8 @@ impl<'a> MeshSetup<'a> {
             let hi = edge((i + 1).min(n - 1));
             // (Not rounded between local minima: which samples are local minima
             // changes discretely, so a rounding would switch on and off.)
-            let (refined, at, bracket) = golden_argmin(&fs_point_gap, lo, hi);
+            let (refined, at, bracket) =
+                brent_argmin(&fs_point_gap, lo, hi, SEARCH_XTOL * (hi - lo));
             best = refined.min(here).min(before);
             if best == refined {
                 best_r = at;
@@ -354,7 +396,7 @@ impl<'a> GapSearch<'a> {
 
     /// The [`GapProbe`] at the searched pose: the search's branches frozen, with the
     /// minimiser r* of branch (a) refined beyond the search's tolerance by a second
-    /// golden-section search inside the first one's last bracket. (Where r* sits in a
+    /// minimiser's run inside the first one's last bracket. (Where r* sits in a
     /// rounding band the gap at a fixed r has a large ∂²d/∂r∂p, ≈ 1/width, and the
     /// frozen gradient's error ∂²d/∂r∂p·δr from the search's δr ≈ 10⁻¹⁰ m was ~10⁻⁴ of
     /// the gradient — enough to break the mirror symmetry of the two flanks' loads at
@@ -371,7 +413,7 @@ impl<'a> GapSearch<'a> {
         };
         if let (Some((r, _)), Some([a, b])) = (fit.point, fit.bracket) {
             let f = |r: f64| frame.point_gap(pose, r, true);
-            let (better, at, _) = golden_argmin(&f, a, b);
+            let (better, at, _) = brent_argmin(&f, a, b, SEARCH_XTOL * (b - a));
             if better <= f(r) {
                 fit.point = Some((at, frame.point_gap_with(pose, at, true, None).1));
             }
@@ -496,7 +538,7 @@ struct FlankFit {
     value: Option<f64>,
     /// Arg-min radius of branch (a), if it is finite, m, with its rounding's piece.
     point: Option<(f64, Piece)>,
-    /// The last bracket of the golden-section search that found `point`, if one did.
+    /// The last bracket of the minimiser that found `point`, if one did.
     bracket: Option<[f64; 2]>,
     /// The piece of branch (b)'s rounding, if (b) entered.
     corner: Option<Piece>,
@@ -563,14 +605,31 @@ impl<'a> FlankFrame<'a> {
         cut: bool,
         frozen: Option<Piece>,
     ) -> (f64, Piece) {
-        let (fs, cs, s, width) = (
-            &self.geometry.flexspline,
-            &self.geometry.circular,
-            self.s,
-            self.width,
-        );
+        let (fs, s) = (&self.geometry.flexspline, self.s);
         let theta0 = pose.center_angle + s * (self.fs_theta - inv_at(fs.base_radius, r));
-        let (rho, th) = polar(pose.place(r, theta0));
+        self.placed_point_gap(pose.place(r, theta0), cut, frozen)
+    }
+
+    /// [`Self::point_gap`] at sample `i` of `table`, with (sin, cos) of the pose's
+    /// centre-line angle: the point r_i (cos, sin)(centre + s φ_i) by the angle sum.
+    fn sample_gap(
+        &self,
+        pose: &ToothPose,
+        table: &FlankSamples,
+        i: usize,
+        (sc, cc): (f64, f64),
+    ) -> f64 {
+        let r = table.radii[i];
+        let (sp, cp) = table.angles[i];
+        let sp = self.s * sp;
+        let p0 = [r * (cc * cp - sc * sp), r * (sc * cp + cc * sp)];
+        self.placed_point_gap(pose.place_point(p0), true, None).0
+    }
+
+    /// Branch (a) for the flexspline flank point already placed at `p`.
+    fn placed_point_gap(&self, p: [f64; 2], cut: bool, frozen: Option<Piece>) -> (f64, Piece) {
+        let (cs, s, width) = (&self.geometry.circular, self.s, self.width);
+        let (rho, th) = polar(p);
         if cut && (rho > self.cs_out || (rho < self.cs_in && width == 0.0)) {
             return (f64::INFINITY, Piece::A);
         }
@@ -719,34 +778,133 @@ pub fn smooth_min(a: f64, b: f64, width: f64) -> f64 {
     -smooth_max(-a, -b, width)
 }
 
-/// Golden-section search for the minimum of `f` on [a, b]: the smallest value found,
-/// where, and the final bracket.
-fn golden_argmin(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64, [f64; 2]) {
+/// The flank minimiser stops when its bracket is within 4 × this fraction of the
+/// starting bracket around the minimiser: 1.4·10⁻⁶ of it, where 28 golden-section steps
+/// ended before (≈ 3·10⁻¹⁰ m on the papers' drives).
+const SEARCH_XTOL: f64 = 0.35e-6;
+
+/// Brent's minimiser (golden section with parabolic steps; R. P. Brent, *Algorithms
+/// for Minimization without Derivatives*, 1973, ch. 5) of `f` on [a, b], stopped when
+/// the bracket is within 4 `xtol` of the minimiser: the smallest value found, where,
+/// and the final bracket. A parabola through non-finite values (points outside the
+/// circular spline's annulus) is rejected, which leaves the golden step.
+fn brent_argmin(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, xtol: f64) -> (f64, f64, [f64; 2]) {
+    const CGOLD: f64 = 0.381_966_011_250_105_1;
     if a == b {
         return (f(a), a, [a, b]);
     }
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    let mut c = b - g * (b - a);
-    let mut d = a + g * (b - a);
-    let (mut fc, mut fd) = (f(c), f(d));
-    for _ in 0..28 {
-        if fc < fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - g * (b - a);
-            fc = f(c);
+    let mut x = a + CGOLD * (b - a);
+    let mut fx = f(x);
+    let (mut w, mut v) = (x, x);
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    for _ in 0..100 {
+        let xm = 0.5 * (a + b);
+        let tol1 = xtol + f64::EPSILON * x.abs();
+        let tol2 = 2.0 * tol1;
+        if (x - xm).abs() <= tol2 - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol1 {
+            // The parabola through (v, w, x).
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            let last = e;
+            e = d;
+            if p.is_finite()
+                && q.is_finite()
+                && p.abs() < (0.5 * q * last).abs()
+                && p > q * (a - x)
+                && p < q * (b - x)
+            {
+                d = p / q;
+                let u = x + d;
+                if u - a < tol2 || b - u < tol2 {
+                    d = tol1.copysign(xm - x);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x >= xm { a - x } else { b - x };
+            d = CGOLD * e;
+        }
+        let u = if d.abs() >= tol1 {
+            x + d
         } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + g * (b - a);
-            fd = f(d);
+            x + tol1.copysign(d)
+        };
+        let fu = f(u);
+        if fu <= fx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
         }
     }
-    if fc.min(fd) == fc {
-        (fc, c, [a, b])
-    } else {
-        (fd, d, [a, b])
+    (fx, x, [a, b])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::Cell;
+
+    /// Brent's minimiser on closed forms: the minimiser to within its stopping bracket
+    /// (a smooth minimum, a kink, a minimum next to an infinite part, one at the
+    /// bracket's end), and a smooth minimum in fewer evaluations than the 30 of the
+    /// golden-section search it replaced.
+    #[test]
+    fn brent_finds_the_minima_of_closed_forms() {
+        let tol = SEARCH_XTOL;
+        let calls = Cell::new(0);
+        let quadratic = |x: f64| {
+            calls.set(calls.get() + 1);
+            (x - 0.3).powi(2) + 1.0
+        };
+        let (f, x, [a, b]) = brent_argmin(&quadratic, 0.0, 1.0, tol);
+        assert!((x - 0.3).abs() < 4.0 * tol, "x = {x}");
+        assert!((f - 1.0).abs() < 1e-12 && a <= x && x <= b);
+        assert!(calls.get() < 15, "{} evaluations", calls.get());
+        let cases: [(&dyn Fn(f64) -> f64, f64, f64, f64); 3] = [
+            (&|x: f64| (x - 0.7).abs(), 0.0, 1.0, 0.7),
+            (
+                &|x: f64| {
+                    if x > 0.8 {
+                        f64::INFINITY
+                    } else {
+                        (x - 0.75).powi(2)
+                    }
+                },
+                0.0,
+                1.0,
+                0.75,
+            ),
+            (&|x: f64| x, 0.2, 1.0, 0.2),
+        ];
+        for (i, (g, lo, hi, at)) in cases.into_iter().enumerate() {
+            let (_, x, _) = brent_argmin(g, lo, hi, tol);
+            assert!((x - at).abs() < 4.0 * tol * (hi - lo), "case {i}: x = {x}");
+        }
     }
 }

@@ -78,6 +78,7 @@ pub fn unloaded_gaps(
         windup: 0.0,
         psi,
         samples: drive.numerics.flank_samples.max(2) as usize,
+        sample_table: None,
     };
     setup.table(field, &axial_stations(drive))
 }

@@ -56,7 +56,13 @@ impl ToothPose {
     /// Where a point of the undeformed tooth (polar radius `r`, polar angle `theta`
     /// in the circular spline's frame) goes: p = root + R(γ)(p₀ − root₀).
     pub fn place(&self, r: f64, theta: f64) -> Point {
-        let p0 = [r * theta.cos(), r * theta.sin()];
+        let (s, c) = theta.sin_cos();
+        self.place_point([r * c, r * s])
+    }
+
+    /// [`ToothPose::place`] of the undeformed-tooth point `p0` given in Cartesian
+    /// coordinates.
+    pub fn place_point(&self, p0: Point) -> Point {
         let d = [p0[0] - self.root0[0], p0[1] - self.root0[1]];
         let (s, c) = self.turn;
         [

@@ -81,7 +81,7 @@ use crate::flexspline::revolution::{Amplitudes, Channel};
 use crate::geometry::DriveGeometry;
 use crate::kinematics;
 use crate::mesh::field::{DisplacementField, MidSurface};
-use crate::mesh::gap::{Flank, GapSearch, MeshSetup};
+use crate::mesh::gap::{Flank, FlankSamples, GapSearch, MeshSetup};
 use crate::mesh::pose::ToothPose;
 use field::Cached;
 pub use field::LoadedField;
@@ -166,6 +166,8 @@ pub struct LoadedModel {
     pub screen_nodes: bool,
     /// [`hat_trig`] of the hats on the wave (offset 0), built once.
     wave_hat_trig: Vec<Vec<(f64, f64)>>,
+    /// The flank search's sample radii and angles, built once ([`FlankSamples`]).
+    flank_samples: FlankSamples,
     /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default
     /// 100; a solve takes 5–25, a few at the papers' interference up to ≈ 60, where the
     /// force directions settle slowly).
@@ -657,7 +659,6 @@ impl LoadedModel {
         let outer = generator.outer_race_radius;
         Ok(LoadedModel {
             drive: drive.clone(),
-            geometry,
             cam_amplitude,
             face_nodes,
             face_weights,
@@ -674,6 +675,11 @@ impl LoadedModel {
             screen_flanks: true,
             screen_nodes: true,
             wave_hat_trig: hat_trig(&generator, 0.0),
+            flank_samples: FlankSamples::new(
+                &geometry,
+                drive.numerics.flank_samples.max(2) as usize,
+            ),
+            geometry,
             generator,
         })
     }
@@ -738,6 +744,7 @@ impl LoadedModel {
             windup: rim_windup,
             psi,
             samples: self.drive.numerics.flank_samples.max(2) as usize,
+            sample_table: Some(&self.flank_samples),
         }
     }
 
