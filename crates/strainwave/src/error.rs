@@ -106,7 +106,7 @@ pub enum Error {
          angle {psi_deg:.4}° under {torque_nm} N·m (exact and linearised tooth gaps still \
          differ by {gap_error_um:.4} µm, the limit is 0.001 µm; a tooth force's direction \
          still moved by {direction_change:.1e} of itself in the last round, the limit is \
-         1e-3)"
+         {direction_tolerance:.1e}, numerics.direction_tolerance)"
     )]
     LinearisationNoConvergence {
         /// Rounds done.
@@ -120,6 +120,8 @@ pub enum Error {
         /// Largest relative change of a loaded tooth node's force direction in the
         /// last round.
         direction_change: f64,
+        /// The limit of that change (`numerics.direction_tolerance`).
+        direction_tolerance: f64,
     },
 
     /// A solver's failure (no convergence, a singular system) at one state of the
@@ -257,6 +259,7 @@ mod tests {
             torque_nm: 1200.0,
             gap_error_um: 2e-4,
             direction_change: 1.8e-3,
+            direction_tolerance: 1e-3,
         };
         assert!(rounds.is_non_convergence());
         let newton = Error::NoConvergence {

@@ -37,6 +37,14 @@ fn negative_module() {
 }
 
 #[test]
+fn a_direction_tolerance_outside_its_range_names_its_key() {
+    for v in ["0", "-1e-3", "0.5", "nan"] {
+        let e = load_err(&[&format!("numerics.direction_tolerance={v}")]);
+        assert_eq!(e.key(), Some("numerics.direction_tolerance"), "{v}: {e}");
+    }
+}
+
+#[test]
 fn nan_and_infinity() {
     for v in ["nan", "inf", "-inf"] {
         let e = load_err(&[&format!("gears.shift_circular={v}")]);

@@ -441,6 +441,9 @@ pub struct Numerics {
     pub solver: Solver,
     /// Relative tolerance of the contact solver.
     pub tolerance: f64,
+    /// Largest relative change of a loaded tooth node's force direction from one round
+    /// of the loaded solve to the next at which the solve counts as converged.
+    pub direction_tolerance: f64,
 }
 
 impl Default for Numerics {
@@ -458,6 +461,7 @@ impl Default for Numerics {
             branch_steps: 4,
             solver: Solver::ActiveSet,
             tolerance: 1e-10,
+            direction_tolerance: 1e-3,
         }
     }
 }

@@ -95,6 +95,7 @@ pub const KEYS: &[KeyDoc] = &[
     k("numerics.branch_steps", "", "warm steps over half a tooth period by which each generator position is approached from either side, the period means taking the state of the lower total potential E − M_c θ where the two differ (default 4: the period mean of M_d then meets virtual work to 0.3–0.7 % on paper-1 at X_b = 4.306, docs/loaded.md; 0: each position warm from the previous one, whichever equilibrium that reaches)"),
     k("numerics.solver", "", "contact solver: `active-set` (default) or `restoring-forces` (the paper's)"),
     k("numerics.tolerance", "", "relative tolerance of the contact solver (default 1e-10)"),
+    k("numerics.direction_tolerance", "", "largest relative change of a loaded tooth node's force direction between two rounds of the loaded solve at which it counts as converged (default 1e-3; the study resolution takes 3e-3, which moves the period means by at most 5e-5 relative against 3e-4, docs/performance.md)"),
 ];
 
 /// Defaults that were calibrated to a value the paper gives: (key, what it reproduces).

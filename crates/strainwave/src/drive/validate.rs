@@ -233,6 +233,13 @@ impl Drive {
         )?;
         count("numerics.branch_steps", n.branch_steps, 0, 64)?;
         within("numerics.tolerance", n.tolerance, 0.0, 1e-2, "")?;
+        within(
+            "numerics.direction_tolerance",
+            n.direction_tolerance,
+            0.0,
+            0.1,
+            "",
+        )?;
         let half = self.bearing.width_mm / 2.0;
         if f.bearing_position_mm - half < 0.0 || f.bearing_position_mm + half > f.length_mm {
             return Err(Error::invalid(

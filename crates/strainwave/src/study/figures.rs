@@ -87,7 +87,9 @@ pub enum Resolution {
     /// torques, and each position warm from the previous one (`branch_steps` 0, not
     /// the default least-potential rule, which costs 5–6 times as much: on drive 1 at
     /// 800 N·m it moves η_H by +0.004 and η_mesh by +0.007 at X_b = 4.306 and by
-    /// +0.004 and −0.012 at 3.95; docs/loaded.md).
+    /// +0.004 and −0.012 at 3.95; docs/loaded.md), and the loaded solves converged
+    /// to a direction change of 3·10⁻³ instead of the default 10⁻³ (the means move by
+    /// at most 5·10⁻⁵ relative against 3·10⁻⁴, 13 % less work; docs/performance.md).
     Study,
     /// A smoke run (CI): 32 harmonics, 32 bore hats, 4 face hats, 2 positions, one
     /// torque (800 N·m), two values of each varied shape parameter. Its conclusions
@@ -105,6 +107,7 @@ impl Resolution {
                 "numerics.face_hats=6",
                 "numerics.generator_positions=6",
                 "numerics.branch_steps=0",
+                "numerics.direction_tolerance=3e-3",
             ],
             Resolution::Quick => &[
                 "numerics.harmonics=32",
@@ -112,6 +115,7 @@ impl Resolution {
                 "numerics.face_hats=4",
                 "numerics.generator_positions=2",
                 "numerics.branch_steps=0",
+                "numerics.direction_tolerance=3e-3",
             ],
         };
         s.iter().map(|x| x.to_string()).collect()

@@ -95,9 +95,6 @@ const FAR_GAP: f64 = 10e-6;
 const LINEAR_TOL: f64 = 1e-9;
 /// Past rounds mixed by the Anderson acceleration of the chord rounds.
 const ANDERSON_DEPTH: usize = 6;
-/// Largest relative change of a loaded node's force direction from one round to the
-/// next at which the linearisation counts as settled ([`direction_change`]).
-const DIRECTION_TOL: f64 = 1e-3;
 /// The fresh rounds give way to the chord rounds when the direction change is not
 /// at least this much smaller than two rounds before.
 const CREEP: f64 = 0.6;

@@ -277,7 +277,7 @@ impl LoadedModel {
             // rounds is polished first (with a stale direction at one node, 91 % off,
             // a chord state of paper-1 at X_b = 4.34 had M_d 4 % low, and its
             // neighbours, solved from it, a different state).
-            let converged = settled && !chord && turned < DIRECTION_TOL;
+            let converged = settled && !chord && turned < self.drive.numerics.direction_tolerance;
             if settled && chord {
                 phase = Phase::Polish;
             }
@@ -394,6 +394,7 @@ impl LoadedModel {
             torque_nm: torque,
             gap_error_um: last_error * 1e6,
             direction_change: last_turn,
+            direction_tolerance: self.drive.numerics.direction_tolerance,
         })
     }
 }
