@@ -886,7 +886,9 @@ mod tests {
         assert!((x - 0.3).abs() < 4.0 * tol, "x = {x}");
         assert!((f - 1.0).abs() < 1e-12 && a <= x && x <= b);
         assert!(calls.get() < 15, "{} evaluations", calls.get());
-        let cases: [(&dyn Fn(f64) -> f64, f64, f64, f64); 3] = [
+        // (function, bracket, minimiser)
+        type Case<'a> = (&'a dyn Fn(f64) -> f64, f64, f64, f64);
+        let cases: [Case; 3] = [
             (&|x: f64| (x - 0.7).abs(), 0.0, 1.0, 0.7),
             (
                 &|x: f64| {
