@@ -104,6 +104,45 @@ impl LoadedModel {
                 }
             };
             let setup = self.setup(psi, rim);
+            if round == 1 && start.is_some() {
+                // A warm start keeps the start state's loaded nodes and takes the rest
+                // as a cold start would (below): an inherited node that carries no
+                // force and whose gap at the new reference is not below CANDIDATE_GAP
+                // leaves. (Kept, they accumulated along a chain of positions — on
+                // paper-2 from 612 nodes to 995, 546 of them clear by more than
+                // FAR_GAP — and only cost.)
+                let keep: Vec<usize> = (0..nodes.len())
+                    .filter(|&i| {
+                        let node = nodes[i];
+                        if forces[nb + nh + i] > 0.0 {
+                            return true;
+                        }
+                        let pose = setup.pose(node.tooth, self.face_nodes[node.hat], &field).0;
+                        let gap = self.gap_of(&setup, &pose, node.flank);
+                        screen.record(self.slot(node), &pose, gap);
+                        gap < CANDIDATE_GAP
+                    })
+                    .collect();
+                if keep.len() < nodes.len() {
+                    let pick = |v: &[f64]| -> Vec<f64> {
+                        let teeth = keep.iter().map(|&i| v[nb + nh + i]);
+                        v[..nb + nh].iter().copied().chain(teeth).collect()
+                    };
+                    // The complementarity warm start, cut to the same nodes.
+                    let n = nb + nh + nodes.len();
+                    previous = previous
+                        .take()
+                        .filter(|p| p.forces.len() == n)
+                        .map(|mut p| {
+                            p.forces = pick(&p.forces);
+                            p.gaps = pick(&p.gaps);
+                            p
+                        });
+                    forces = pick(&forces);
+                    lin_prev = keep.iter().map(|&i| lin_prev[i]).collect();
+                    nodes = keep.iter().map(|&i| nodes[i]).collect();
+                }
+            }
             // Candidates: current nodes plus every flank whose gap is small.
             if round == 1 || nodes.is_empty() {
                 let fresh = self.flanks_below(&setup, &field, &nodes, CANDIDATE_GAP, &mut screen);
@@ -138,33 +177,8 @@ impl LoadedModel {
                 .collect();
             let turned = direction_change(&lin_prev, &lin, &forces[nb + nh..], self.scales());
             last_turn = turned;
-            // Drop nodes that left the mesh entirely (no gap at their peak), and, in the
-            // first round of a warm start, the inherited nodes that carry no force and
-            // are clear by more than CANDIDATE_GAP: the node set a cold start would take
-            // here. (Kept, they accumulate along a chain of positions — on paper-2 from
-            // 612 nodes to 995, 546 of them clear by more than FAR_GAP — and only cost.)
-            let inherited = round == 1 && start.is_some();
-            let keep: Vec<usize> = (0..nodes.len())
-                .filter(|&i| match lin[i] {
-                    None => false,
-                    Some(l) => !(inherited && forces[nb + nh + i] <= 0.0 && l.gap > CANDIDATE_GAP),
-                })
-                .collect();
-            if keep.len() < nodes.len() {
-                let pick = |v: &[f64]| -> Vec<f64> {
-                    let teeth = keep.iter().map(|&i| v[nb + nh + i]);
-                    v[..nb + nh].iter().copied().chain(teeth).collect()
-                };
-                forces = pick(&forces);
-                // The warm start of the complementarity solve, if it has these nodes.
-                if let Some(p) = previous.as_mut() {
-                    if p.forces.len() == nb + nh + nodes.len() {
-                        p.forces = pick(&p.forces);
-                        p.gaps = pick(&p.gaps);
-                    }
-                }
-                anderson.reset();
-            }
+            // Drop nodes that left the mesh entirely (no gap at their peak).
+            let keep: Vec<usize> = (0..nodes.len()).filter(|&i| lin[i].is_some()).collect();
             let nodes_k: Vec<ToothNode> = keep.iter().map(|&i| nodes[i]).collect();
             let lin: Vec<Linear> = keep.iter().filter_map(|&i| lin[i]).collect();
             nodes = nodes_k;

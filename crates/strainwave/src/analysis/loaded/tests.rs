@@ -456,3 +456,37 @@ fn tooth_bore_compliance_is_the_harmonic_sum() {
         }
     }
 }
+
+/// A warm start takes the node set a cold start would, plus the start's loaded nodes:
+/// along a chain of positions 5° apart the set does not grow (it did, from 612 to 995
+/// nodes on paper-2 at the study resolution, when every inherited node stayed). Paper-1
+/// at the printed X_b (the wedge), reduced resolution: after three warm steps the chain
+/// holds no more nodes than a cold start there and the start's loaded nodes together,
+/// but for 2 % that may join in the rounds (864 against 866; with every inherited node
+/// kept, 1178).
+#[test]
+fn warm_starts_do_not_accumulate_nodes() {
+    let model = paper_1_with(&["numerics.harmonics=32", "numerics.bore_hats=32"]);
+    let at = |deg: f64| deg.to_radians();
+    let mut state = model.solve(at(0.3), 800.0, None).unwrap();
+    let mut before = state.clone();
+    for deg in [5.3, 10.3, 15.3] {
+        before = state;
+        state = model.solve(at(deg), 800.0, Some(&before)).unwrap();
+    }
+    let cold = model.solve(at(15.3), 800.0, None).unwrap();
+    // The cold start's nodes and the start's loaded ones: what the warm set may hold,
+    // but for flanks that join in either solve's rounds (a few).
+    let union = before
+        .nodes
+        .iter()
+        .zip(&before.node_forces)
+        .filter(|(n, &f)| f > 0.0 && !cold.nodes.contains(n))
+        .count()
+        + cold.nodes.len();
+    assert!(
+        state.nodes.len() <= union + union / 50,
+        "{} nodes warm against {union} of the cold start and the start's loaded ones",
+        state.nodes.len()
+    );
+}
