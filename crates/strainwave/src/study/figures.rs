@@ -86,14 +86,15 @@ pub enum Resolution {
     /// the efficiencies at X_b = 4.34, docs/loaded.md), 6 generator positions, seven
     /// torques, and each position warm from the previous one (`branch_steps` 0, not
     /// the default least-potential rule, which costs 5–6 times as much: on drive 1 at
-    /// 800 N·m it moves η_H by +0.004 and η_mesh by +0.007 at X_b = 4.306 and by
-    /// +0.004 and −0.012 at 3.95; docs/loaded.md), and the loaded solves converged
-    /// to a direction change of 3·10⁻³ instead of the default 10⁻³ (the means move by
-    /// at most 5·10⁻⁵ relative against 3·10⁻⁴, 13 % less work; docs/performance.md).
+    /// 800 N·m it moves η_H by +0.004 and η_mesh by +0.007 at X_b = 4.306, and at
+    /// 3.95 the chain reaches the rule's state; docs/loaded.md), and the loaded solves
+    /// converged to a direction change of 3·10⁻³ instead of the default 10⁻³ (the
+    /// means move by at most 5·10⁻⁵ relative against 3·10⁻⁴, for 7–14 % less work on a
+    /// wedge load curve; docs/performance.md).
     Study,
-    /// A smoke run (CI): 32 harmonics, 32 bore hats, 4 face hats, 2 positions, one
-    /// torque (800 N·m), two values of each varied shape parameter. Its conclusions
-    /// mean nothing.
+    /// A smoke run (CI): 32 harmonics, 32 bore hats, 4 face hats, 2 positions, the
+    /// study's direction limit, one torque (800 N·m), two values of each varied shape
+    /// parameter. Its conclusions mean nothing.
     Quick,
 }
 
