@@ -123,18 +123,21 @@ impl FlankSamples {
     /// The table of `n` (at least 2) samples of `geometry`'s flexspline flank.
     pub fn new(geometry: &DriveGeometry, n: usize) -> Self {
         let fs = &geometry.flexspline;
-        let (fs_in, fs_out) = fs.flank_range();
-        let theta = fs.half_angle_at_pitch() + crate::geometry::involute::inv(fs.rack.alpha);
         let n = n.max(2);
         let radii: Vec<f64> = (0..n)
-            .map(|i| fs_in + (fs_out - fs_in) * i as f64 / (n - 1) as f64)
+            .map(|i| sample_radius(fs.flank_range(), n, i))
             .collect();
         let angles = radii
             .iter()
-            .map(|&r| (theta - inv_at(fs.base_radius, r)).sin_cos())
+            .map(|&r| fs.involute_half_angle(r).sin_cos())
             .collect();
         FlankSamples { radii, angles }
     }
+}
+
+/// Sample `i` of `n` evenly spaced radii over the flank `(from, to)`, m.
+fn sample_radius((from, to): (f64, f64), n: usize, i: usize) -> f64 {
+    from + (to - from) * i as f64 / (n - 1) as f64
 }
 
 impl<'a> MeshSetup<'a> {
@@ -183,7 +186,7 @@ impl<'a> MeshSetup<'a> {
         // (a) A flexspline flank point at radius r against the circular-spline flank.
         let fs_point_gap = |r: f64| -> f64 { frame.point_gap(pose, r, true) };
         let n = self.samples.max(2);
-        let radius = |i: usize| fs_in + (fs_out - fs_in) * i as f64 / (n - 1) as f64;
+        let radius = |i: usize| sample_radius((fs_in, fs_out), n, i);
         let sampled: Vec<f64> = match self.sample_table.filter(|t| t.radii.len() == n) {
             Some(table) => {
                 let centre = pose.center_angle.sin_cos();

@@ -294,19 +294,19 @@ fn the_node_screen_keeps_the_states() {
         let screened = cold_then_step(&model);
         model.screen_nodes = false;
         let searched = cold_then_step(&model);
+        // A tenth of the force that the linearisation tolerance resolves at the softest
+        // node (LINEAR_TOL of gap: 0.03 N here).
+        let softest = model
+            .face_weights
+            .iter()
+            .fold(f64::INFINITY, |m, w| m.min(*w));
+        let resolved = 0.1 * LINEAR_TOL * model.layer * softest;
         let spared: usize = screened.iter().map(|s| s.screened_checks).sum();
         assert!(spared > 100, "{shift}: only {spared} checks spared");
         assert!(searched.iter().all(|s| s.screened_checks == 0));
         for (s, t) in screened.iter().zip(&searched) {
             assert_eq!(s.nodes, t.nodes, "{shift}");
             assert_eq!(s.rounds, t.rounds, "{shift}");
-            // A tenth of the force that the linearisation tolerance resolves at the
-            // softest node (LINEAR_TOL of gap: 0.03 N here).
-            let softest = model
-                .face_weights
-                .iter()
-                .fold(f64::INFINITY, |m, w| m.min(*w));
-            let resolved = 0.1 * LINEAR_TOL * model.layer * softest;
             for (f, g) in s
                 .node_forces
                 .iter()
