@@ -136,6 +136,52 @@ fn contact_gap_is_the_flank_gap_in_mesh_and_the_radial_clearance_out_of_it() {
     assert!(largest_step < 0.5e-3, "{largest_step}");
 }
 
+/// The tabled flank samples ([`FlankSamples`]: the sample angles by the angle sum
+/// instead of an `acos` and a `sincos` each) give the gaps of the untabled search, to
+/// rounding: every tooth, both flanks, three axial stations of the no-load ring field.
+#[test]
+fn tabled_flank_samples_give_the_searched_gaps() {
+    let d = crate::presets::find("paper-1")
+        .unwrap()
+        .load(&["numerics.harmonics=64".into()])
+        .unwrap()
+        .drive;
+    let geometry = DriveGeometry::new(&d);
+    let field = crate::mesh::interference::ring_field(&d, &geometry).unwrap();
+    let table = FlankSamples::new(&geometry, 24);
+    let plain = MeshSetup {
+        geometry: &geometry,
+        flexspline_turn: 0.0,
+        windup: 0.0,
+        psi: 0.0,
+        samples: 24,
+        sample_table: None,
+    };
+    let tabled = MeshSetup {
+        sample_table: Some(&table),
+        ..plain
+    };
+    let width = d.flexspline.face_width_mm * 1e-3;
+    let mut in_mesh = 0;
+    for k in 0..geometry.flexspline.z as usize {
+        for z in [0.0, 0.5 * width, width] {
+            let (pose, _) = plain.pose(k, z, &field);
+            for flank in Flank::BOTH {
+                let (a, b) = (
+                    plain.contact_gap(&pose, flank),
+                    tabled.contact_gap(&pose, flank),
+                );
+                assert!(
+                    (a - b).abs() <= 1e-13,
+                    "tooth {k}, z {z}, {flank:?}: {a} against {b}"
+                );
+                in_mesh += usize::from(a < 1e-4);
+            }
+        }
+    }
+    assert!(in_mesh > 20, "only {in_mesh} sections near the mesh");
+}
+
 /// The frozen-probe gradient against central differences of the full search, at
 /// every tooth, both flanks and three axial stations of `field`. Returns the number
 /// of sections in mesh (gap below ten rounding widths) and the number where the
