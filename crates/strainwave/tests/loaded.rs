@@ -404,10 +404,9 @@ fn stored_energy_is_conjugate_to_the_torque_and_the_cam() {
 #[test]
 #[ignore]
 fn paper_presets_solve_at_the_nominal_load() {
-    // At ψ = 0 and 800 N·m paper-1's chord rounds contract by ≈ 0.9 a round and
-    // stopped after 60 rounds 5 nm short of the 1 nm limit; with the Anderson mixing
-    // they converge in 11. The polishing of the directions after them (and 8 face
-    // hats) adds rounds: 32 for paper-1. The bound keeps half of `max_rounds` in hand.
+    // At ψ = 0 and 800 N·m the wedge's contact settles slowly: paper-1 once stopped
+    // after 60 rounds 5 nm short of the 1 nm limit. The bound keeps half of
+    // `max_rounds` in hand.
     for name in ["paper-1", "paper-2"] {
         let d = presets::find(name).unwrap().load(&[]).unwrap().drive;
         let model = LoadedModel::new(&d).unwrap();
@@ -613,8 +612,9 @@ fn a_drive_that_cannot_converge_is_an_answer() {
 
 /// A solved state is a fixed point of the solve: started from itself, the solve
 /// returns it. With 11 face hats and 192 bore hats, paper-1's cold solve at X_b = 4.34,
-/// ψ = 3° cycles and goes on as a chord iteration; a chord state left one node's force 91 % off its gap's gradient,
-/// M_d 4 % low, and the solve started from it found another state.
+/// ψ = 3° cycles; when cycling rounds ended as a chord iteration (directions frozen),
+/// that state left one node's force 91 % off its gap's gradient, M_d 4 % low, and the
+/// solve started from it found another state.
 #[test]
 fn a_solved_state_is_a_fixed_point() {
     let d = drive(&[

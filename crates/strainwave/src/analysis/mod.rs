@@ -1,6 +1,5 @@
 //! The force analysis (MODEL.md §5): the discrete contact problem and its solvers.
 
-pub mod anderson;
 pub mod complementarity;
 pub mod generator;
 pub mod loaded;

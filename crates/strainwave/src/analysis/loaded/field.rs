@@ -20,9 +20,9 @@ use crate::mesh::gap::{Flank, GapSearch};
 /// the finite differences, the quadrature of neighbouring hats), and the field checked
 /// after a solve is the reference of the next round. It also remembers the contact
 /// gap searches and gap linearisations of tooth sections in it (the hats of
-/// neighbouring face nodes share their quadrature points, chord rounds ask again for
-/// the gaps the check of the last solve found, and a fresh round linearises where that
-/// check searched: its probe reuses the search); those depend on the mesh setup as
+/// neighbouring face nodes share their quadrature points, and the next round
+/// linearises where the check of the last solve searched: its probe reuses the
+/// search); those depend on the mesh setup as
 /// well, which is the same wherever one field is used (the setup follows from the
 /// field's rim windup).
 pub(super) struct Cached<'a> {

@@ -29,16 +29,15 @@
 //! agree to 1 nm, and flanks that the new pose brings into overlap join the problem.
 //! The gradient is the hat-weighted mean of pointwise gradients (the Jacobian of the
 //! Galerkin gap — with the gradient at the hat's peak alone the model lost 6 % of
-//! the energy balance); the gap is C¹ ([`crate::mesh::gap::CONTACT_SMOOTHING`]). If the
-//! rounds cycle (a contact point crossing a rounded switch), the force directions are
-//! frozen and the iteration goes on as a chord method, accelerated by Anderson mixing
-//! of the reference states ([`super::anderson`]; at the papers' interference the plain
-//! chord contracts by only ≈ 0.9 a round). A chord state's directions are stale, so it
-//! is polished: fresh gradients again, each blended into its node's last direction
-//! with a weight that halves while the node's gradient keeps flipping. A solve ends
-//! when the gaps agree to 1 nm *and* no loaded node's direction moved by more than
-//! 10⁻³ in the last round — only then do the forces derive from the strain energy
-//! (tests: the stored energy's conjugates and the fixed-point property).
+//! the energy balance); the gap is C¹ ([`crate::mesh::gap::CONTACT_SMOOTHING`]). The
+//! first two rounds take the fresh gradients as they are (Newton-like); from the third
+//! each node's fresh gradient is blended into its last direction, with a weight that
+//! halves while the node's gradient keeps flipping (a contact point crossing a rounded
+//! switch, where the plain iteration cycles) and doubles while it creeps one way
+//! ([`Linear::blend`]). A solve ends when the gaps agree to 1 nm *and* no loaded
+//! node's direction moved by more than `numerics.direction_tolerance` (10⁻³) in the
+//! last round — only then do the forces derive from the strain energy (tests: the
+//! stored energy's conjugates and the fixed-point property).
 //!
 //! **Flexspline response to a tooth force.** Harmonic n of a point generalised force
 //! (F_r, F_t, M) at φ₀ has the generalised loads
@@ -70,7 +69,6 @@ use std::f64::consts::{PI, TAU};
 use faer::Mat;
 use rayon::prelude::*;
 
-use super::anderson::Anderson;
 use super::complementarity::{Law, Problem, Solution};
 use super::generator::{hat_factor, GeneratorModel};
 use crate::drive::Drive;
@@ -93,27 +91,18 @@ const CANDIDATE_GAP: f64 = 0.02e-3;
 const FAR_GAP: f64 = 10e-6;
 /// Linearisation tolerance on the gaps of loaded nodes (m).
 const LINEAR_TOL: f64 = 1e-9;
-/// Past rounds mixed by the Anderson acceleration of the chord rounds.
-const ANDERSON_DEPTH: usize = 6;
-/// The fresh rounds give way to the chord rounds when the direction change is not
-/// at least this much smaller than two rounds before.
-const CREEP: f64 = 0.6;
+/// Rounds that take every loaded node's fresh gradient before the polishing blend
+/// ([`Linear::blend`]) takes over. Two: at the wedge the first round of a warm start
+/// 5° on leaves a gap error of 10–40 µm, the second one of 0.6–4 µm, and from there
+/// the blend settles gaps and directions together. (One fresh round
+/// reached other states at the wedge: paper-2's η_H +0.4 %, one position's M_d
+/// +4.5 %; three took more rounds. Before, the fresh rounds ran until the direction
+/// change crept, then chord rounds with Anderson mixing settled the gaps before the
+/// polishing: 133 rounds for paper-2's efficiency at the study resolution against 82
+/// now, the same states to 10⁻⁴; docs/performance.md.)
+const FRESH_ROUNDS: usize = 2;
 /// Smallest weight of the fresh gradient in the polishing rounds' blend.
 const MIN_DAMPING: f64 = 1.0 / 1024.0;
-
-/// How the force directions of the tooth nodes are updated from round to round.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Phase {
-    /// Fresh gradients at each reference state (Newton-like).
-    Fresh,
-    /// Directions kept (a chord iteration, Anderson-accelerated), after the fresh
-    /// rounds cycled.
-    Chord,
-    /// After the chord rounds have settled the gaps: each node's fresh gradient
-    /// blended into its last direction ([`Linear::blend`]), until directions and
-    /// gradients agree.
-    Polish,
-}
 
 /// Everything that does not depend on the load or the generator angle.
 #[derive(Debug, Clone)]

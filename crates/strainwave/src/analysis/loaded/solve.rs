@@ -1,6 +1,7 @@
 //! The loaded solve (MODEL.md §5): rounds of linearised tooth contact around the
-//! current state — fresh gradients, then chord rounds with Anderson mixing, then
-//! polishing until the force directions are the gradients of the state they act in.
+//! current state — two rounds of fresh gradients, then polishing rounds that blend
+//! each node's fresh gradient into its last direction, until the force directions are
+//! the gradients of the state they act in.
 
 use super::*;
 
@@ -75,12 +76,7 @@ impl LoadedModel {
         }
         let mut last_error = f64::INFINITY;
         let mut last_turn = f64::INFINITY;
-        let mut phase = Phase::Fresh;
-        let mut before_last = f64::INFINITY;
-        // The direction change of the last two rounds, oldest first.
-        let mut turns = [f64::INFINITY; 2];
-        let mut anderson = Anderson::new(ANDERSON_DEPTH);
-        let mut assembled: Option<(Vec<ToothNode>, Mat<f64>)> = None;
+        let mut assembled: Option<Mat<f64>> = None;
         // The field checked after a solve, when the next round starts from that state.
         let mut carried: Option<(Cached, f64)> = None;
         let mut screen = FlankScreen::new(&self.geometry);
@@ -152,23 +148,23 @@ impl LoadedModel {
                     lin_prev.push(None);
                 }
             }
-            // Fresh gradients where they matter; elsewhere only the exact gap is new
-            // (chord rounds, and unloaded nodes well clear of contact, whose
-            // gradients do not enter the forces). Polishing rounds blend.
-            let chord = phase == Phase::Chord;
+            // Fresh gradients where they matter; unloaded nodes well clear of contact,
+            // whose gradients do not enter the forces, keep theirs and take only the
+            // exact gap. From round FRESH_ROUNDS + 1 on the fresh gradients are blended.
+            let polish = round > FRESH_ROUNDS;
             let lin: Vec<Option<Linear>> = nodes
                 .iter()
                 .zip(&lin_prev)
                 .enumerate()
-                .map(|(i, (&n, old))| match (old, phase) {
-                    (Some(o), _) if chord || (forces[nb + nh + i] <= 0.0 && o.gap > FAR_GAP) => {
+                .map(|(i, (&n, old))| match old {
+                    Some(o) if forces[nb + nh + i] <= 0.0 && o.gap > FAR_GAP => {
                         let gap = match predicted.get(i).copied().flatten() {
                             Some(g) => g,
                             None => self.node_gap(&setup, &field, n)?,
                         };
                         Some(Linear { gap, ..*o })
                     }
-                    (Some(o), Phase::Polish) => {
+                    Some(o) if polish => {
                         let fresh = self.linearise(&setup, &field, n)?;
                         Some(o.blend(&fresh, self.scales()))
                     }
@@ -185,20 +181,15 @@ impl LoadedModel {
             let nt = nodes.len();
             let n = nb + nh + nt;
 
-            // The compliance of the contact nodes depends on the force directions only:
-            // in chord rounds on an unchanged node set it is the last round's (and
-            // otherwise it is written over the last round's storage).
-            let c = match assembled.take() {
-                Some((on, c)) if chord && on == nodes => c,
-                last => self.contact_compliance(
-                    &base.compliance,
-                    &nodes,
-                    &lin,
-                    &hat_trig,
-                    last.map(|(_, c)| c),
-                ),
-            };
-            let assembled_on = nodes.clone();
+            // The compliance of the contact nodes (written over the last round's
+            // storage).
+            let c = self.contact_compliance(
+                &base.compliance,
+                &nodes,
+                &lin,
+                &hat_trig,
+                assembled.take(),
+            );
             // The ring's free unknowns (translation, tilt), then the windup.
             let ring = base.coupling.ncols();
             let mut coupling = Mat::<f64>::zeros(n, ring + 1);
@@ -237,7 +228,7 @@ impl LoadedModel {
             };
             let warm = previous.as_ref().filter(|p| p.forces.len() == n);
             let sol = problem.solve_from(&g.options, warm)?;
-            let reference = (std::mem::replace(&mut forces, sol.forces.clone()), theta);
+            forces.clone_from(&sol.forces);
             theta = sol.free[ring];
             // Exact gaps in the new pose against the linear ones.
             lin_prev = lin.iter().map(|l| Some(*l)).collect();
@@ -287,68 +278,19 @@ impl LoadedModel {
             let joined = fresh.len();
             let settled = err < LINEAR_TOL && joined == 0;
             // The directions must be the gradients of the state they act in, or the
-            // forces do not derive from the strain energy: a state reached by chord
-            // rounds is polished first (with a stale direction at one node, 91 % off,
-            // a chord state of paper-1 at X_b = 4.34 had M_d 4 % low, and its
-            // neighbours, solved from it, a different state).
-            let converged = settled && !chord && turned < self.drive.numerics.direction_tolerance;
-            if settled && chord {
-                phase = Phase::Polish;
-            }
-            // The fresh rounds alternate (contact points near the flank's switches),
-            // so the turn is compared with the one two rounds back.
-            let creeping = turned > CREEP * turns[0];
-            turns = [turns[1], turned];
-            if phase == Phase::Fresh
-                && !converged
-                && round >= 4
-                && (err > 0.9 * before_last || creeping)
-            {
-                // Contact points that jump between the flank and the tip corner make
-                // the Jacobian jump and the plain iteration cycle, or the directions
-                // creep (at the papers' interference by ≈ 0.94 a round, up to 65 rounds):
-                // from here on keep the force directions and gradients (a chord
-                // iteration; the gaps are still exact at each reference), then polish
-                // them with the damped blend, which settles them in a few rounds.
-                phase = Phase::Chord;
-            }
-            // In the chord rounds the map reference → solved state is a fixed-point
-            // iteration of one linear model; it contracts linearly, at the papers'
-            // interference by only ≈ 0.9 a round. Anderson acceleration mixes the
-            // next reference from the last few (analysis::anderson). The history
-            // restarts whenever the set of nodes changes.
-            let accelerate = phase == Phase::Chord
-                && !converged
-                && joined == 0
-                && reference.0.len() == forces.len();
-            let mut mixed = false;
-            if accelerate {
-                let force_scale = forces.iter().fold(1.0f64, |m, f| m.max(f.abs()));
-                let mut scale = vec![force_scale; forces.len()];
-                scale.push(theta.abs().max(reference.1.abs()).max(1e-9));
-                let mut x = reference.0.clone();
-                x.push(reference.1);
-                let mut gx = forces.clone();
-                gx.push(theta);
-                let next = anderson.next(x, gx, &scale);
-                if anderson.len() >= 2 {
-                    let n = forces.len();
-                    theta = next[n];
-                    forces.copy_from_slice(&next[..n]);
-                    mixed = true;
-                }
-            } else {
-                anderson.reset();
-            }
+            // forces do not derive from the strain energy: the solve ends only when
+            // the last round moved no loaded node's direction by more than the
+            // tolerance (with a stale direction at one node, 91 % off, a state of
+            // paper-1 at X_b = 4.34 had M_d 4 % low, and its neighbours, solved from it,
+            // a different state).
+            let converged = settled && turned < self.drive.numerics.direction_tolerance;
             for node in fresh {
                 nodes.push(node);
                 forces.push(0.0);
                 lin_prev.push(None);
             }
-            // A mixed reference is not the state checked: no gap stands in there.
-            predicted = if mixed { Vec::new() } else { skipped };
+            predicted = skipped;
             previous = if joined == 0 { Some(sol.clone()) } else { None };
-            before_last = last_error;
             last_error = err;
             if converged {
                 let ball_angles = g.ball_angles(cage);
@@ -395,12 +337,10 @@ impl LoadedModel {
                     linearisation_error: err,
                 });
             }
-            // The problem's compliance, for the next round if it is a chord round.
-            assembled = Some((assembled_on, problem.compliance));
-            // Unless mixed, the state just checked is the next round's reference.
-            if !mixed {
-                carried = Some((field, rim));
-            }
+            // The problem's compliance, whose storage the next round reuses, and the
+            // state just checked, which is the next round's reference.
+            assembled = Some(problem.compliance);
+            carried = Some((field, rim));
         }
         Err(Error::LinearisationNoConvergence {
             rounds: self.max_rounds,
