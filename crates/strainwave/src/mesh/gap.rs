@@ -16,7 +16,7 @@
 
 use super::field::DisplacementField;
 use super::pose::{polar, wrap, ToothPose};
-use crate::geometry::involute::inv_at;
+use crate::geometry::involute::{inv_at, involute_angle_of, involute_point};
 use crate::geometry::DriveGeometry;
 
 /// The two flanks of a flexspline tooth.
@@ -609,8 +609,9 @@ impl<'a> FlankFrame<'a> {
         frozen: Option<Piece>,
     ) -> (f64, Piece) {
         let (fs, s) = (&self.geometry.flexspline, self.s);
-        let theta0 = pose.center_angle + s * (self.fs_theta - inv_at(fs.base_radius, r));
-        self.placed_point_gap(pose.place(r, theta0), cut, frozen)
+        let start = pose.center_angle + s * self.fs_theta;
+        let p0 = involute_point(fs.base_radius, r, start, s);
+        self.placed_point_gap(pose.place_point(p0), cut, frozen)
     }
 
     /// [`Self::point_gap`] at sample `i` of `table`, with (sin, cos) of the pose's
@@ -632,13 +633,14 @@ impl<'a> FlankFrame<'a> {
     /// Branch (a) for the flexspline flank point already placed at `p`.
     fn placed_point_gap(&self, p: [f64; 2], cut: bool, frozen: Option<Piece>) -> (f64, Piece) {
         let (cs, s, width) = (&self.geometry.circular, self.s, self.width);
-        let (rho, th) = polar(p);
+        let rho = (p[0] * p[0] + p[1] * p[1]).sqrt();
         if cut && (rho > self.cs_out || (rho < self.cs_in && width == 0.0)) {
             return (f64::INFINITY, Piece::A);
         }
-        let flank_angle =
-            self.space + s * (self.cs_theta - inv_at(cs.base_radius, rho.max(cs.base_radius)));
-        let g = cs.base_radius * s * wrap(flank_angle - th);
+        // The base-tangent distance: r_b times the angle between the circular-spline
+        // flank's involute, space + s θ_cs, and the involute through p.
+        let own = involute_angle_of(cs.base_radius, p, s);
+        let g = cs.base_radius * s * wrap(self.space + s * self.cs_theta - own);
         if width > 0.0 {
             // Continuous form: a point can escape along the flank normal or
             // radially inside the tip circle, whichever is shorter.
