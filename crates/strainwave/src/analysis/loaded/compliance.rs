@@ -159,16 +159,23 @@ impl LoadedModel {
                     continue;
                 }
                 // Column (k, ca, p) of G P_mb: κ_k Σ_cb G_k[ca, cb](ma, mb) q^cb_{b,k}, a
-                // column at a time (the matrix is column-major).
+                // column at a time from the columns (k, cb, p) of P_mb (the matrices
+                // are column-major).
                 let mut weighted = Mat::<f64>::zeros(gb.len(), width);
                 for col in 0..width {
                     let (k, ca, p) = split(col);
                     let g = &self.face_influence[k];
-                    let (scale, column) = (kappa(k, r), weighted.col_as_slice_mut(col));
-                    for (w, &b) in column.iter_mut().zip(gb) {
-                        let sum: f64 = (0..ch)
-                            .map(|cb| g[ca * ch + cb][ma * nz + mb] * part(q[b][k][cb], p))
-                            .sum();
+                    let scale = kappa(k, r);
+                    // (At most two channels.)
+                    let mut coupling = [0.0; 2];
+                    let mut sources: [&[f64]; 2] = [&[], &[]];
+                    for cb in 0..ch {
+                        coupling[cb] = g[ca * ch + cb][ma * nz + mb];
+                        sources[cb] = loads[mb].col_as_slice((k * ch + cb) * 2 + p);
+                    }
+                    let (coupling, sources) = (&coupling[..ch], &sources[..ch]);
+                    for (i, w) in weighted.col_as_slice_mut(col).iter_mut().enumerate() {
+                        let sum: f64 = coupling.iter().zip(sources).map(|(g, q)| g * q[i]).sum();
                         *w = sum * scale;
                     }
                 }
