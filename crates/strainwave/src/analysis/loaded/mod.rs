@@ -150,6 +150,10 @@ pub struct LoadedModel {
     /// to within [`FAR_GAP`] since it last searched them ([`NodeScreen`]; their
     /// linear gap stands in); off only to check what the skipping changes.
     pub screen_nodes: bool,
+    /// Whether the unloaded nodes farther off than [`FAR_GAP`] wait outside a round's
+    /// contact problem (they join when the exact check finds them closer); off only
+    /// to check that the waiting changes nothing.
+    pub far_nodes_wait: bool,
     /// [`hat_trig`] of the hats on the wave (offset 0), built once.
     wave_hat_trig: Vec<Vec<(f64, f64)>>,
     /// The flank search's sample radii and angles, built once ([`FlankSamples`]).
@@ -338,7 +342,9 @@ pub struct LoadedState {
     /// traction at both races, equal at each (the ball's moment balance); the cam's
     /// share is −Y R_i/(R_i + R_o) (docs/loaded.md, "The energy budget").
     pub traction_torque: f64,
-    /// The contact solution of the last linearisation.
+    /// The contact solution of the last linearisation, for all nodes: those that
+    /// waited outside the problem ([`LoadedModel::far_nodes_wait`]) with no force and
+    /// their reference gap.
     pub solution: Solution,
     /// Linearisation of each node (force directions), for warm starts.
     pub(crate) linear: Vec<Linear>,
@@ -347,6 +353,9 @@ pub struct LoadedState {
     /// Exact gap checks of far, unloaded nodes that the node screen spared over the
     /// rounds ([`LoadedModel::screen_nodes`]).
     pub screened_checks: usize,
+    /// Node-rounds that far, unloaded nodes waited outside the contact problem
+    /// ([`LoadedModel::far_nodes_wait`]).
+    pub waited: usize,
     /// Largest difference between exact and linearised gaps of loaded nodes, m.
     pub linearisation_error: f64,
     /// Strain energy stored in the bodies and contacts, J: ½ fᵀ C f plus the Hertz
@@ -660,6 +669,7 @@ impl LoadedModel {
             material_hats: false,
             screen_flanks: true,
             screen_nodes: true,
+            far_nodes_wait: true,
             wave_hat_trig: hat_trig(&generator, 0.0),
             flank_samples: FlankSamples::new(
                 &geometry,

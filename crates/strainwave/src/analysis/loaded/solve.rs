@@ -85,6 +85,7 @@ impl LoadedModel {
         // check skipped it (the next reference being the state it checked).
         let mut predicted: Vec<Option<f64>> = Vec::new();
         let mut screened_checks = 0;
+        let mut waited = 0;
         for round in 1..=self.max_rounds {
             let (field, rim) = match carried.take() {
                 Some(c) => c,
@@ -179,14 +180,32 @@ impl LoadedModel {
             let lin: Vec<Linear> = keep.iter().filter_map(|&i| lin[i]).collect();
             nodes = nodes_k;
             let nt = nodes.len();
-            let n = nb + nh + nt;
+            // The problem takes the loaded nodes and the unloaded ones within FAR_GAP.
+            // A node farther off carries no force in this round whatever the others
+            // do (the linear gaps cannot close it by FAR_GAP), so it waits outside: the
+            // exact check below sees it if the new pose closes it, and it joins then.
+            // (At the wedge a quarter of the nodes wait; the compliance and the
+            // complementarity solve grow with the square of the nodes in.)
+            let inside: Vec<usize> = (0..nt)
+                .filter(|&i| {
+                    !self.far_nodes_wait || forces[nb + nh + i] > 0.0 || lin[i].gap <= FAR_GAP
+                })
+                .collect();
+            waited += nt - inside.len();
+            let pick = |v: &[f64]| -> Vec<f64> {
+                let teeth = inside.iter().map(|&i| v[nb + nh + i]);
+                v[..nb + nh].iter().copied().chain(teeth).collect()
+            };
+            let nodes_in: Vec<ToothNode> = inside.iter().map(|&i| nodes[i]).collect();
+            let lin_in: Vec<Linear> = inside.iter().map(|&i| lin[i]).collect();
+            let n = nb + nh + inside.len();
 
             // The compliance of the contact nodes (written over the last round's
             // storage).
             let c = self.contact_compliance(
                 &base.compliance,
-                &nodes,
-                &lin,
+                &nodes_in,
+                &lin_in,
                 &hat_trig,
                 assembled.take(),
             );
@@ -198,19 +217,19 @@ impl LoadedModel {
                     coupling[(i, k)] = base.coupling[(i, k)];
                 }
             }
-            for (a, l) in lin.iter().enumerate() {
+            for (a, l) in lin_in.iter().enumerate() {
                 coupling[(nb + nh + a, ring)] = l.windup;
             }
             let mut gap0 = base.gap0.clone();
             let mut laws = base.laws.clone();
-            for (a, l) in lin.iter().enumerate() {
+            for (l, node) in lin_in.iter().zip(&nodes_in) {
                 // g = g_ref + ∇g·(u − u_ref) + b (θ_rim − θ_rim,ref), with u_ref the
                 // reference field itself (its forces acted along the old directions).
-                let u = self.node_displacement(l.angle, nodes[a].hat, &field);
+                let u = self.node_displacement(l.angle, node.hat, &field);
                 let du = l.grad[0] * u[0] + l.grad[1] * u[1] + l.grad[2] * u[2];
                 gap0.push(l.gap - du - l.windup * rim);
                 laws.push(Law::Linear {
-                    stiffness: self.layer * self.face_weights[nodes[a].hat],
+                    stiffness: self.layer * self.face_weights[node.hat],
                 });
             }
             // Hat gaps already include the teeth through c; the reference forces of the
@@ -226,9 +245,31 @@ impl LoadedModel {
                 },
                 laws,
             };
-            let warm = previous.as_ref().filter(|p| p.forces.len() == n);
-            let sol = problem.solve_from(&g.options, warm)?;
-            forces.clone_from(&sol.forces);
+            // The complementarity warm start (kept for all nodes), cut to those inside.
+            let warm = previous
+                .as_ref()
+                .filter(|p| p.forces.len() == nb + nh + nt)
+                .map(|p| Solution {
+                    forces: pick(&p.forces),
+                    gaps: pick(&p.gaps),
+                    ..p.clone()
+                });
+            let sol = problem.solve_from(&g.options, warm.as_ref())?;
+            // The solution for all nodes: those outside carry nothing and keep their
+            // reference gap (the linear one of a node inside).
+            let sol_all = {
+                let mut all = sol.clone();
+                all.forces.truncate(nb + nh);
+                all.gaps.truncate(nb + nh);
+                all.forces.resize(nb + nh + nt, 0.0);
+                all.gaps.extend(lin.iter().map(|l| l.gap));
+                for (j, &i) in inside.iter().enumerate() {
+                    all.forces[nb + nh + i] = sol.forces[nb + nh + j];
+                    all.gaps[nb + nh + i] = sol.gaps[nb + nh + j];
+                }
+                all
+            };
+            forces.clone_from(&sol_all.forces);
             theta = sol.free[ring];
             // Exact gaps in the new pose against the linear ones.
             lin_prev = lin.iter().map(|l| Some(*l)).collect();
@@ -246,7 +287,7 @@ impl LoadedModel {
             for (a, &node) in nodes.iter().enumerate() {
                 let exact = || self.node_gap(&setup, &field, node).unwrap_or(f64::INFINITY);
                 if forces[nb + nh + a] > 0.0 {
-                    let linear = sol.gaps[nb + nh + a]
+                    let linear = sol_all.gaps[nb + nh + a]
                         - forces[nb + nh + a] / (self.layer * self.face_weights[node.hat]);
                     err = err.max((exact() - linear).abs());
                     continue;
@@ -258,7 +299,7 @@ impl LoadedModel {
                     let poses = self.station_poses(&setup, &field, node);
                     let slot = self.slot(node);
                     if node_screen.clear_of(slot, &poses, FAR_GAP) {
-                        skipped[a] = Some(sol.gaps[nb + nh + a]);
+                        skipped[a] = Some(sol_all.gaps[nb + nh + a]);
                         screened_checks += 1;
                         continue;
                     }
@@ -290,7 +331,11 @@ impl LoadedModel {
                 lin_prev.push(None);
             }
             predicted = skipped;
-            previous = if joined == 0 { Some(sol.clone()) } else { None };
+            previous = if joined == 0 {
+                Some(sol_all.clone())
+            } else {
+                None
+            };
             last_error = err;
             if converged {
                 let ball_angles = g.ball_angles(cage);
@@ -331,9 +376,10 @@ impl LoadedModel {
                     driving_torque: normal + traction_torque,
                     traction_torque,
                     linear: lin,
-                    solution: sol,
+                    solution: sol_all,
                     rounds: round,
                     screened_checks,
+                    waited,
                     linearisation_error: err,
                 });
             }

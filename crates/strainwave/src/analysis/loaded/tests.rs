@@ -374,6 +374,63 @@ fn the_node_screen_keeps_the_states() {
     }
 }
 
+/// An unloaded node farther off than FAR_GAP carries no force in the round it waits
+/// outside the contact problem, and joins when the exact check finds it closer: with
+/// and without the waiting, a cold solve and a warm step reach the same states to the
+/// solve's own tolerances, and nodes did wait (paper-1 at the printed X_b, the wedge,
+/// and at 4.34; reduced resolution). The rounds differ (at 4.34 the cold solve takes 7
+/// instead of 6), so the bounds are the tolerances', not the complementarity solve's:
+/// every node's force within what 1 nm of gap is at the softest node (0.03 N; the
+/// largest difference is 5.2·10⁻³ N), and windup and cam torque within 2·10⁻⁵, the
+/// change the default direction limit itself makes at a position against a limit
+/// three times finer (docs/performance.md; here 4.5·10⁻⁶ and 8.7·10⁻⁶). The node lists
+/// may differ by unloaded nodes that joined on the way.
+#[test]
+fn far_nodes_waiting_outside_keep_the_states() {
+    for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
+        let mut model = paper_1_with(&[shift, "numerics.harmonics=32", "numerics.bore_hats=32"]);
+        let waiting = cold_then_step(&model);
+        model.far_nodes_wait = false;
+        let inside = cold_then_step(&model);
+        let softest = model
+            .face_weights
+            .iter()
+            .fold(f64::INFINITY, |m, w| m.min(*w));
+        let resolved = LINEAR_TOL * model.layer * softest;
+        let waited: usize = waiting.iter().map(|s| s.waited).sum();
+        assert!(waited > 100, "{shift}: only {waited} node-rounds waited");
+        assert!(inside.iter().all(|s| s.waited == 0));
+        for (s, t) in waiting.iter().zip(&inside) {
+            // The lists may differ by unloaded nodes that joined on the way.
+            let force = |st: &LoadedState, node: &ToothNode| {
+                st.nodes
+                    .iter()
+                    .position(|n| n == node)
+                    .map_or(0.0, |i| st.node_forces[i])
+            };
+            for node in s.nodes.iter().chain(&t.nodes) {
+                let (f, g) = (force(s, node), force(t, node));
+                assert!(
+                    (f - g).abs() <= resolved,
+                    "{shift}, {node:?}: {f} against {g}"
+                );
+            }
+            for (f, g) in s.ball_loads.iter().zip(&t.ball_loads) {
+                assert!((f - g).abs() <= resolved, "{shift}: {f} against {g}");
+            }
+            assert!(
+                (s.windup - t.windup).abs() <= 2e-5 * t.windup.abs(),
+                "{shift}"
+            );
+            let torque = (s.driving_torque, t.driving_torque);
+            assert!(
+                (torque.0 - torque.1).abs() <= 2e-5 * torque.1.abs(),
+                "{shift}: {torque:?}"
+            );
+        }
+    }
+}
+
 /// Paper drive 1's loaded model at reduced resolution (32 harmonics, 32 bore hats).
 pub(crate) fn reduced_paper_1() -> LoadedModel {
     paper_1_with(&["numerics.harmonics=32", "numerics.bore_hats=32"])
