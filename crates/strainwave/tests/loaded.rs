@@ -655,15 +655,12 @@ fn a_creeping_node_converges_on_the_shell_of_revolution() {
     assert!(st.rounds < 40, "{} rounds", st.rounds);
 }
 
-/// A bistable contact is found and told apart: paper-1 at X_b = 4.34, ψ = 1.45°, with
+/// A bistable contact is found and told apart: paper-1 at X_b = 4.34, ψ = 1.5°, with
 /// three bore rows and the schema's default grooves (0.515 / 0.525, where this point
 /// was found; the presets' calibrated 0.51 / 0.51 move it), has two equilibria — cold
-/// M_d 6.58 N·m, warm from 1.44° 8.52 N·m — and the warm one has the lower total
-/// potential E − M_c θ (measured 0.97207 against 0.98017 J); with five rows (the
-/// default) the two starts agree there. Which start lands on which state depends on
-/// the solver's path: the point was ψ = 1.5° (cold 6.05, warm 6.66 N·m) until the far
-/// nodes waited outside the contact problem (2026-12-21), which took the cold start
-/// there to the warm one's state; between 1.4° and 1.5° the two states trade places.
+/// M_d 6.05 N·m, warm from 1.49° 6.66 N·m — and the warm one has the lower total
+/// potential E − M_c θ (measured 0.97878 against 0.98117 J); with five rows (the
+/// default) the two starts agree there.
 #[test]
 fn a_bistable_contact_is_reported_with_the_lower_potential() {
     const GROOVES: [&str; 2] = [
@@ -677,7 +674,7 @@ fn a_bistable_contact_is_reported_with_the_lower_potential() {
     ]))
     .unwrap();
     let b = three
-        .branches(1.45f64.to_radians(), 800.0, 0.01f64.to_radians())
+        .branches(1.5f64.to_radians(), 800.0, 0.01f64.to_radians())
         .unwrap();
     assert!(
         b.differ(),
@@ -689,7 +686,7 @@ fn a_bistable_contact_is_reported_with_the_lower_potential() {
     assert!(b.warm.potential() < b.cold.potential());
     let five = LoadedModel::new(&default_resolution_with(&GROOVES)).unwrap();
     let b = five
-        .branches(1.45f64.to_radians(), 800.0, 0.01f64.to_radians())
+        .branches(1.5f64.to_radians(), 800.0, 0.01f64.to_radians())
         .unwrap();
     assert!(
         !b.differ(),

@@ -150,9 +150,9 @@ pub struct LoadedModel {
     /// to within [`FAR_GAP`] since it last searched them ([`NodeScreen`]; their
     /// linear gap stands in); off only to check what the skipping changes.
     pub screen_nodes: bool,
-    /// Whether the unloaded nodes farther off than [`FAR_GAP`] wait outside a round's
-    /// contact problem (they join when the exact check finds them closer); off only
-    /// to check that the waiting changes nothing.
+    /// Whether, once teeth carry the torque, the unloaded nodes farther off than
+    /// [`FAR_GAP`] wait outside a round's contact problem (they join when the exact
+    /// check finds them closer); off only to check that the waiting changes nothing.
     pub far_nodes_wait: bool,
     /// [`hat_trig`] of the hats on the wave (offset 0), built once.
     wave_hat_trig: Vec<Vec<(f64, f64)>>,

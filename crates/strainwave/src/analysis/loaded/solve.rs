@@ -121,21 +121,13 @@ impl LoadedModel {
                     })
                     .collect();
                 if keep.len() < nodes.len() {
-                    let pick = |v: &[f64]| -> Vec<f64> {
-                        let teeth = keep.iter().map(|&i| v[nb + nh + i]);
-                        v[..nb + nh].iter().copied().chain(teeth).collect()
-                    };
                     // The complementarity warm start, cut to the same nodes.
                     let n = nb + nh + nodes.len();
                     previous = previous
                         .take()
                         .filter(|p| p.forces.len() == n)
-                        .map(|mut p| {
-                            p.forces = pick(&p.forces);
-                            p.gaps = pick(&p.gaps);
-                            p
-                        });
-                    forces = pick(&forces);
+                        .map(|p| pick_solution(&p, nb + nh, &keep));
+                    forces = pick_nodes(&forces, nb + nh, &keep);
                     lin_prev = keep.iter().map(|&i| lin_prev[i]).collect();
                     nodes = keep.iter().map(|&i| nodes[i]).collect();
                 }
@@ -174,28 +166,34 @@ impl LoadedModel {
                 .collect();
             let turned = direction_change(&lin_prev, &lin, &forces[nb + nh..], self.scales());
             last_turn = turned;
-            // Drop nodes that left the mesh entirely (no gap at their peak).
+            // Drop nodes that left the mesh entirely (no gap at their peak), with their
+            // reference forces and warm start.
             let keep: Vec<usize> = (0..nodes.len()).filter(|&i| lin[i].is_some()).collect();
+            if keep.len() < nodes.len() {
+                let n = nb + nh + nodes.len();
+                previous = previous
+                    .take()
+                    .filter(|p| p.forces.len() == n)
+                    .map(|p| pick_solution(&p, nb + nh, &keep));
+                forces = pick_nodes(&forces, nb + nh, &keep);
+            }
             let nodes_k: Vec<ToothNode> = keep.iter().map(|&i| nodes[i]).collect();
             let lin: Vec<Linear> = keep.iter().filter_map(|&i| lin[i]).collect();
             nodes = nodes_k;
             let nt = nodes.len();
-            // The problem takes the loaded nodes and the unloaded ones within FAR_GAP.
-            // A node farther off carries no force in this round whatever the others
-            // do (the linear gaps cannot close it by FAR_GAP), so it waits outside: the
-            // exact check below sees it if the new pose closes it, and it joins then.
-            // (At the wedge a quarter of the nodes wait; the compliance and the
-            // complementarity solve grow with the square of the nodes in.)
+            // Once teeth carry the torque, the problem takes the loaded nodes and the
+            // unloaded ones within FAR_GAP. A node farther off waits outside, and
+            // mostly stays open; if the new pose closes it, the exact check below sees
+            // it, and it joins in the next round. (At the wedge a quarter of the nodes
+            // wait; the compliance and the complementarity solve grow with the square
+            // of the nodes inside.) From a reference without tooth forces (a cold
+            // start) every candidate is inside: the windup is free there, and some
+            // tooth must take the torque.
+            let waiting = self.far_nodes_wait && forces[nb + nh..].iter().any(|&f| f > 0.0);
             let inside: Vec<usize> = (0..nt)
-                .filter(|&i| {
-                    !self.far_nodes_wait || forces[nb + nh + i] > 0.0 || lin[i].gap <= FAR_GAP
-                })
+                .filter(|&i| !waiting || forces[nb + nh + i] > 0.0 || lin[i].gap <= FAR_GAP)
                 .collect();
             waited += nt - inside.len();
-            let pick = |v: &[f64]| -> Vec<f64> {
-                let teeth = inside.iter().map(|&i| v[nb + nh + i]);
-                v[..nb + nh].iter().copied().chain(teeth).collect()
-            };
             let nodes_in: Vec<ToothNode> = inside.iter().map(|&i| nodes[i]).collect();
             let lin_in: Vec<Linear> = inside.iter().map(|&i| lin[i]).collect();
             let n = nb + nh + inside.len();
@@ -249,11 +247,7 @@ impl LoadedModel {
             let warm = previous
                 .as_ref()
                 .filter(|p| p.forces.len() == nb + nh + nt)
-                .map(|p| Solution {
-                    forces: pick(&p.forces),
-                    gaps: pick(&p.gaps),
-                    ..p.clone()
-                });
+                .map(|p| pick_solution(p, nb + nh, &inside));
             let sol = problem.solve_from(&g.options, warm.as_ref())?;
             // The solution for all nodes: those outside carry nothing and keep their
             // reference gap (the linear one of a node inside).
@@ -396,5 +390,21 @@ impl LoadedModel {
             direction_change: last_turn,
             direction_tolerance: self.drive.numerics.direction_tolerance,
         })
+    }
+}
+
+/// The first `head` entries of `v` (balls and bore hats), then the entries of the tooth
+/// nodes `nodes` (indices into the nodes after them).
+fn pick_nodes(v: &[f64], head: usize, nodes: &[usize]) -> Vec<f64> {
+    let teeth = nodes.iter().map(|&i| v[head + i]);
+    v[..head].iter().copied().chain(teeth).collect()
+}
+
+/// A contact solution cut to the tooth nodes `nodes` ([`pick_nodes`]).
+fn pick_solution(p: &Solution, head: usize, nodes: &[usize]) -> Solution {
+    Solution {
+        forces: pick_nodes(&p.forces, head, nodes),
+        gaps: pick_nodes(&p.gaps, head, nodes),
+        ..p.clone()
     }
 }

@@ -374,17 +374,17 @@ fn the_node_screen_keeps_the_states() {
     }
 }
 
-/// An unloaded node farther off than FAR_GAP carries no force in the round it waits
-/// outside the contact problem, and joins when the exact check finds it closer: with
-/// and without the waiting, a cold solve and a warm step reach the same states to the
+/// An unloaded node farther off than FAR_GAP waits outside the contact problem once
+/// teeth carry the torque, and joins when the exact check finds it closer: with and
+/// without the waiting, a cold solve and a warm step reach the same states to the
 /// solve's own tolerances, and nodes did wait (paper-1 at the printed X_b, the wedge,
-/// and at 4.34; reduced resolution). The rounds differ (at 4.34 the cold solve takes 7
-/// instead of 6), so the bounds are the tolerances', not the complementarity solve's:
+/// and at 4.34; reduced resolution). The rounds solve other problems, so they may take
+/// other paths, and the bounds are the tolerances', not the complementarity solve's:
 /// every node's force within what 1 nm of gap is at the softest node (0.03 N; the
-/// largest difference is 5.2·10⁻³ N), and windup and cam torque within 2·10⁻⁵, the
+/// largest difference is 1.6·10⁻³ N), and windup and cam torque within 2·10⁻⁵, the
 /// change the default direction limit itself makes at a position against a limit
-/// three times finer (docs/performance.md; here 4.5·10⁻⁶ and 8.7·10⁻⁶). The node lists
-/// may differ by unloaded nodes that joined on the way.
+/// three times finer (docs/performance.md; here 6.8·10⁻⁷ and 1.0·10⁻⁶). The node
+/// lists may differ by unloaded nodes that joined on the way.
 #[test]
 fn far_nodes_waiting_outside_keep_the_states() {
     for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
@@ -429,6 +429,30 @@ fn far_nodes_waiting_outside_keep_the_states() {
             );
         }
     }
+}
+
+/// A cold start with every tooth farther off than FAR_GAP at no load (paper-1 at the
+/// interference figures 5, 7 and 8 hold, w_0/m = 1.0, the smoke run's resolution):
+/// no node may wait in the first round, or no tooth takes the torque and the windup is
+/// undetermined (a singular system, which `reproduce --quick` met when every far node
+/// waited). It solves, to the state the solve reaches with no node waiting.
+#[test]
+fn a_cold_start_with_every_tooth_clear_solves() {
+    let mut model = paper_1_with(&[
+        "gears.shift_circular=4.4814",
+        "cam.deformation_ratio=1.0",
+        "numerics.harmonics=32",
+        "numerics.bore_hats=32",
+        "numerics.face_hats=4",
+    ]);
+    let waiting = model.solve(0.0, 800.0, None).unwrap();
+    model.far_nodes_wait = false;
+    let inside = model.solve(0.0, 800.0, None).unwrap();
+    let torque = (waiting.driving_torque, inside.driving_torque);
+    assert!(
+        (torque.0 - torque.1).abs() <= 2e-5 * torque.1.abs(),
+        "{torque:?}"
+    );
 }
 
 /// Paper drive 1's loaded model at reduced resolution (32 harmonics, 32 bore hats).
