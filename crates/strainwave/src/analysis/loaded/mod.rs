@@ -83,7 +83,10 @@ use crate::mesh::gap::{Flank, FlankSamples, GapSearch, MeshSetup};
 use crate::mesh::pose::ToothPose;
 use field::Cached;
 pub use field::LoadedField;
+use linear::direction_change;
+pub(crate) use linear::Linear;
 use screen::{FlankScreen, NodeScreen};
+pub use state::{Branches, LoadedState, LocalBalance};
 
 /// Flanks whose reference gap is below this join the problem at once (m).
 const CANDIDATE_GAP: f64 = 0.02e-3;
@@ -101,8 +104,6 @@ const LINEAR_TOL: f64 = 1e-9;
 /// polishing: 133 rounds for paper-2's efficiency at the study resolution against 82
 /// now, the same states to 10⁻⁴; docs/performance.md.)
 const FRESH_ROUNDS: usize = 2;
-/// Smallest weight of the fresh gradient in the polishing rounds' blend.
-const MIN_DAMPING: f64 = 1.0 / 1024.0;
 
 /// Everything that does not depend on the load or the generator angle.
 #[derive(Debug, Clone)]
@@ -176,220 +177,6 @@ pub struct ToothNode {
     pub flank: Flank,
     /// Face hat m.
     pub hat: usize,
-}
-
-/// Linearisation data of a node.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Linear {
-    /// Hat-weighted mean gap, m.
-    pub(crate) gap: f64,
-    /// ∂ḡ/∂(w, v, γ): the direction of the node's generalised force on the shell.
-    pub(crate) grad: [f64; 3],
-    /// ∂ḡ/∂θ: the node force's torque arm about the axis, m.
-    pub(crate) windup: f64,
-    /// Angle of the node's tooth from the major axis, rad.
-    pub(crate) angle: f64,
-    /// Weight of the fresh gradient in the next polishing blend ([`Linear::blend`]).
-    damping: f64,
-    /// Relative change from the last direction to the fresh gradient at the last
-    /// blend (∞ before the first).
-    turn: f64,
-    /// The fresh direction minus the blended one at the last blend (zero before the
-    /// first): the side of the blend the fresh gradient was on.
-    pull: [f64; 4],
-}
-
-impl Linear {
-    /// The direction (∂g/∂w, ∂g/∂v, ∂g/∂γ / h, ∂g/∂θ / R) with its components made
-    /// comparable by `scales` = (h, R), m.
-    fn direction(&self, (h, r): (f64, f64)) -> [f64; 4] {
-        [
-            self.grad[0],
-            self.grad[1],
-            self.grad[2] / h,
-            self.windup / r,
-        ]
-    }
-
-    /// `self` moved towards `fresh` by its damping w: direction and torque arm
-    /// blended, gap and angle `fresh`'s. The damping (from 1) is halved whenever
-    /// the fresh gradient has crossed to the other side of the blend (the pull
-    /// `fresh − self` turned by more than 90°), down to [`MIN_DAMPING`]: a node whose
-    /// gradient flips between two branches (a contact point that jumps, where the gap
-    /// has a kink) settles on a blend of the two, a direction in the gap's
-    /// subdifferential, instead of cycling. It is doubled, up to 1, when the pull
-    /// keeps its side but is not at least 10 % smaller than the last time: the blend
-    /// creeps towards one branch, and a small weight would take thousands of rounds
-    /// (paper-1 at X_b = 4.34, ψ = 1.51° on the shell of revolution crept at 1/1024).
-    fn blend(&self, fresh: &Linear, scales: (f64, f64)) -> Linear {
-        let (o, n) = (self.direction(scales), fresh.direction(scales));
-        let pull = sub4(n, o);
-        let turn = norm4(pull) / norm4(o).max(f64::MIN_POSITIVE);
-        let side: f64 = pull.iter().zip(self.pull).map(|(a, b)| a * b).sum();
-        let damping = if side < 0.0 {
-            (self.damping / 2.0).max(MIN_DAMPING)
-        } else if side > 0.0 && turn > 0.9 * self.turn {
-            (self.damping * 2.0).min(1.0)
-        } else {
-            self.damping
-        };
-        let mut grad = self.grad;
-        for (g, f) in grad.iter_mut().zip(fresh.grad) {
-            *g += damping * (f - *g);
-        }
-        Linear {
-            grad,
-            windup: self.windup + damping * (fresh.windup - self.windup),
-            damping,
-            turn,
-            pull,
-            ..*fresh
-        }
-    }
-}
-
-fn sub4(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]
-}
-
-fn norm4(v: [f64; 4]) -> f64 {
-    v.iter().map(|x| x * x).sum::<f64>().sqrt()
-}
-
-/// Largest relative change, over the loaded nodes, of the generalised force direction
-/// (∂g/∂w, ∂g/∂v, ∂g/∂γ / h, ∂g/∂θ / R) from `old` to `new` (nodes without an old
-/// linearisation are skipped); `scales` = (h, R) make the components comparable.
-fn direction_change(
-    old: &[Option<Linear>],
-    new: &[Option<Linear>],
-    forces: &[f64],
-    scales: (f64, f64),
-) -> f64 {
-    old.iter()
-        .zip(new)
-        .zip(forces)
-        .filter(|(_, &f)| f > 0.0)
-        .filter_map(|((o, n), _)| {
-            let (o, n) = (o.as_ref()?.direction(scales), n.as_ref()?.direction(scales));
-            Some(norm4(sub4(n, o)) / norm4(o).max(f64::MIN_POSITIVE))
-        })
-        .fold(0.0, f64::max)
-}
-
-/// A solve at one angle from two starts ([`LoadedModel::branches`]).
-#[derive(Debug, Clone)]
-pub struct Branches {
-    /// From the generator alone.
-    pub cold: LoadedState,
-    /// Warm from the state at ψ − `step`.
-    pub warm: LoadedState,
-    /// The step, rad.
-    pub step: f64,
-}
-
-impl Branches {
-    /// Whether the two starts found different equilibria: their cam torques differ by
-    /// more than 10⁻⁴ relative (the linearisation's own tolerance moves M_d by less).
-    pub fn differ(&self) -> bool {
-        let (a, b) = (self.cold.driving_torque, self.warm.driving_torque);
-        (a - b).abs() > 1e-4 * a.abs().max(b.abs())
-    }
-
-    /// The state with the lower total potential.
-    pub fn lower(&self) -> &LoadedState {
-        if self.warm.potential() < self.cold.potential() {
-            &self.warm
-        } else {
-            &self.cold
-        }
-    }
-}
-
-/// The loaded drive at one generator angle.
-#[derive(Debug, Clone)]
-pub struct LoadedState {
-    /// Generator angle ψ, rad.
-    pub psi: f64,
-    /// Output torque M_c, N·m.
-    pub torque: f64,
-    /// Cage angle (ball 0 from the major axis), rad.
-    pub cage_angle: f64,
-    /// Ball angles from the major axis, rad.
-    pub ball_angles: Vec<f64>,
-    /// Ball loads, N.
-    pub ball_loads: Vec<f64>,
-    /// Bore hat angles, rad, and resultants, N.
-    pub hat_angles: Vec<f64>,
-    /// Bore hat resultants, N.
-    pub hat_forces: Vec<f64>,
-    /// Tooth nodes.
-    pub nodes: Vec<ToothNode>,
-    /// Tooth node resultants f (N); the line load at the node is f/∫N_m.
-    pub node_forces: Vec<f64>,
-    /// Angle of each node's tooth from the major axis (material), rad.
-    pub node_angles: Vec<f64>,
-    /// Windup of the output end against the circular spline, rad.
-    pub windup: f64,
-    /// Rotation of the rim against the circular spline, rad.
-    pub rim_windup: f64,
-    /// Cam torque from the ball forces, N·m: the normal forces' −A Σ_j P_j f′(θ_j)
-    /// plus [`Self::traction_torque`].
-    pub driving_torque: f64,
-    /// Of [`Self::driving_torque`], the rolling traction on the cam, N·m: the balls are
-    /// held at the cage's spacing and roll without slip, so the tangential force that
-    /// their normal forces leave unbalanced, Y = Σ_j ∂Π*/∂θ_j
-    /// ([`crate::analysis::generator::GeneratorModel::cage_slope`]), is taken by
-    /// traction at both races, equal at each (the ball's moment balance); the cam's
-    /// share is −Y R_i/(R_i + R_o) (docs/loaded.md, "The energy budget").
-    pub traction_torque: f64,
-    /// The contact solution of the last linearisation, for all nodes: those that
-    /// waited outside the problem ([`LoadedModel::far_nodes_wait`]) with no force and
-    /// their reference gap.
-    pub solution: Solution,
-    /// Linearisation of each node (force directions), for warm starts.
-    pub(crate) linear: Vec<Linear>,
-    /// Linearisation rounds.
-    pub rounds: usize,
-    /// Exact gap checks of far, unloaded nodes that the node screen spared over the
-    /// rounds ([`LoadedModel::screen_nodes`]).
-    pub screened_checks: usize,
-    /// Node-rounds that far, unloaded nodes waited outside the contact problem
-    /// ([`LoadedModel::far_nodes_wait`]).
-    pub waited: usize,
-    /// Largest difference between exact and linearised gaps of loaded nodes, m.
-    pub linearisation_error: f64,
-    /// Strain energy stored in the bodies and contacts, J: ½ fᵀ C f plus the Hertz
-    /// (2/5 P δ) and tooth-layer (½ f²/k) energies of the loaded nodes.
-    pub energy: f64,
-}
-
-/// A solve and its two neighbours in the generator angle, with the cam torque that the
-/// energy balance asks for ([`LoadedModel::local_balance`]).
-#[derive(Debug, Clone)]
-pub struct LocalBalance {
-    /// The solve at ψ.
-    pub mid: LoadedState,
-    /// The solve at ψ − h.
-    pub before: LoadedState,
-    /// The solve at ψ + h.
-    pub after: LoadedState,
-    /// M_c (2/Z_g − dθ/dψ) + dE/dψ, N·m.
-    pub balance: f64,
-}
-
-impl LoadedState {
-    /// Total potential Π = E − M_c θ, J: the strain energy less the work of the output
-    /// torque (a dead load) through the output windup. Of two equilibria at one angle
-    /// the lower Π is the stable choice.
-    pub fn potential(&self) -> f64 {
-        self.energy - self.torque * self.windup
-    }
-
-    /// Angle of bore hat 0 from the major axis in this state, rad (0 unless the hats
-    /// ride on the material, [`LoadedModel::material_hats`]).
-    pub fn hat_offset(&self) -> f64 {
-        self.hat_angles.first().copied().unwrap_or(0.0)
-    }
 }
 
 /// s_k (cos kφ_h, sin kφ_h) of each bore hat h and harmonic k, with s_k the hat
@@ -889,15 +676,8 @@ impl LoadedModel {
             }
         }
         let [gap, dw, dv, dg, windup] = sum.map(|x| x / self.face_weights[node.hat]);
-        (gap.is_finite() && dw.is_finite() && dv.is_finite() && dg.is_finite()).then_some(Linear {
-            gap,
-            grad: [dw, dv, dg],
-            windup,
-            angle: from_major,
-            damping: 1.0,
-            turn: f64::INFINITY,
-            pull: [0.0; 4],
-        })
+        (gap.is_finite() && dw.is_finite() && dv.is_finite() && dg.is_finite())
+            .then(|| Linear::fresh(gap, [dw, dv, dg], windup, from_major))
     }
 
     /// The gap of a node's tooth section at face station z and its derivatives:
@@ -1077,7 +857,9 @@ impl LoadedModel {
 
 mod compliance;
 mod field;
+mod linear;
 mod screen;
 mod solve;
+mod state;
 #[cfg(test)]
 pub(crate) mod tests;

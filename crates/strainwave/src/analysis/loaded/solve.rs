@@ -155,7 +155,7 @@ impl LoadedModel {
                             Some(g) => g,
                             None => self.node_gap(&setup, &field, n)?,
                         };
-                        Some(Linear { gap, ..*o })
+                        Some(o.with_gap(gap))
                     }
                     Some(o) if polish => {
                         let fresh = self.linearise(&setup, &field, n)?;

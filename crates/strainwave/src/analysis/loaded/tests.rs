@@ -481,14 +481,13 @@ fn compliance_fixture() -> (LoadedModel, Vec<ToothNode>, Vec<Linear>) {
     let lin: Vec<Linear> = nodes
         .iter()
         .enumerate()
-        .map(|(i, n)| Linear {
-            gap: 0.0,
-            grad: [0.9 - 0.1 * i as f64, 0.3 + 0.05 * i as f64, 1e-3 * i as f64],
-            windup: 0.07 + 0.01 * i as f64,
-            angle: 0.05 * n.tooth as f64,
-            damping: 1.0,
-            turn: f64::INFINITY,
-            pull: [0.0; 4],
+        .map(|(i, n)| {
+            Linear::fresh(
+                0.0,
+                [0.9 - 0.1 * i as f64, 0.3 + 0.05 * i as f64, 1e-3 * i as f64],
+                0.07 + 0.01 * i as f64,
+                0.05 * n.tooth as f64,
+            )
         })
         .collect();
     (model, nodes, lin)
