@@ -122,12 +122,7 @@ impl LoadedModel {
                     .collect();
                 if keep.len() < nodes.len() {
                     // The complementarity warm start, cut to the same nodes.
-                    let n = nb + nh + nodes.len();
-                    previous = previous
-                        .take()
-                        .filter(|p| p.forces.len() == n)
-                        .map(|p| pick_solution(&p, nb + nh, &keep));
-                    forces = pick_nodes(&forces, nb + nh, &keep);
+                    cut_reference(&mut forces, &mut previous, nb + nh, nodes.len(), &keep);
                     lin_prev = keep.iter().map(|&i| lin_prev[i]).collect();
                     nodes = keep.iter().map(|&i| nodes[i]).collect();
                 }
@@ -170,12 +165,7 @@ impl LoadedModel {
             // reference forces and warm start.
             let keep: Vec<usize> = (0..nodes.len()).filter(|&i| lin[i].is_some()).collect();
             if keep.len() < nodes.len() {
-                let n = nb + nh + nodes.len();
-                previous = previous
-                    .take()
-                    .filter(|p| p.forces.len() == n)
-                    .map(|p| pick_solution(&p, nb + nh, &keep));
-                forces = pick_nodes(&forces, nb + nh, &keep);
+                cut_reference(&mut forces, &mut previous, nb + nh, nodes.len(), &keep);
             }
             let nodes_k: Vec<ToothNode> = keep.iter().map(|&i| nodes[i]).collect();
             let lin: Vec<Linear> = keep.iter().filter_map(|&i| lin[i]).collect();
@@ -407,4 +397,21 @@ fn pick_solution(p: &Solution, head: usize, nodes: &[usize]) -> Solution {
         gaps: pick_nodes(&p.gaps, head, nodes),
         ..p.clone()
     }
+}
+
+/// The reference forces and the complementarity warm start, both for `head` entries and
+/// `len` tooth nodes, cut to the tooth nodes `keep` (a warm start that does not fit is
+/// dropped).
+fn cut_reference(
+    forces: &mut Vec<f64>,
+    previous: &mut Option<Solution>,
+    head: usize,
+    len: usize,
+    keep: &[usize],
+) {
+    *previous = previous
+        .take()
+        .filter(|p| p.forces.len() == head + len)
+        .map(|p| pick_solution(&p, head, keep));
+    *forces = pick_nodes(forces, head, keep);
 }

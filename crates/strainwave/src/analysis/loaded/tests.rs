@@ -342,36 +342,55 @@ fn the_node_screen_keeps_the_states() {
         let searched = cold_then_step(&model);
         // A tenth of the force that the linearisation tolerance resolves at the softest
         // node (LINEAR_TOL of gap: 0.03 N here).
-        let softest = model
-            .face_weights
-            .iter()
-            .fold(f64::INFINITY, |m, w| m.min(*w));
-        let resolved = 0.1 * LINEAR_TOL * model.layer * softest;
+        let resolved = 0.1 * resolved_force(&model);
         let spared: usize = screened.iter().map(|s| s.screened_checks).sum();
         assert!(spared > 100, "{shift}: only {spared} checks spared");
         assert!(searched.iter().all(|s| s.screened_checks == 0));
         for (s, t) in screened.iter().zip(&searched) {
             assert_eq!(s.nodes, t.nodes, "{shift}");
             assert_eq!(s.rounds, t.rounds, "{shift}");
-            for (f, g) in s
-                .node_forces
-                .iter()
-                .zip(&t.node_forces)
-                .chain(s.ball_loads.iter().zip(&t.ball_loads))
-            {
-                assert!((f - g).abs() <= resolved, "{shift}: {f} against {g}");
-            }
-            assert!(
-                (s.windup - t.windup).abs() <= 1e-6 * t.windup.abs(),
-                "{shift}"
-            );
-            let torque = (s.driving_torque, t.driving_torque);
-            assert!(
-                (torque.0 - torque.1).abs() <= 1e-6 * torque.1.abs(),
-                "{shift}: {torque:?}"
-            );
+            assert_same_state(s, t, resolved, 1e-6, shift);
         }
     }
+}
+
+/// The force that the linearisation tolerance resolves at the softest node: LINEAR_TOL
+/// of gap at its stiffness, N.
+fn resolved_force(model: &LoadedModel) -> f64 {
+    let softest = model
+        .face_weights
+        .iter()
+        .fold(f64::INFINITY, |m, w| m.min(*w));
+    LINEAR_TOL * model.layer * softest
+}
+
+/// Asserts that two solves of one problem reached the same state: every tooth node's
+/// force (matched by node; one missing from a list carries nothing) and every ball
+/// load within `force` N, windup and cam torque within `relative`.
+fn assert_same_state(s: &LoadedState, t: &LoadedState, force: f64, relative: f64, case: &str) {
+    let at = |st: &LoadedState, node: &ToothNode| {
+        st.nodes
+            .iter()
+            .position(|n| n == node)
+            .map_or(0.0, |i| st.node_forces[i])
+    };
+    for node in s.nodes.iter().chain(&t.nodes) {
+        let (f, g) = (at(s, node), at(t, node));
+        assert!((f - g).abs() <= force, "{case}, {node:?}: {f} against {g}");
+    }
+    for (f, g) in s.ball_loads.iter().zip(&t.ball_loads) {
+        assert!((f - g).abs() <= force, "{case}: ball {f} against {g}");
+    }
+    let windup = (s.windup, t.windup);
+    assert!(
+        (windup.0 - windup.1).abs() <= relative * windup.1.abs(),
+        "{case}: windup {windup:?}"
+    );
+    let torque = (s.driving_torque, t.driving_torque);
+    assert!(
+        (torque.0 - torque.1).abs() <= relative * torque.1.abs(),
+        "{case}: M_d {torque:?}"
+    );
 }
 
 /// An unloaded node farther off than FAR_GAP waits outside the contact problem once
@@ -392,41 +411,12 @@ fn far_nodes_waiting_outside_keep_the_states() {
         let waiting = cold_then_step(&model);
         model.far_nodes_wait = false;
         let inside = cold_then_step(&model);
-        let softest = model
-            .face_weights
-            .iter()
-            .fold(f64::INFINITY, |m, w| m.min(*w));
-        let resolved = LINEAR_TOL * model.layer * softest;
+        let resolved = resolved_force(&model);
         let waited: usize = waiting.iter().map(|s| s.waited).sum();
         assert!(waited > 100, "{shift}: only {waited} node-rounds waited");
         assert!(inside.iter().all(|s| s.waited == 0));
         for (s, t) in waiting.iter().zip(&inside) {
-            // The lists may differ by unloaded nodes that joined on the way.
-            let force = |st: &LoadedState, node: &ToothNode| {
-                st.nodes
-                    .iter()
-                    .position(|n| n == node)
-                    .map_or(0.0, |i| st.node_forces[i])
-            };
-            for node in s.nodes.iter().chain(&t.nodes) {
-                let (f, g) = (force(s, node), force(t, node));
-                assert!(
-                    (f - g).abs() <= resolved,
-                    "{shift}, {node:?}: {f} against {g}"
-                );
-            }
-            for (f, g) in s.ball_loads.iter().zip(&t.ball_loads) {
-                assert!((f - g).abs() <= resolved, "{shift}: {f} against {g}");
-            }
-            assert!(
-                (s.windup - t.windup).abs() <= 2e-5 * t.windup.abs(),
-                "{shift}"
-            );
-            let torque = (s.driving_torque, t.driving_torque);
-            assert!(
-                (torque.0 - torque.1).abs() <= 2e-5 * torque.1.abs(),
-                "{shift}: {torque:?}"
-            );
+            assert_same_state(s, t, resolved, 2e-5, shift);
         }
     }
 }
@@ -435,7 +425,8 @@ fn far_nodes_waiting_outside_keep_the_states() {
 /// interference figures 5, 7 and 8 hold, w_0/m = 1.0, the smoke run's resolution):
 /// no node may wait in the first round, or no tooth takes the torque and the windup is
 /// undetermined (a singular system, which `reproduce --quick` met when every far node
-/// waited). It solves, to the state the solve reaches with no node waiting.
+/// waited). It solves, to the state the solve reaches with no node waiting (the
+/// bounds of `far_nodes_waiting_outside_keep_the_states`).
 #[test]
 fn a_cold_start_with_every_tooth_clear_solves() {
     let mut model = paper_1_with(&[
@@ -448,11 +439,7 @@ fn a_cold_start_with_every_tooth_clear_solves() {
     let waiting = model.solve(0.0, 800.0, None).unwrap();
     model.far_nodes_wait = false;
     let inside = model.solve(0.0, 800.0, None).unwrap();
-    let torque = (waiting.driving_torque, inside.driving_torque);
-    assert!(
-        (torque.0 - torque.1).abs() <= 2e-5 * torque.1.abs(),
-        "{torque:?}"
-    );
+    assert_same_state(&waiting, &inside, resolved_force(&model), 2e-5, "clear");
 }
 
 /// Paper drive 1's loaded model at reduced resolution (32 harmonics, 32 bore hats).
