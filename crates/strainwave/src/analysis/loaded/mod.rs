@@ -92,6 +92,12 @@ pub use state::{Branches, LoadedState, LocalBalance};
 const CANDIDATE_GAP: f64 = 0.02e-3;
 /// Unloaded nodes whose gap exceeds this keep their gradients between rounds (m).
 const FAR_GAP: f64 = 10e-6;
+/// Unloaded nodes whose gap exceeds this wait outside a round's contact problem once
+/// teeth carry the torque ([`LoadedModel::far_nodes_wait`]), m. Half of [`FAR_GAP`]:
+/// on paper-2's wedge efficiency at the study resolution the nodes inside were 440 of
+/// 593 at 10 µm and ≈ 340 at 5 µm, for 7–10 % less CPU again (paired runs; 2 µm saved
+/// no more), the same states to 4·10⁻⁵ at a position.
+const WAIT_GAP: f64 = 5e-6;
 /// Linearisation tolerance on the gaps of loaded nodes (m).
 const LINEAR_TOL: f64 = 1e-9;
 /// Rounds that take every loaded node's fresh gradient before the polishing blend
@@ -152,7 +158,7 @@ pub struct LoadedModel {
     /// linear gap stands in); off only to check what the skipping changes.
     pub screen_nodes: bool,
     /// Whether, once teeth carry the torque, the unloaded nodes farther off than
-    /// [`FAR_GAP`] wait outside a round's contact problem (they join when the exact
+    /// [`WAIT_GAP`] wait outside a round's contact problem (they join when the exact
     /// check finds them closer); off only to check that the waiting changes nothing.
     pub far_nodes_wait: bool,
     /// [`hat_trig`] of the hats on the wave (offset 0), built once.

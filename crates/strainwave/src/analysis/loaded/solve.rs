@@ -172,16 +172,16 @@ impl LoadedModel {
             nodes = nodes_k;
             let nt = nodes.len();
             // Once teeth carry the torque, the problem takes the loaded nodes and the
-            // unloaded ones within FAR_GAP. A node farther off waits outside, and
+            // unloaded ones within WAIT_GAP. A node farther off waits outside, and
             // mostly stays open; if the new pose closes it, the exact check below sees
-            // it, and it joins in the next round. (At the wedge a quarter of the nodes
-            // wait; the compliance and the complementarity solve grow with the square
-            // of the nodes inside.) From a reference without tooth forces (a cold
+            // it, and it joins in the next round. (At the wedge 40 % of the nodes wait;
+            // the compliance and the complementarity solve grow with the square of the
+            // nodes inside.) From a reference without tooth forces (a cold
             // start) every candidate is inside: the windup is free there, and some
             // tooth must take the torque.
             let waiting = self.far_nodes_wait && forces[nb + nh..].iter().any(|&f| f > 0.0);
             let inside: Vec<usize> = (0..nt)
-                .filter(|&i| !waiting || forces[nb + nh + i] > 0.0 || lin[i].gap <= FAR_GAP)
+                .filter(|&i| !waiting || forces[nb + nh + i] > 0.0 || lin[i].gap <= WAIT_GAP)
                 .collect();
             waited += nt - inside.len();
             let nodes_in: Vec<ToothNode> = inside.iter().map(|&i| nodes[i]).collect();

@@ -393,16 +393,16 @@ fn assert_same_state(s: &LoadedState, t: &LoadedState, force: f64, relative: f64
     );
 }
 
-/// An unloaded node farther off than FAR_GAP waits outside the contact problem once
+/// An unloaded node farther off than WAIT_GAP waits outside the contact problem once
 /// teeth carry the torque, and joins when the exact check finds it closer: with and
 /// without the waiting, a cold solve and a warm step reach the same states to the
 /// solve's own tolerances, and nodes did wait (paper-1 at the printed X_b, the wedge,
 /// and at 4.34; reduced resolution). The rounds solve other problems, so they may take
 /// other paths, and the bounds are the tolerances', not the complementarity solve's:
 /// every node's force within what 1 nm of gap is at the softest node (0.03 N; the
-/// largest difference is 1.6·10⁻³ N), and windup and cam torque within 2·10⁻⁵, the
+/// largest difference is 1.7·10⁻³ N), and windup and cam torque within 2·10⁻⁵, the
 /// change the default direction limit itself makes at a position against a limit
-/// three times finer (docs/performance.md; here 6.8·10⁻⁷ and 1.0·10⁻⁶). The node
+/// three times finer (docs/performance.md; here 7.9·10⁻⁷ and 9.7·10⁻⁷). The node
 /// lists may differ by unloaded nodes that joined on the way.
 #[test]
 fn far_nodes_waiting_outside_keep_the_states() {
@@ -421,7 +421,7 @@ fn far_nodes_waiting_outside_keep_the_states() {
     }
 }
 
-/// A cold start with every tooth farther off than FAR_GAP at no load (paper-1 at the
+/// A cold start with every tooth farther off than WAIT_GAP at no load (paper-1 at the
 /// interference figures 5, 7 and 8 hold, w_0/m = 1.0, the smoke run's resolution):
 /// no node may wait in the first round, or no tooth takes the torque and the windup is
 /// undetermined (a singular system, which `reproduce --quick` met when every far node
