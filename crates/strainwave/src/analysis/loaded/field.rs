@@ -3,8 +3,9 @@
 //! any angle (MODEL.md §3, the Fourier series of the shell).
 
 use std::cell::RefCell;
-use std::collections::HashMap;
 use std::rc::Rc;
+
+use rustc_hash::FxHashMap as HashMap;
 
 use super::LoadedModel;
 use crate::flexspline::response::{
