@@ -27,6 +27,9 @@
 //! k_m = c′ ∫N_m. After each solve the gaps are evaluated exactly in the new pose; the
 //! linearisation is renewed there until the exact and linear gaps of the loaded nodes
 //! agree to 1 nm, and flanks that the new pose brings into overlap join the problem.
+//! Once teeth carry the torque, unloaded nodes farther off than 5 µm wait outside a
+//! round's problem (they carry nothing there) and join when the check finds them
+//! closer.
 //! The gradient is the hat-weighted mean of pointwise gradients (the Jacobian of the
 //! Galerkin gap — with the gradient at the hat's peak alone the model lost 6 % of
 //! the energy balance); the gap is C¹ ([`crate::mesh::gap::CONTACT_SMOOTHING`]). The
