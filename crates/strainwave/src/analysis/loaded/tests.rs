@@ -1,7 +1,9 @@
 //! Tests of the loaded analysis: load channels, face quadrature, the field's slope,
 //! the contact gap and its frozen probe.
 
+use super::gaps::{pose_gradient, GAP_STEPS};
 use super::*;
+use crate::mesh::pose::ToothPose;
 
 #[test]
 fn folded_channel_loads_are_the_generalised_load_and_do_the_same_work() {

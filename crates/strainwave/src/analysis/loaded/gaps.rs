@@ -1,0 +1,263 @@
+//! The tooth nodes' exact gaps and their linearisation (MODEL.md §5): the hat-weighted
+//! mean of the section gaps over a face hat's quadrature, the search for flanks that
+//! come into contact, and the gradient of a node's gap by central differences of the
+//! frozen probe.
+
+use super::{Cached, FlankScreen, Linear, LoadedModel, ToothNode};
+use crate::mesh::field::{DisplacementField, MidSurface};
+use crate::mesh::gap::{Flank, GapSearch, MeshSetup};
+use crate::mesh::pose::ToothPose;
+
+/// Quadrature of a face hat N_m: points z and weights w·N_m(z), three Gauss points
+/// on each of its (one or two) elements; Σ w f(z) / ∫N_m is the hat-weighted mean.
+pub(super) fn hat_quadrature(nodes: &[f64], m: usize) -> Vec<(f64, f64)> {
+    let nz = nodes.len();
+    let mut out = Vec::with_capacity(6);
+    for (lo, hi, rising) in [
+        (m.checked_sub(1), Some(m), true),
+        (Some(m), (m + 1 < nz).then_some(m + 1), false),
+    ] {
+        if let (Some(lo), Some(hi)) = (lo, hi) {
+            let (a, c) = (nodes[lo], nodes[hi]);
+            for (x, w) in GX.iter().zip(GW) {
+                let z = 0.5 * (a + c) + 0.5 * (c - a) * x;
+                let t = (z - a) / (c - a);
+                let shape = if rising { t } else { 1.0 - t };
+                out.push((z, w * 0.5 * (c - a) * shape));
+            }
+        }
+    }
+    out
+}
+
+/// Finite-difference steps (displacement m, rotation rad) of the gap's linearisation.
+pub(super) const GAP_STEPS: (f64, f64) = (1e-7, 1e-6);
+
+/// Central differences of a section's gap `gap` (a function of the tooth pose) about
+/// the section displacement `d` of a tooth centred at `center` on the mid radius `r`:
+/// ∂g/∂w, ∂g/∂v (steps 0.1 µm), ∂g/∂γ and ∂g/∂θ for a windup θ (steps 1 µrad). A windup
+/// δθ turns the tooth by δθ and moves it along the wave by δθ: its section
+/// displacement is d + δθ ∂d/∂φ, with `slope` = ∂d/∂φ.
+pub(super) fn pose_gradient(
+    center: f64,
+    r: f64,
+    d: MidSurface,
+    slope: MidSurface,
+    (hw, hg): (f64, f64),
+    gap: &dyn Fn(&ToothPose) -> f64,
+) -> [f64; 4] {
+    let at = |dd: MidSurface| gap(&ToothPose::new(center, r, &dd));
+    let diff = |plus: MidSurface, minus: MidSurface, h: f64| (at(plus) - at(minus)) / (2.0 * h);
+    let dw = diff(
+        MidSurface { w: d.w + hw, ..d },
+        MidSurface { w: d.w - hw, ..d },
+        hw,
+    );
+    let dv = diff(
+        MidSurface { v: d.v + hw, ..d },
+        MidSurface { v: d.v - hw, ..d },
+        hw,
+    );
+    let dg = diff(
+        MidSurface {
+            rotation: d.rotation + hg,
+            ..d
+        },
+        MidSurface {
+            rotation: d.rotation - hg,
+            ..d
+        },
+        hg,
+    );
+    let shifted = |t: f64| {
+        let dd = MidSurface {
+            w: d.w + t * slope.w,
+            v: d.v + t * slope.v,
+            u: d.u + t * slope.u,
+            rotation: d.rotation + t * slope.rotation,
+        };
+        gap(&ToothPose::new(center + t, r, &dd))
+    };
+    [dw, dv, dg, (shifted(hg) - shifted(-hg)) / (2.0 * hg)]
+}
+
+/// Gauss–Legendre points on [−1, 1].
+const GX: [f64; 3] = [-0.774_596_669_241_483_4, 0.0, 0.774_596_669_241_483_4];
+const GW: [f64; 3] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
+
+impl LoadedModel {
+    /// The contact gap at one section ([`MeshSetup::contact_gap_smoothed`] with this
+    /// model's rounding width).
+    pub(super) fn gap_of(&self, setup: &MeshSetup, pose: &ToothPose, flank: Flank) -> f64 {
+        setup.contact_gap_smoothed(pose, flank, self.contact_smoothing)
+    }
+
+    /// The contact gap search of tooth section (tooth, flank, z) in `field`
+    /// ([`MeshSetup::contact_gap_search`] with this model's rounding width), from the
+    /// field's memo or searched.
+    pub(super) fn section_search<'a>(
+        &self,
+        setup: &MeshSetup<'a>,
+        field: &Cached<'a>,
+        (tooth, flank, z): (usize, Flank, f64),
+    ) -> GapSearch<'a> {
+        field.search((tooth, flank, z), || {
+            let pose = setup.pose(tooth, z, field).0;
+            setup.contact_gap_search(&pose, flank, self.contact_smoothing)
+        })
+    }
+
+    /// Exact contact gap of a node ([`MeshSetup::contact_gap`], hat-weighted over its
+    /// face hat).
+    pub(super) fn node_gap<'a>(
+        &self,
+        setup: &MeshSetup<'a>,
+        field: &Cached<'a>,
+        node: ToothNode,
+    ) -> Option<f64> {
+        let m = node.hat;
+        let sum: f64 = hat_quadrature(&self.face_nodes, m)
+            .iter()
+            .map(|&(z, w)| {
+                w * self
+                    .section_search(setup, field, (node.tooth, node.flank, z))
+                    .value()
+            })
+            .sum();
+        Some(sum / self.face_weights[m])
+    }
+
+    /// The slot of a node in the screens: (tooth · 2 + flank) · face hats + hat.
+    pub(super) fn slot(&self, node: ToothNode) -> usize {
+        let f = usize::from(node.flank != Flank::BOTH[0]);
+        (node.tooth * 2 + f) * self.face_nodes.len() + node.hat
+    }
+
+    /// The poses of a node's tooth at the quadrature stations of its hat.
+    pub(super) fn station_poses(
+        &self,
+        setup: &MeshSetup,
+        field: &dyn DisplacementField,
+        node: ToothNode,
+    ) -> Vec<ToothPose> {
+        hat_quadrature(&self.face_nodes, node.hat)
+            .iter()
+            .map(|&(z, _)| setup.pose(node.tooth, z, field).0)
+            .collect()
+    }
+
+    /// Hat-weighted mean of the section displacement (w, v, γ) of a node's tooth.
+    pub(super) fn node_displacement(
+        &self,
+        angle: f64,
+        hat: usize,
+        field: &dyn DisplacementField,
+    ) -> [f64; 3] {
+        let mut sum = [0.0; 3];
+        for (z, k) in hat_quadrature(&self.face_nodes, hat) {
+            let d = field.at(angle, z);
+            sum[0] += k * d.w;
+            sum[1] += k * d.v;
+            sum[2] += k * d.rotation;
+        }
+        sum.map(|x| x / self.face_weights[hat])
+    }
+
+    /// Flanks not yet in `nodes` whose contact gap at a face node is below `limit`.
+    /// The flanks that `screen` shows cannot have closed to `limit` since their last
+    /// search are not searched again.
+    pub(super) fn flanks_below(
+        &self,
+        setup: &MeshSetup,
+        field: &dyn DisplacementField,
+        nodes: &[ToothNode],
+        limit: f64,
+        screen: &mut FlankScreen,
+    ) -> Vec<ToothNode> {
+        let mut out = Vec::new();
+        let z = self.geometry.flexspline.z as usize;
+        let mut taken = vec![false; z * 2 * self.face_nodes.len()];
+        for &node in nodes {
+            taken[self.slot(node)] = true;
+        }
+        for k in 0..z {
+            for flank in Flank::BOTH {
+                for (m, &at) in self.face_nodes.iter().enumerate() {
+                    let node = ToothNode {
+                        tooth: k,
+                        flank,
+                        hat: m,
+                    };
+                    let slot = self.slot(node);
+                    if taken[slot] {
+                        continue;
+                    }
+                    let pose = setup.pose(k, at, field).0;
+                    if self.screen_flanks && screen.clear_of(slot, &pose, limit) {
+                        continue;
+                    }
+                    let gap = self.gap_of(setup, &pose, flank);
+                    screen.record(slot, &pose, gap);
+                    if gap < limit {
+                        out.push(node);
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Linearisation of a node about a state: the hat-weighted mean gap ḡ, its
+    /// gradient over the section displacement (w, v, γ) and ∂ḡ/∂θ. The gradient is the
+    /// hat-weighted mean of the pointwise gradients (central differences of the exact
+    /// gap at each quadrature point), so that ḡ + ∇ḡ·(ū − ū_ref) is the first-order
+    /// change of ḡ for a section displacement uniform over the hat — the Jacobian of
+    /// the Galerkin gap, which makes the forces derivable from the strain energy.
+    ///
+    /// The pointwise gap is searched once, at the state (or taken from the search of
+    /// the field's last gap check, [`Self::section_search`]); the differences evaluate
+    /// it with the minimising flank point and the branches found there frozen
+    /// ([`crate::mesh::gap::GapProbe`]): by the envelope theorem that is the gap's
+    /// derivative, and it spares eight searches per quadrature point.
+    pub(super) fn linearise<'a>(
+        &self,
+        setup: &MeshSetup<'a>,
+        field: &Cached<'a>,
+        node: ToothNode,
+    ) -> Option<Linear> {
+        let from_major = setup.tooth_angles(node.tooth).1;
+        let mut sum = [0.0; 5];
+        for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
+            let point = field.point((node.tooth, node.flank, z), || {
+                self.point_linearisation(setup, field, node, z)
+            });
+            for (acc, x) in sum.iter_mut().zip(point) {
+                *acc += k * x;
+            }
+        }
+        let [gap, dw, dv, dg, windup] = sum.map(|x| x / self.face_weights[node.hat]);
+        (gap.is_finite() && dw.is_finite() && dv.is_finite() && dg.is_finite())
+            .then(|| Linear::fresh(gap, [dw, dv, dg], windup, from_major))
+    }
+
+    /// The gap of a node's tooth section at face station z and its derivatives:
+    /// [g, ∂g/∂w, ∂g/∂v, ∂g/∂γ, ∂g/∂θ] (see [`Self::linearise`]).
+    pub(super) fn point_linearisation<'a>(
+        &self,
+        setup: &MeshSetup<'a>,
+        field: &Cached<'a>,
+        node: ToothNode,
+        z: f64,
+    ) -> [f64; 5] {
+        let (center, from_major) = setup.tooth_angles(node.tooth);
+        let r = self.geometry.mid_radius;
+        let d = field.at(from_major, z);
+        let probe = self
+            .section_search(setup, field, (node.tooth, node.flank, z))
+            .probe();
+        let slope = field.slope(from_major, z);
+        let [dw, dv, dg, windup] =
+            pose_gradient(center, r, d, slope, GAP_STEPS, &|pose| probe.eval(pose));
+        [probe.value(), dw, dv, dg, windup]
+    }
+}
