@@ -15,8 +15,8 @@
 //! A flank with no point in the other gear's flank range is out of mesh (`None`).
 
 use super::field::DisplacementField;
-use super::pose::{polar, wrap, ToothPose};
-use crate::geometry::involute::{inv_at, involute_angle_of, involute_point};
+use super::pose::{wrap, ToothPose};
+use crate::geometry::involute::{involute_angle_of, involute_point};
 use crate::geometry::DriveGeometry;
 
 /// The two flanks of a flexspline tooth.
@@ -593,6 +593,26 @@ impl<'a> FlankFrame<'a> {
         }
     }
 
+    /// The base-circle angle of this flank's circular-spline involute, space + s θ_cs
+    /// (see [`involute_angle_of`]).
+    fn cs_start(&self) -> f64 {
+        self.space + self.s * self.cs_theta
+    }
+
+    /// The base-circle angle of the flexspline flank's involute in `pose`'s undeformed
+    /// tooth frame, centre + s θ_fs.
+    fn fs_start(&self, pose: &ToothPose) -> f64 {
+        pose.center_angle + self.s * self.fs_theta
+    }
+
+    /// The base-tangent distance of point `p` from the circular-spline flank's involute
+    /// (continued inside the base circle): r_b times the angle between that involute
+    /// and the one through `p`, positive on the flank's open side.
+    fn cs_distance(&self, p: [f64; 2]) -> f64 {
+        let (rb, s) = (self.geometry.circular.base_radius, self.s);
+        rb * s * wrap(self.cs_start() - involute_angle_of(rb, p, s))
+    }
+
     /// Branch (a): the flexspline flank point at radius `r` against the circular-spline
     /// flank. With `cut`, infinite for a point outside the circular spline's annulus
     /// (beyond its form radius, or inside its tip circle for the exact gap).
@@ -608,9 +628,8 @@ impl<'a> FlankFrame<'a> {
         cut: bool,
         frozen: Option<Piece>,
     ) -> (f64, Piece) {
-        let (fs, s) = (&self.geometry.flexspline, self.s);
-        let start = pose.center_angle + s * self.fs_theta;
-        let p0 = involute_point(fs.base_radius, r, start, s);
+        let fs = &self.geometry.flexspline;
+        let p0 = involute_point(fs.base_radius, r, self.fs_start(pose), self.s);
         self.placed_point_gap(pose.place_point(p0), cut, frozen)
     }
 
@@ -632,15 +651,12 @@ impl<'a> FlankFrame<'a> {
 
     /// Branch (a) for the flexspline flank point already placed at `p`.
     fn placed_point_gap(&self, p: [f64; 2], cut: bool, frozen: Option<Piece>) -> (f64, Piece) {
-        let (cs, s, width) = (&self.geometry.circular, self.s, self.width);
+        let width = self.width;
         let rho = (p[0] * p[0] + p[1] * p[1]).sqrt();
         if cut && (rho > self.cs_out || (rho < self.cs_in && width == 0.0)) {
             return (f64::INFINITY, Piece::A);
         }
-        // The base-tangent distance: r_b times the angle between the circular-spline
-        // flank's involute, space + s θ_cs, and the involute through p.
-        let own = involute_angle_of(cs.base_radius, p, s);
-        let g = cs.base_radius * s * wrap(self.space + s * self.cs_theta - own);
+        let g = self.cs_distance(p);
         if width > 0.0 {
             // Continuous form: a point can escape along the flank normal or
             // radially inside the tip circle, whichever is shorter.
@@ -662,14 +678,12 @@ impl<'a> FlankFrame<'a> {
     /// corner's radius in the tooth's frame, and its rounding's piece `frozen` if given.
     fn corner_gap_with(&self, pose: &ToothPose, frozen: Option<Piece>) -> (f64, f64, Piece) {
         let (fs, cs, s) = (&self.geometry.flexspline, &self.geometry.circular, self.s);
-        let corner_angle = self.space + s * (self.cs_theta - inv_at(cs.base_radius, self.cs_in));
-        let corner = [
-            self.cs_in * corner_angle.cos(),
-            self.cs_in * corner_angle.sin(),
-        ];
-        let (rho, th) = polar(pose.unplace(corner));
-        let flank_angle = pose.center_angle + s * (self.fs_theta - inv_at(fs.base_radius, rho));
-        let corner_gap = fs.base_radius * s * wrap(th - flank_angle);
+        let corner = involute_point(cs.base_radius, self.cs_in, self.cs_start(), s);
+        let q = pose.unplace(corner);
+        let rho = (q[0] * q[0] + q[1] * q[1]).sqrt();
+        // The base-tangent distance from the flexspline flank's involute.
+        let own = involute_angle_of(fs.base_radius, q, s);
+        let corner_gap = fs.base_radius * s * wrap(own - self.fs_start(pose));
         if self.width > 0.0 {
             // Continuous form: beyond the flexspline's tip circle the corner is
             // radially clear of the flank by ρ − r_a.
@@ -687,14 +701,11 @@ impl<'a> FlankFrame<'a> {
     /// needs the corner beyond the tip circle, is out of mesh). It takes over from the
     /// flank gap continuously as the corner crosses the tip circle.
     fn tip_corner(&self, pose: &ToothPose) -> (f64, f64) {
-        let (fs, cs, s) = (&self.geometry.flexspline, &self.geometry.circular, self.s);
-        let tip = fs.tip_radius;
-        let theta0 = pose.center_angle + s * (self.fs_theta - inv_at(fs.base_radius, tip));
-        let (rho, th) = polar(pose.place(tip, theta0));
-        let radial = cs.tip_radius - rho;
-        let flank_angle =
-            self.space + s * (self.cs_theta - inv_at(cs.base_radius, rho.max(cs.base_radius)));
-        (radial, cs.base_radius * s * wrap(flank_angle - th))
+        let (fs, cs) = (&self.geometry.flexspline, &self.geometry.circular);
+        let p0 = involute_point(fs.base_radius, fs.tip_radius, self.fs_start(pose), self.s);
+        let p = pose.place_point(p0);
+        let rho = (p[0] * p[0] + p[1] * p[1]).sqrt();
+        (cs.tip_radius - rho, self.cs_distance(p))
     }
 
     /// The contact gap from the flank gap (`None` out of mesh) and the tip corner's

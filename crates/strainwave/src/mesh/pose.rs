@@ -87,11 +87,6 @@ impl ToothPose {
     }
 }
 
-/// Polar coordinates (r, θ) of a point.
-pub fn polar(p: Point) -> (f64, f64) {
-    (p[0].hypot(p[1]), p[1].atan2(p[0]))
-}
-
 /// Wraps an angle into (−π, π].
 pub fn wrap(a: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
