@@ -93,23 +93,33 @@ fn closed_form_slope_of_the_loaded_field_matches_finite_differences() {
     }
 }
 
-#[test]
-fn contact_gap_is_the_flank_gap_in_mesh_and_the_radial_clearance_out_of_it() {
-    let d = crate::presets::find("paper-1")
+/// Paper drive 1 with 64 harmonics: the drive of the no-load gap tests.
+fn paper_1_at_64_harmonics() -> Drive {
+    crate::presets::find("paper-1")
         .unwrap()
         .load(&["numerics.harmonics=64".into()])
         .unwrap()
-        .drive;
-    let geometry = DriveGeometry::new(&d);
-    let field = crate::mesh::interference::ring_field(&d, &geometry).unwrap();
-    let setup = MeshSetup {
-        geometry: &geometry,
+        .drive
+}
+
+/// The mesh at ψ = 0 with no windup, searched with 24 samples and no table.
+fn rest_setup(geometry: &DriveGeometry) -> MeshSetup<'_> {
+    MeshSetup {
+        geometry,
         flexspline_turn: 0.0,
         windup: 0.0,
         psi: 0.0,
         samples: 24,
         sample_table: None,
-    };
+    }
+}
+
+#[test]
+fn contact_gap_is_the_flank_gap_in_mesh_and_the_radial_clearance_out_of_it() {
+    let d = paper_1_at_64_harmonics();
+    let geometry = DriveGeometry::new(&d);
+    let field = crate::mesh::interference::ring_field(&d, &geometry).unwrap();
+    let setup = rest_setup(&geometry);
     let zg = geometry.flexspline.z as usize;
     let mut previous: Option<f64> = None;
     let mut largest_step: f64 = 0.0;
@@ -143,22 +153,11 @@ fn contact_gap_is_the_flank_gap_in_mesh_and_the_radial_clearance_out_of_it() {
 /// rounding: every tooth, both flanks, three axial stations of the no-load ring field.
 #[test]
 fn tabled_flank_samples_give_the_searched_gaps() {
-    let d = crate::presets::find("paper-1")
-        .unwrap()
-        .load(&["numerics.harmonics=64".into()])
-        .unwrap()
-        .drive;
+    let d = paper_1_at_64_harmonics();
     let geometry = DriveGeometry::new(&d);
     let field = crate::mesh::interference::ring_field(&d, &geometry).unwrap();
     let table = FlankSamples::new(&geometry, 24);
-    let plain = MeshSetup {
-        geometry: &geometry,
-        flexspline_turn: 0.0,
-        windup: 0.0,
-        psi: 0.0,
-        samples: 24,
-        sample_table: None,
-    };
+    let plain = rest_setup(&geometry);
     let tabled = MeshSetup {
         sample_table: Some(&table),
         ..plain
@@ -247,11 +246,7 @@ fn probe_matches_search(
 
 #[test]
 fn frozen_gap_probe_gives_the_searched_gradient() {
-    let d = crate::presets::find("paper-1")
-        .unwrap()
-        .load(&["numerics.harmonics=64".into()])
-        .unwrap()
-        .drive;
+    let d = paper_1_at_64_harmonics();
     let b = d.flexspline.face_width_mm * 1e-3;
     let geometry = DriveGeometry::new(&d);
     let ring = crate::mesh::interference::ring_field(&d, &geometry).unwrap();
