@@ -15,7 +15,7 @@
 //! A flank with no point in the other gear's flank range is out of mesh (`None`).
 
 use super::field::DisplacementField;
-use super::pose::{wrap, ToothPose};
+use super::pose::{wrap, Point, ToothPose};
 use crate::geometry::involute::{involute_angle_of, involute_point};
 use crate::geometry::DriveGeometry;
 
@@ -421,6 +421,7 @@ impl<'a> GapSearch<'a> {
                 shape: Shape::Radial,
                 value: self.value,
                 offset: 0.0,
+                base: BasePoints::at(&frame, pose, None),
             };
         };
         if let (Some((r, _)), Some([a, b])) = (fit.point, fit.bracket) {
@@ -442,6 +443,7 @@ impl<'a> GapSearch<'a> {
             shape,
             value: self.value,
             offset: 0.0,
+            base: BasePoints::at(&frame, pose, fit.point.map(|(r, _)| r)),
         };
         // The frozen gap at the base differs from the searched one where r* was
         // polished (by ½ ∂²d/∂r² δr², ≲ 10⁻¹⁴ m); shift it onto the searched value.
@@ -480,6 +482,32 @@ pub struct GapProbe<'a> {
     value: f64,
     /// Searched minus frozen gap at the base pose, m.
     offset: f64,
+    /// The pose-independent points of the base pose's tooth.
+    base: BasePoints,
+}
+
+/// The points of a probe's tooth that do not move with its displacement, only with its
+/// centre line (the pose's, whose windup differences shift it): the flexspline's tip
+/// corner and frozen flank point r* in the undeformed tooth, and the circular spline's
+/// tip corner. [`GapProbe::eval`] takes them where the centre line is the base pose's,
+/// which spares three of its five sines and cosines, bit for bit.
+#[derive(Debug, Clone, Copy)]
+struct BasePoints {
+    center_angle: f64,
+    tip: Point,
+    point: Option<Point>,
+    cs_corner: Point,
+}
+
+impl BasePoints {
+    fn at(frame: &FlankFrame, pose: &ToothPose, r: Option<f64>) -> Self {
+        BasePoints {
+            center_angle: pose.center_angle,
+            tip: frame.fs_flank_point(pose, frame.geometry.flexspline.tip_radius),
+            point: r.map(|r| frame.fs_flank_point(pose, r)),
+            cs_corner: frame.cs_corner(),
+        }
+    }
 }
 
 impl GapProbe<'_> {
@@ -492,7 +520,14 @@ impl GapProbe<'_> {
     /// [`GapProbe`]); equal to [`GapProbe::value`] at the base pose.
     pub fn eval(&self, pose: &ToothPose) -> f64 {
         let frame = &self.frame;
-        let (radial, tip_gap) = frame.tip_corner(pose);
+        let base = &self.base;
+        let same = pose.center_angle == base.center_angle;
+        let fs_tip = if same {
+            base.tip
+        } else {
+            frame.fs_flank_point(pose, frame.geometry.flexspline.tip_radius)
+        };
+        let (radial, tip_gap) = frame.tip_corner_from(pose, fs_tip);
         self.offset
             + match self.shape {
                 Shape::Radial => radial,
@@ -503,9 +538,17 @@ impl GapProbe<'_> {
                     outer,
                     radially_clear,
                 } => {
-                    let a =
-                        point.map(|(r, piece)| frame.point_gap_with(pose, r, false, Some(piece)).0);
-                    let b = corner.map(|piece| frame.corner_gap_with(pose, Some(piece)).1);
+                    let a = point.map(|(r, piece)| {
+                        let p0 = match base.point {
+                            Some(p0) if same => p0,
+                            _ => frame.fs_flank_point(pose, r),
+                        };
+                        frame
+                            .placed_point_gap(pose.place_point(p0), false, Some(piece))
+                            .0
+                    });
+                    let b = corner
+                        .map(|piece| frame.corner_gap_with(pose, Some(piece), base.cs_corner).1);
                     let flank = match (a, b) {
                         (Some(a), Some(b)) => Some(rounded_min(a, b, frame.width, Some(join)).0),
                         (a, None) => a,
@@ -637,9 +680,20 @@ impl<'a> FlankFrame<'a> {
         cut: bool,
         frozen: Option<Piece>,
     ) -> (f64, Piece) {
-        let fs = &self.geometry.flexspline;
-        let p0 = involute_point(fs.base_radius, r, self.fs_start(pose), self.s);
+        let p0 = self.fs_flank_point(pose, r);
         self.placed_point_gap(pose.place_point(p0), cut, frozen)
+    }
+
+    /// The flexspline flank's point at radius `r` in `pose`'s undeformed tooth.
+    fn fs_flank_point(&self, pose: &ToothPose, r: f64) -> Point {
+        let fs = &self.geometry.flexspline;
+        involute_point(fs.base_radius, r, self.fs_start(pose), self.s)
+    }
+
+    /// The circular spline's tip corner on this flank.
+    fn cs_corner(&self) -> Point {
+        let cs = &self.geometry.circular;
+        involute_point(cs.base_radius, self.cs_in, self.cs_start(), self.s)
     }
 
     /// [`Self::point_gap`] at sample `i` of `table`, with (sin, cos) of the pose's
@@ -679,15 +733,20 @@ impl<'a> FlankFrame<'a> {
     /// the tooth's own (undeformed) frame, if the corner faces the flank, with the
     /// piece of its rounding.
     fn corner_gap(&self, pose: &ToothPose) -> Option<(f64, Piece)> {
-        let (rho, gap, piece) = self.corner_gap_with(pose, None);
+        let (rho, gap, piece) = self.corner_gap_with(pose, None, self.cs_corner());
         (rho >= self.fs_in && (rho <= self.fs_out || self.width > 0.0)).then_some((gap, piece))
     }
 
     /// [`Self::corner_gap`] whether or not the corner faces the flank, with the
-    /// corner's radius in the tooth's frame, and its rounding's piece `frozen` if given.
-    fn corner_gap_with(&self, pose: &ToothPose, frozen: Option<Piece>) -> (f64, f64, Piece) {
-        let (fs, cs, s) = (&self.geometry.flexspline, &self.geometry.circular, self.s);
-        let corner = involute_point(cs.base_radius, self.cs_in, self.cs_start(), s);
+    /// corner's radius in the tooth's frame, and its rounding's piece `frozen` if given;
+    /// `corner` is [`Self::cs_corner`].
+    fn corner_gap_with(
+        &self,
+        pose: &ToothPose,
+        frozen: Option<Piece>,
+        corner: Point,
+    ) -> (f64, f64, Piece) {
+        let (fs, s) = (&self.geometry.flexspline, self.s);
         let q = pose.unplace(corner);
         let rho = (q[0] * q[0] + q[1] * q[1]).sqrt();
         // The base-tangent distance from the flexspline flank's involute.
@@ -710,9 +769,15 @@ impl<'a> FlankFrame<'a> {
     /// needs the corner beyond the tip circle, is out of mesh). It takes over from the
     /// flank gap continuously as the corner crosses the tip circle.
     fn tip_corner(&self, pose: &ToothPose) -> (f64, f64) {
-        let (fs, cs) = (&self.geometry.flexspline, &self.geometry.circular);
-        let p0 = involute_point(fs.base_radius, fs.tip_radius, self.fs_start(pose), self.s);
-        let p = pose.place_point(p0);
+        let tip = self.fs_flank_point(pose, self.geometry.flexspline.tip_radius);
+        self.tip_corner_from(pose, tip)
+    }
+
+    /// [`Self::tip_corner`] with the flexspline's tip corner in the undeformed tooth,
+    /// [`Self::fs_flank_point`] at the tip radius, given.
+    fn tip_corner_from(&self, pose: &ToothPose, tip: Point) -> (f64, f64) {
+        let cs = &self.geometry.circular;
+        let p = pose.place_point(tip);
         let rho = (p[0] * p[0] + p[1] * p[1]).sqrt();
         (cs.tip_radius - rho, self.cs_distance(p))
     }

@@ -18,6 +18,8 @@ pub struct ToothPose {
     /// Angle of the tooth's centre line in the undeformed flexspline, in the circular
     /// spline's frame.
     pub center_angle: f64,
+    /// Unit radial vector of the centre line.
+    axis: Point,
     /// Undeformed mid-surface point on the centre line.
     pub root0: Point,
     /// Deformed mid-surface point.
@@ -33,18 +35,43 @@ impl ToothPose {
     /// The pose from the mid-surface displacement at the tooth's centre line.
     pub fn new(center_angle: f64, mid_radius: f64, d: &MidSurface) -> Self {
         let er = radial(center_angle);
-        let et = [-er[1], er[0]];
         let root0 = [mid_radius * er[0], mid_radius * er[1]];
+        Self::placed(center_angle, er, root0, d, d.rotation.sin_cos())
+    }
+
+    /// The pose of the same tooth (centre line and mid radius) under another
+    /// displacement `d`: [`ToothPose::new`] bit for bit, without its sine and cosine
+    /// of the centre line (nor of the rotation, where `d` keeps this pose's).
+    pub fn displaced(&self, d: &MidSurface) -> Self {
+        let turn = if d.rotation == self.rotation {
+            self.turn
+        } else {
+            d.rotation.sin_cos()
+        };
+        Self::placed(self.center_angle, self.axis, self.root0, d, turn)
+    }
+
+    /// The pose from its centre line (angle, unit radial vector `er`, undeformed root
+    /// point) and displacement, with (sin, cos) of its rotation.
+    fn placed(
+        center_angle: f64,
+        er: Point,
+        root0: Point,
+        d: &MidSurface,
+        turn: (f64, f64),
+    ) -> Self {
+        let et = [-er[1], er[0]];
         let root = [
             root0[0] + d.w * er[0] + d.v * et[0],
             root0[1] + d.w * er[1] + d.v * et[1],
         ];
         ToothPose {
             center_angle,
+            axis: er,
             root0,
             root,
             rotation: d.rotation,
-            turn: d.rotation.sin_cos(),
+            turn,
         }
     }
 
@@ -123,6 +150,27 @@ mod tests {
         let q = pose.unplace(p);
         let back = [82e-3 * 0.41f64.cos(), 82e-3 * 0.41f64.sin()];
         assert!((q[0] - back[0]).abs() < 1e-15 && (q[1] - back[1]).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_displaced_pose_is_the_new_pose_bit_for_bit() {
+        let d = MidSurface {
+            w: 0.7e-3,
+            v: -0.2e-3,
+            u: 0.1e-3,
+            rotation: 0.03,
+        };
+        let base = ToothPose::new(0.4, 79e-3, &d);
+        for dd in [
+            MidSurface { w: d.w + 1e-7, ..d },
+            MidSurface { v: d.v - 1e-7, ..d },
+            MidSurface {
+                rotation: d.rotation + 1e-6,
+                ..d
+            },
+        ] {
+            assert_eq!(base.displaced(&dd), ToothPose::new(0.4, 79e-3, &dd));
+        }
     }
 
     #[test]
