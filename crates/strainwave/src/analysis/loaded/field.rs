@@ -25,10 +25,12 @@ use crate::mesh::gap::{Flank, GapSearch};
 /// linearises where the check of the last solve searched: its probe reuses the
 /// search); those depend on the mesh setup as
 /// well, which is the same wherever one field is used (the setup follows from the
-/// field's rim windup).
+/// field's rim windup). The slopes along φ are remembered like the displacements
+/// (the two flanks of a tooth section linearise with the same one).
 pub(super) struct Cached<'a> {
     inner: LoadedField<'a>,
     memo: RefCell<HashMap<(u64, u64), MidSurface>>,
+    slopes: RefCell<HashMap<(u64, u64), MidSurface>>,
     searches: RefCell<HashMap<Section, GapSearch<'a>>>,
     points: RefCell<HashMap<Section, [f64; 5]>>,
 }
@@ -41,6 +43,7 @@ impl<'a> Cached<'a> {
         Cached {
             inner,
             memo: Default::default(),
+            slopes: Default::default(),
             searches: Default::default(),
             points: Default::default(),
         }
@@ -62,6 +65,12 @@ impl<'a> Cached<'a> {
         g
     }
 
+    /// The per-harmonic amplitude sums of the field at face station z (see
+    /// [`LoadedField::sums`]).
+    pub(super) fn station_sums(&self, z: f64) -> StationSums {
+        self.inner.sums(z)
+    }
+
     /// The gap linearisation [g, ∂g/∂w, ∂g/∂v, ∂g/∂γ, ∂g/∂θ] of a tooth section, from
     /// the memo or `compute`.
     pub(super) fn point(
@@ -81,22 +90,31 @@ impl<'a> Cached<'a> {
 
 impl DisplacementField for Cached<'_> {
     fn slope(&self, phi: f64, z: f64) -> MidSurface {
-        self.inner.slope(phi, z)
+        remembered(&self.slopes, (phi, z), || self.inner.slope(phi, z))
     }
 
     fn at(&self, phi: f64, z: f64) -> MidSurface {
-        let key = (phi.to_bits(), z.to_bits());
-        if let Some(d) = self.memo.borrow().get(&key) {
-            return *d;
-        }
-        let d = self.inner.at(phi, z);
-        self.memo.borrow_mut().insert(key, d);
-        d
+        remembered(&self.memo, (phi, z), || self.inner.at(phi, z))
     }
 }
 
+/// The value of `memo` at (φ, z) (keyed by their bits), or `compute`d and kept.
+fn remembered(
+    memo: &RefCell<HashMap<(u64, u64), MidSurface>>,
+    (phi, z): (f64, f64),
+    compute: impl FnOnce() -> MidSurface,
+) -> MidSurface {
+    let key = (phi.to_bits(), z.to_bits());
+    if let Some(d) = memo.borrow().get(&key) {
+        return *d;
+    }
+    let d = compute();
+    memo.borrow_mut().insert(key, d);
+    d
+}
+
 /// The harmonics with a load at one face station and their amplitude sums there.
-type StationSums = Rc<[(usize, HarmonicSums)]>;
+pub(super) type StationSums = Rc<[(usize, HarmonicSums)]>;
 
 /// The flexspline's displacement field under bore and tooth loads.
 pub struct LoadedField<'a> {

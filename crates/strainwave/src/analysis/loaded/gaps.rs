@@ -46,7 +46,8 @@ pub(super) fn pose_gradient(
     (hw, hg): (f64, f64),
     gap: &dyn Fn(&ToothPose) -> f64,
 ) -> [f64; 4] {
-    let at = |dd: MidSurface| gap(&ToothPose::new(center, r, &dd));
+    let base = ToothPose::new(center, r, &d);
+    let at = |dd: MidSurface| gap(&base.displaced(&dd));
     let diff = |plus: MidSurface, minus: MidSurface, h: f64| (at(plus) - at(minus)) / (2.0 * h);
     let dw = diff(
         MidSurface { w: d.w + hw, ..d },
@@ -165,7 +166,8 @@ impl LoadedModel {
 
     /// Flanks not yet in `nodes` whose contact gap at a face node is below `limit`.
     /// The flanks that `screen` shows cannot have closed to `limit` since their last
-    /// search are not searched again.
+    /// search are not searched again (most without their pose: `field` must be the
+    /// one the screen last followed).
     pub(super) fn flanks_below(
         &self,
         setup: &MeshSetup,
@@ -190,6 +192,10 @@ impl LoadedModel {
                     };
                     let slot = self.slot(node);
                     if taken[slot] {
+                        continue;
+                    }
+                    let center = setup.tooth_angles(k).0;
+                    if self.screen_flanks && screen.surely_clear(slot, center, limit) {
                         continue;
                     }
                     let pose = setup.pose(k, at, field).0;

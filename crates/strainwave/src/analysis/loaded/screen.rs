@@ -2,25 +2,27 @@
 //! their last search, and which far, unloaded nodes are still clear without a new
 //! search (MODEL.md §3, the gap as a normal distance).
 
+use super::field::{Cached, StationSums};
 use crate::geometry::DriveGeometry;
+use crate::mesh::gap::MeshSetup;
 use crate::mesh::pose::ToothPose;
 
 /// A tooth pose as the screens remember it: root point and γ + c.
 type Mark = ([f64; 2], f64);
 
 /// ρ, the largest distance of a tooth point from its mid-surface root point (m).
-fn reach(geometry: &DriveGeometry) -> f64 {
+pub(super) fn reach(geometry: &DriveGeometry) -> f64 {
     let fs = &geometry.flexspline;
     (fs.tip_radius - geometry.mid_radius).abs() + fs.tip_radius * fs.angular_pitch() / 2.0
 }
 
-fn mark(pose: &ToothPose) -> Mark {
+pub(super) fn mark(pose: &ToothPose) -> Mark {
     (pose.root, pose.rotation() + pose.center_angle)
 }
 
 /// How far a point of the (rigid) tooth can have moved from `from` to `pose`:
 /// δ = |Δroot| + |Δ(γ + c)| ρ.
-fn moved(pose: &ToothPose, (root, turn): &Mark, reach: f64) -> f64 {
+pub(super) fn moved(pose: &ToothPose, (root, turn): &Mark, reach: f64) -> f64 {
     (pose.root[0] - root[0]).hypot(pose.root[1] - root[1])
         + (pose.rotation() + pose.center_angle - turn).abs() * reach
 }
@@ -33,34 +35,206 @@ fn moved(pose: &ToothPose, (root, turn): &Mark, reach: f64) -> f64 {
 /// (the factor 2 covers the rounding of the switch between flank points and tip
 /// corner). Within one solve the rounds change the poses by micrometres at most, and
 /// all but the flanks near contact are skipped.
+///
+/// Most of them are skipped before their pose is even evaluated (a Fourier series of
+/// the field each): [`FlankScreen::surely_clear`] bounds δ by the field's drift at the
+/// flank's face station since the record ([`Drift`]) and the change of the tooth's
+/// centre line, and skips where that bound already clears the flank. The bound is
+/// above δ, so it skips only flanks that [`FlankScreen::clear_of`] would skip: the
+/// same flanks are searched, bit for bit.
 pub(super) struct FlankScreen {
-    /// Per slot (tooth · 2 + flank) · face hats + hat: g₀ and the pose.
-    last: Vec<Option<(f64, Mark)>>,
+    /// Per slot (tooth · 2 + flank) · face hats + hat: g₀, the pose, and the drift of
+    /// the hat's station and the tooth's centre-line angle then.
+    last: Vec<Option<Record>>,
     reach: f64,
+    /// Mid radius R, m.
+    radius: f64,
+    /// The face stations (the face nodes' z), m.
+    stations: Vec<f64>,
+    /// The field's drift at each station since the solve's first field.
+    drift: Option<Drift>,
+}
+
+/// A flank's record in [`FlankScreen`].
+#[derive(Clone, Copy)]
+struct Record {
+    gap: f64,
+    mark: Mark,
+    center_angle: f64,
+    drift: [f64; 3],
+}
+
+/// How far the flexspline's mid-surface displacement (w, v, γ) at a tooth of each face
+/// station can have moved since the solve's first field, from one field to the next:
+/// at a fixed material angle φ the change of a Fourier series is at most the sum of
+/// its harmonics' amplitude changes, |Δw| ≤ Σₙ |Δcₙ| + |Δsₙ|, and the tooth moves
+/// along φ with its centre line by Δc, which changes the old field by at most its
+/// Lipschitz bound Σₙ n (|cₙ| + |sₙ|) times |Δc| (MODEL.md §3, the field as harmonic
+/// sums: w = Σ W cos nφ + W′ sin nφ, v = Σ V sin nφ − V′ cos nφ, γ = (v − ∂w/∂φ)/R).
+/// The drifts add up from field to field (the triangle inequality).
+struct Drift {
+    /// Tooth 0's centre-line angle in the last field, rad.
+    center_angle: f64,
+    /// Per station, the last field's harmonic sums, dense in the harmonic n.
+    sums: Vec<Vec<[f64; 6]>>,
+    /// Per station, the drift bounds of (w, v, γ) since the first field, m, m, rad.
+    total: Vec<[f64; 3]>,
+    /// Per station, the bounds of |w| and |v| in the last field, m.
+    sup: Vec<[f64; 2]>,
+}
+
+/// The harmonic sums of one station, dense in n (zeros where a harmonic has no load).
+fn dense(sums: &StationSums) -> Vec<[f64; 6]> {
+    let len = sums.iter().map(|&(n, _)| n + 1).max().unwrap_or(0);
+    let mut out = vec![[0.0; 6]; len];
+    for &(n, s) in sums.iter() {
+        out[n] = s;
+    }
+    out
+}
+
+/// Bounds of a field's harmonic sums `a` (or of a change of them) over φ: of
+/// (|w|, |v|, |γ|) and of (|∂w/∂φ|, |∂v/∂φ|, |∂γ/∂φ|), for mid radius `r`.
+fn bounds(a: &[[f64; 6]], r: f64) -> ([f64; 3], [f64; 3]) {
+    let (mut sup, mut lip) = ([0.0; 3], [0.0; 3]);
+    for (n, &[cw, sw, cv, sv, _, _]) in a.iter().enumerate() {
+        if n == 0 {
+            // w = W₀ alone (v and γ have no n = 0 term).
+            sup[0] += cw.abs();
+            continue;
+        }
+        let nf = n as f64;
+        // |a cos nφ + b sin nφ| ≤ |a| + |b|.
+        let w = cw.abs() + sw.abs();
+        let v = cv.abs() + sv.abs();
+        let g = ((cv + nf * cw).abs() + (sv + nf * sw).abs()) / r;
+        for (k, x) in [w, v, g].into_iter().enumerate() {
+            sup[k] += x;
+            lip[k] += nf * x;
+        }
+    }
+    (sup, lip)
+}
+
+/// The change b − a of two stations' dense harmonic sums.
+fn change(a: &[[f64; 6]], b: &[[f64; 6]]) -> Vec<[f64; 6]> {
+    (0..a.len().max(b.len()))
+        .map(|n| {
+            let x = a.get(n).copied().unwrap_or([0.0; 6]);
+            let y = b.get(n).copied().unwrap_or([0.0; 6]);
+            std::array::from_fn(|k| y[k] - x[k])
+        })
+        .collect()
 }
 
 impl FlankScreen {
-    pub(super) fn new(geometry: &DriveGeometry) -> Self {
+    pub(super) fn new(geometry: &DriveGeometry, stations: &[f64]) -> Self {
         FlankScreen {
             last: Vec::new(),
             reach: reach(geometry),
+            radius: geometry.mid_radius,
+            stations: stations.to_vec(),
+            drift: None,
         }
+    }
+
+    /// Takes `field` (with its `setup`) as the field the flanks are next checked in:
+    /// adds its change from the last one to the drifts. A field taken twice adds
+    /// nothing.
+    pub(super) fn follow(&mut self, field: &Cached, setup: &MeshSetup) {
+        let center_angle = setup.tooth_angles(0).0;
+        let sums: Vec<Vec<[f64; 6]>> = self
+            .stations
+            .iter()
+            .map(|&z| dense(&field.station_sums(z)))
+            .collect();
+        let total = match self.drift.take() {
+            None => vec![[0.0; 3]; self.stations.len()],
+            Some(last) => {
+                let turn = (center_angle - last.center_angle).abs();
+                last.total
+                    .iter()
+                    .zip(last.sums.iter().zip(&sums))
+                    .map(|(total, (old, new))| {
+                        let (moved, _) = bounds(&change(old, new), self.radius);
+                        let (_, lip) = bounds(old, self.radius);
+                        std::array::from_fn(|k| total[k] + moved[k] + lip[k] * turn)
+                    })
+                    .collect()
+            }
+        };
+        let sup = sums
+            .iter()
+            .map(|a| {
+                let (sup, _) = bounds(a, self.radius);
+                [sup[0], sup[1]]
+            })
+            .collect();
+        self.drift = Some(Drift {
+            center_angle,
+            sums,
+            total,
+            sup,
+        });
+    }
+
+    /// Whether the flank in `slot`, of a tooth whose centre line is now at
+    /// `center_angle`, is surely not below `limit` by the drift bound alone, without
+    /// its pose: where this holds, so does [`Self::clear_of`] at the pose (see
+    /// [`FlankScreen`]). The field must have been [`Self::follow`]ed.
+    pub(super) fn surely_clear(&self, slot: usize, center_angle: f64, limit: f64) -> bool {
+        match self.movement_bound(slot, center_angle) {
+            Some((gap, bound)) => gap.is_finite() && gap - 2.0 * bound >= limit,
+            None => false,
+        }
+    }
+
+    /// The recorded gap of the flank in `slot` and a bound, above [`moved`], of how far
+    /// its tooth can have moved since (centre line now at `center_angle`), if it was
+    /// recorded.
+    pub(super) fn movement_bound(&self, slot: usize, center_angle: f64) -> Option<(f64, f64)> {
+        let (Some(Some(rec)), Some(drift)) = (self.last.get(slot), &self.drift) else {
+            return None;
+        };
+        let station = slot % self.stations.len();
+        let now = drift.total[station];
+        let sup = drift.sup[station];
+        let turn = (center_angle - rec.center_angle).abs();
+        let [dw, dv, dg] = std::array::from_fn(|k| now[k] - rec.drift[k]);
+        // The root point (R + w) e_r + v e_t moves by at most |Δw| + |Δv| plus
+        // (R + |w| + |v|) |Δc| as its axis turns; the tooth by |Δγ| + |Δc| on top.
+        let root = dw + dv + (self.radius + sup[0] + sup[1]) * turn;
+        let bound = root + (dg + turn) * self.reach;
+        // A margin for the rounding of the bound against `moved`'s.
+        Some((rec.gap, bound * (1.0 + 1e-9) + 1e-15))
     }
 
     /// Whether the flank in `slot`, now at `pose`, is surely not below `limit` (never
     /// for a flank not searched yet, or whose gap was not finite).
     pub(super) fn clear_of(&self, slot: usize, pose: &ToothPose, limit: f64) -> bool {
-        let Some(Some((gap, from))) = self.last.get(slot) else {
+        let Some(Some(rec)) = self.last.get(slot) else {
             return false;
         };
-        gap.is_finite() && gap - 2.0 * moved(pose, from, self.reach) >= limit
+        rec.gap.is_finite() && rec.gap - 2.0 * moved(pose, &rec.mark, self.reach) >= limit
     }
 
+    /// Records the flank in `slot` searched at `pose` (in the field last
+    /// [`Self::follow`]ed, if any: a record without one is never cleared by the drift).
     pub(super) fn record(&mut self, slot: usize, pose: &ToothPose, gap: f64) {
         if self.last.len() <= slot {
             self.last.resize(slot + 1, None);
         }
-        self.last[slot] = Some((gap, mark(pose)));
+        let station = slot % self.stations.len().max(1);
+        let drift = match &self.drift {
+            Some(d) => d.total[station],
+            None => [f64::NEG_INFINITY; 3],
+        };
+        self.last[slot] = Some(Record {
+            gap,
+            mark: mark(pose),
+            center_angle: pose.center_angle,
+            drift,
+        });
     }
 }
 

@@ -79,7 +79,7 @@ impl LoadedModel {
         let mut assembled: Option<Mat<f64>> = None;
         // The field checked after a solve, when the next round starts from that state.
         let mut carried: Option<(Cached, f64)> = None;
-        let mut screen = FlankScreen::new(&self.geometry);
+        let mut screen = FlankScreen::new(&self.geometry, &self.face_nodes);
         let mut node_screen = NodeScreen::new(&self.geometry);
         // Per node, the linear gap that stands in for the exact one where the last
         // check skipped it (the next reference being the state it checked).
@@ -101,6 +101,7 @@ impl LoadedModel {
                 }
             };
             let setup = self.setup(psi, rim);
+            screen.follow(&field, &setup);
             if round == 1 && start.is_some() {
                 // A warm start keeps the start state's loaded nodes and takes the rest
                 // as a cold start would (below): an inherited node that carries no
@@ -266,6 +267,7 @@ impl LoadedModel {
             );
             let field = Cached::new(field);
             let setup = self.setup(psi, rim);
+            screen.follow(&field, &setup);
             let mut err: f64 = 0.0;
             let mut skipped: Vec<Option<f64>> = vec![None; nodes.len()];
             for (a, &node) in nodes.iter().enumerate() {

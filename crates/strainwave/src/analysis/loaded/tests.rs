@@ -303,6 +303,79 @@ fn the_flank_screen_changes_nothing() {
     }
 }
 
+/// The flank screen's drift bound is above how far every tooth (at every face node)
+/// moved, over two changes of the field and a turn of the teeth alone: paper-1 at
+/// X_b = 4.34 at 400, 800 and 1200 N·m at one generator angle (fields far more apart
+/// than two rounds of a solve), then the last field with the rim wound up by another
+/// 3 mrad, with the bound within 40 times the largest movement (it is to skip the
+/// flanks far from contact, not to be tight).
+#[test]
+fn the_flank_screens_drift_bounds_the_teeths_movement() {
+    use super::screen::{mark, moved, FlankScreen};
+    let model = paper_1_with(&[
+        "gears.shift_circular=4.34",
+        "numerics.harmonics=32",
+        "numerics.bore_hats=32",
+    ]);
+    let psi = 0.3f64.to_radians();
+    let mut states = Vec::new();
+    for torque in [400.0, 800.0, 1200.0] {
+        let s = model.solve(psi, torque, states.last()).unwrap();
+        states.push(s);
+    }
+    let fields: Vec<(Cached, f64)> = states
+        .iter()
+        .map(|s| {
+            let (f, rim) = model.state_field(s);
+            (Cached::new(f), rim)
+        })
+        .collect();
+    let mut screen = FlankScreen::new(&model.geometry, &model.face_nodes);
+    let z = model.geometry.flexspline.z as usize;
+    let nz = model.face_nodes.len();
+    let slot = |k: usize, f: usize, m: usize| (k * 2 + f) * nz + m;
+    let (first, rim) = &fields[0];
+    let setup = model.setup(psi, *rim);
+    screen.follow(first, &setup);
+    let mut marks = Vec::new();
+    for k in 0..z {
+        for f in 0..2 {
+            for (m, &at) in model.face_nodes.iter().enumerate() {
+                let pose = setup.pose(k, at, first).0;
+                screen.record(slot(k, f, m), &pose, 1.0);
+                marks.push((slot(k, f, m), mark(&pose)));
+            }
+        }
+    }
+    let (mut worst_ratio, mut most) = (f64::INFINITY, 0.0f64);
+    let mut loosest = 0.0f64;
+    let (last, last_rim) = &fields[2];
+    let turned = [
+        (&fields[1].0, fields[1].1),
+        (last, *last_rim),
+        (last, last_rim + 3e-3),
+    ];
+    for (field, rim) in turned {
+        let setup = model.setup(psi, rim);
+        screen.follow(field, &setup);
+        for &(sl, ref from) in &marks {
+            let (k, m) = (sl / (2 * nz), sl % nz);
+            let pose = setup.pose(k, model.face_nodes[m], field).0;
+            let actual = moved(&pose, from, super::screen::reach(&model.geometry));
+            let (_, bound) = screen.movement_bound(sl, pose.center_angle).unwrap();
+            worst_ratio = worst_ratio.min(bound / actual);
+            most = most.max(actual);
+            loosest = loosest.max(bound);
+        }
+    }
+    assert!(
+        worst_ratio >= 1.0,
+        "bound below the movement by {worst_ratio}"
+    );
+    assert!(most > 1e-6, "the teeth moved by {most} m only");
+    assert!(loosest < 40.0 * most, "bound {loosest} m against {most} m");
+}
+
 /// Paper drive 1's loaded model with `sets`.
 fn paper_1_with(sets: &[&str]) -> LoadedModel {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
