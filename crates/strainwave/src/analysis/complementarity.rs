@@ -153,6 +153,12 @@ pub struct Solution {
     pub method: Method,
 }
 
+/// The factorisation of the active linear nodes' block in [`Problem::solve_active`].
+enum Factor {
+    Cholesky(faer::linalg::solvers::Llt<f64>),
+    Lu(faer::linalg::solvers::PartialPivLu<f64>),
+}
+
 impl Problem {
     /// Number of contact nodes.
     pub fn len(&self) -> usize {
@@ -269,10 +275,17 @@ impl Problem {
                     0.0
                 }
         });
-        let lu = (nl > 0).then(|| a_ll.partial_piv_lu());
+        // A_LL is symmetric (a compliance plus the nodes' own approach slopes) and
+        // positive definite wherever the active nodes are independent: Cholesky, at
+        // half LU's cost, with LU where it fails.
+        let factor = (nl > 0).then(|| match a_ll.llt(faer::Side::Lower) {
+            Ok(llt) => Factor::Cholesky(llt),
+            Err(_) => Factor::Lu(a_ll.partial_piv_lu()),
+        });
         let solve_l = |rhs: Mat<f64>| -> Mat<f64> {
-            match &lu {
-                Some(lu) => lu.solve(&rhs),
+            match &factor {
+                Some(Factor::Cholesky(f)) => f.solve(&rhs),
+                Some(Factor::Lu(f)) => f.solve(&rhs),
                 None => rhs,
             }
         };
