@@ -153,6 +153,18 @@ pub struct Solution {
     pub method: Method,
 }
 
+/// The submatrix of `m` on `rows` and `cols`, gathered a column at a time.
+fn gather(m: &Mat<f64>, rows: &[usize], cols: &[usize]) -> Mat<f64> {
+    let mut out = Mat::<f64>::zeros(rows.len(), cols.len());
+    for (b, &j) in cols.iter().enumerate() {
+        let from = m.col_as_slice(j);
+        for (o, &i) in out.col_as_slice_mut(b).iter_mut().zip(rows) {
+            *o = from[i];
+        }
+    }
+    out
+}
+
 /// The factorisation of the active linear nodes' block in [`Problem::solve_active`].
 enum Factor {
     Cholesky(faer::linalg::solvers::Llt<f64>),
@@ -229,7 +241,8 @@ impl Problem {
     }
 
     /// Solves the active nodes' equations by Newton's method. `y` holds the node
-    /// unknowns (updated in place for active nodes), `t` the free unknowns.
+    /// unknowns (updated in place for active nodes), `t` the free unknowns; returns the
+    /// iterations and the converged forces and gaps ([`Self::active_forces`], [`Self::gaps`]).
     ///
     /// The Newton system for the active nodes and the free unknowns is
     ///
@@ -251,7 +264,7 @@ impl Problem {
         y: &mut [f64],
         t: &mut [f64],
         tol: f64,
-    ) -> Result<usize> {
+    ) -> Result<(usize, Vec<f64>, Vec<f64>)> {
         let idx: Vec<usize> = (0..self.len()).filter(|&i| active[i]).collect();
         let m = t.len();
         let undetermined = self.undetermined_free(&idx);
@@ -266,15 +279,10 @@ impl Problem {
             residual,
         };
         // The constant L block and its eliminations.
-        let a_ll = Mat::<f64>::from_fn(nl, nl, |a, b| {
-            let (i, j) = (lin[a], lin[b]);
-            self.compliance[(i, j)]
-                + if a == b {
-                    self.laws[i].approach(y[i]).1
-                } else {
-                    0.0
-                }
-        });
+        let mut a_ll = gather(&self.compliance, &lin, &lin);
+        for (a, &i) in lin.iter().enumerate() {
+            a_ll[(a, a)] += self.laws[i].approach(y[i]).1;
+        }
         // A_LL is symmetric (a compliance plus the nodes' own approach slopes) and
         // positive definite wherever the active nodes are independent: Cholesky, at
         // half LU's cost, with LU where it fails.
@@ -289,16 +297,14 @@ impl Problem {
                 None => rhs,
             }
         };
-        let x = solve_l(Mat::from_fn(nl, nh, |a, b| {
-            self.compliance[(lin[a], hz[b])]
-        }));
+        let x = solve_l(gather(&self.compliance, &lin, &hz));
         let yb = solve_l(Mat::from_fn(nl, m, |a, k| self.coupling[(lin[a], k)]));
         if !(x.col_iter().chain(yb.col_iter())).all(|c| c.iter().all(|v| v.is_finite())) {
             return Err(singular(0, f64::NAN));
         }
         // The Schur blocks that do not depend on the iterate.
-        let c_hl = Mat::<f64>::from_fn(nh, nl, |a, b| self.compliance[(hz[a], lin[b])]);
-        let s_hh = Mat::<f64>::from_fn(nh, nh, |a, b| self.compliance[(hz[a], hz[b])]) - &c_hl * &x;
+        let c_hl = gather(&self.compliance, &hz, &lin);
+        let s_hh = gather(&self.compliance, &hz, &hz) - &c_hl * &x;
         let s_ht = Mat::<f64>::from_fn(nh, m, |a, k| self.coupling[(hz[a], k)]) - &c_hl * &yb;
         let b_l = Mat::<f64>::from_fn(nl, m, |a, k| self.coupling[(lin[a], k)]);
         let s_th =
@@ -328,7 +334,7 @@ impl Problem {
                 }
             }
             if norm < tol {
-                return Ok(it);
+                return Ok((it, f, s));
             }
             last = norm;
             let z = solve_l(Mat::from_fn(nl, 1, |a, _| -s[lin[a]]));
@@ -550,9 +556,9 @@ impl Problem {
         let mut newton = 0;
         let mut seen: Vec<Vec<bool>> = Vec::new();
         for it in 1..=options.max_iterations {
-            newton += self.solve_active(&active, &mut y, &mut t, options.tolerance)?;
-            let f = self.active_forces(&active, &y);
-            let s = self.gaps(&f, &t, &y, &active);
+            let (iterations, f, s) =
+                self.solve_active(&active, &mut y, &mut t, options.tolerance)?;
+            newton += iterations;
             let fscale = f.iter().fold(0.0f64, |a, b| a.max(b.abs())).max(1e-300);
             let tension: Vec<usize> = (0..n)
                 .filter(|&i| active[i] && f[i] < -options.tolerance * fscale)
