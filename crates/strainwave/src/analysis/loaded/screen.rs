@@ -196,9 +196,8 @@ impl FlankScreen {
         let (Some(Some(rec)), Some(drift)) = (self.last.get(slot), &self.drift) else {
             return None;
         };
-        let station = slot % self.stations.len();
-        let now = drift.total[station];
-        let sup = drift.sup[station];
+        let station = slot % self.stations.len().max(1);
+        let (now, sup) = (*drift.total.get(station)?, *drift.sup.get(station)?);
         let turn = (center_angle - rec.center_angle).abs();
         let [dw, dv, dg] = std::array::from_fn(|k| now[k] - rec.drift[k]);
         // The root point (R + w) e_r + v e_t moves by at most |Δw| + |Δv| plus
