@@ -4,6 +4,7 @@
 pub mod field;
 pub mod gap;
 pub mod interference;
+mod minimise;
 pub mod pose;
 
 pub use field::{DisplacementField, MidSurface, RingField};
