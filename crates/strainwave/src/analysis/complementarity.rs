@@ -297,18 +297,19 @@ impl Problem {
                 None => rhs,
             }
         };
+        let free: Vec<usize> = (0..m).collect();
+        let b_l = gather(&self.coupling, &lin, &free);
+        let b_h = gather(&self.coupling, &hz, &free);
         let x = solve_l(gather(&self.compliance, &lin, &hz));
-        let yb = solve_l(Mat::from_fn(nl, m, |a, k| self.coupling[(lin[a], k)]));
+        let yb = solve_l(b_l.clone());
         if !(x.col_iter().chain(yb.col_iter())).all(|c| c.iter().all(|v| v.is_finite())) {
             return Err(singular(0, f64::NAN));
         }
         // The Schur blocks that do not depend on the iterate.
         let c_hl = gather(&self.compliance, &hz, &lin);
         let s_hh = gather(&self.compliance, &hz, &hz) - &c_hl * &x;
-        let s_ht = Mat::<f64>::from_fn(nh, m, |a, k| self.coupling[(hz[a], k)]) - &c_hl * &yb;
-        let b_l = Mat::<f64>::from_fn(nl, m, |a, k| self.coupling[(lin[a], k)]);
-        let s_th =
-            Mat::<f64>::from_fn(m, nh, |k, b| self.coupling[(hz[b], k)]) - b_l.transpose() * &x;
+        let s_ht = &b_h - &c_hl * &yb;
+        let s_th = b_h.transpose() - b_l.transpose() * &x;
         let s_tt = -(b_l.transpose() * &yb);
         let mut last = f64::NAN;
         for it in 0..100 {
