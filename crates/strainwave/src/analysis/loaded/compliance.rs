@@ -4,6 +4,12 @@
 use faer::Mat;
 
 use super::{harmonic_loads, kappa, Linear, LoadedModel, ToothNode};
+use crate::mesh::pose::wrap;
+
+/// Largest difference of two nodes' angles from a whole number of tooth pitches for
+/// which their compliance is taken from the lattice's table, rad (their angles come
+/// from one pose of the teeth: they differ from the lattice by rounding).
+const LATTICE_TOLERANCE: f64 = 1e-12;
 
 impl LoadedModel {
     /// The harmonic loads q^c_{a,k} (cosine, sine; per channel c) of a unit force along
@@ -119,10 +125,13 @@ impl LoadedModel {
     ///
     /// q^c_{a,k} the (cosine, sine) harmonic loads of a unit force along ∇g_a in
     /// channel c, G_k the face influence of harmonic k, κ_k = 1/(πR) (2πR at k = 0)
-    /// and c_θ the wall's torsion compliance. Grouped by face hat, each pair of hats is
-    /// one matrix product P_ma (G P_mb)ᵀ over the stacked index (k, c, cos/sin), so the
-    /// O(n² K) sum runs as a GEMM (at the papers' interference some 800 nodes are in
-    /// contact and the pairwise loop took most of an analysis).
+    /// and c_θ the wall's torsion compliance. The harmonic sum depends on the angle
+    /// between the two teeth only, so it is ∇g_a · K_d(m_a, m_b) ∇g_b with the
+    /// model's table for teeth d pitches apart ([`super::ToothInfluence`]): nine products an
+    /// entry instead of a sum over the (N + 1) · 2c² stacked terms. A pair whose
+    /// angles are not d pitches apart (a node that kept a gradient from another
+    /// windup or generator angle) takes the harmonic sum itself. The matrix is
+    /// symmetric by construction: each entry below the diagonal is mirrored.
     pub(super) fn node_node_compliance(
         &self,
         c: &mut Mat<f64>,
@@ -131,100 +140,40 @@ impl LoadedModel {
         lin: &[Linear],
         q: &[Vec<[(f64, f64); 2]>],
     ) {
-        use faer::linalg::matmul::matmul;
-        use faer::{Accum, Par};
+        let table = self.tooth_influence();
+        let fs = &self.geometry.flexspline;
+        let (z, pitch) = (fs.z as usize, fs.angular_pitch());
         let nz = self.face_nodes.len();
         let ch = self.channels;
         let r = self.geometry.mid_radius;
-        let width = q.first().map_or(0, |qa| qa.len()) * ch * 2;
-        // Column (k, c, p) of the stacked index: p = 0 the cosine, 1 the sine part.
-        let split = |col: usize| (col / (2 * ch), (col / 2) % ch, col % 2);
-        let part = |v: (f64, f64), p: usize| if p == 0 { v.0 } else { v.1 };
-        let groups: Vec<Vec<usize>> = (0..nz)
-            .map(|m| (0..nodes.len()).filter(|&a| nodes[a].hat == m).collect())
-            .collect();
-        let loads: Vec<Mat<f64>> = groups
-            .iter()
-            .map(|g| {
-                Mat::from_fn(g.len(), width, |i, col| {
-                    let (k, cc, p) = split(col);
-                    part(q[g[i]][k][cc], p)
-                })
-            })
-            .collect();
-        for ma in 0..nz {
-            for mb in ma..nz {
-                let (ga, gb) = (&groups[ma], &groups[mb]);
-                if ga.is_empty() || gb.is_empty() {
-                    continue;
-                }
-                // Column (k, ca, p) of G P_mb: κ_k Σ_cb G_k[ca, cb](ma, mb) q^cb_{b,k}, a
-                // column at a time from the columns (k, cb, p) of P_mb (the matrices
-                // are column-major).
-                let mut weighted = Mat::<f64>::zeros(gb.len(), width);
-                for col in 0..width {
-                    let (k, ca, p) = split(col);
-                    let g = &self.face_influence[k];
-                    let scale = kappa(k, r);
-                    // (At most two channels.)
-                    let mut coupling = [0.0; 2];
-                    let mut sources: [&[f64]; 2] = [&[], &[]];
+        let harmonic_sum = |a: usize, b: usize| -> f64 {
+            let g_index = nodes[a].hat * nz + nodes[b].hat;
+            let mut sum = 0.0;
+            for (k, (qa, qb)) in q[a].iter().zip(&q[b]).enumerate() {
+                let g = &self.face_influence[k];
+                let mut s = 0.0;
+                for ca in 0..ch {
                     for cb in 0..ch {
-                        coupling[cb] = g[ca * ch + cb][ma * nz + mb];
-                        sources[cb] = loads[mb].col_as_slice((k * ch + cb) * 2 + p);
-                    }
-                    let (coupling, sources) = (&coupling[..ch], &sources[..ch]);
-                    for (i, w) in weighted.col_as_slice_mut(col).iter_mut().enumerate() {
-                        let sum: f64 = coupling.iter().zip(sources).map(|(g, q)| g * q[i]).sum();
-                        *w = sum * scale;
+                        let (x, y) = (qa[ca], qb[cb]);
+                        s += (x.0 * y.0 + x.1 * y.1) * g[ca * ch + cb][g_index];
                     }
                 }
-                let mut block = Mat::<f64>::zeros(ga.len(), gb.len());
-                matmul(
-                    block.as_mut(),
-                    Accum::Replace,
-                    loads[ma].as_ref(),
-                    weighted.transpose(),
-                    1.0,
-                    Par::Seq,
-                );
-                // Entry (a, b) and its mirror, written a column at a time (the matrix
-                // is column-major), each read down a column of the block or of its
-                // transpose. On one hat the block's own two triangles differ by
-                // rounding; both entries take its lower one.
-                let wa: Vec<f64> = ga.iter().map(|&a| lin[a].windup).collect();
-                let wb: Vec<f64> = gb.iter().map(|&b| lin[b].windup).collect();
-                let flipped = block.transpose().to_owned();
-                // On one hat the block is square, and its own transpose the mirror.
-                let same = ma == mb;
-                for (j, &b) in gb.iter().enumerate() {
-                    let direct = block.col_as_slice(j);
-                    let mirror = if same {
-                        flipped.col_as_slice(j)
-                    } else {
-                        direct
-                    };
-                    let column = c.col_as_slice_mut(offset + b);
-                    for (i, &a) in ga.iter().enumerate() {
-                        column[offset + a] = if same && i < j {
-                            mirror[i] + self.torsion * wa[j] * wb[i]
-                        } else {
-                            direct[i] + self.torsion * wa[i] * wb[j]
-                        };
-                    }
-                }
-                for (i, &a) in ga.iter().enumerate() {
-                    let direct = flipped.col_as_slice(i);
-                    let mirror = if same { block.col_as_slice(i) } else { direct };
-                    let column = c.col_as_slice_mut(offset + a);
-                    for (j, &b) in gb.iter().enumerate() {
-                        column[offset + b] = if same && i < j {
-                            mirror[j] + self.torsion * wa[j] * wb[i]
-                        } else {
-                            direct[j] + self.torsion * wa[i] * wb[j]
-                        };
-                    }
-                }
+                sum += s * kappa(k, r);
+            }
+            sum
+        };
+        for b in 0..nodes.len() {
+            for a in b..nodes.len() {
+                let d = (nodes[a].tooth + z - nodes[b].tooth % z) % z;
+                let off = wrap(lin[a].angle - lin[b].angle - d as f64 * pitch).abs();
+                let harmonic = if off <= LATTICE_TOLERANCE {
+                    table.between(d, (nodes[a].hat, nodes[b].hat), lin[a].grad, lin[b].grad)
+                } else {
+                    harmonic_sum(a, b)
+                };
+                let v = harmonic + self.torsion * lin[a].windup * lin[b].windup;
+                c[(offset + a, offset + b)] = v;
+                c[(offset + b, offset + a)] = v;
             }
         }
     }

@@ -86,6 +86,7 @@ use crate::mesh::gap::{Flank, FlankSamples, MeshSetup};
 use field::Cached;
 pub use field::LoadedField;
 use gaps::hat_quadrature;
+use influence::ToothInfluence;
 use linear::direction_change;
 pub(crate) use linear::Linear;
 use screen::{FlankScreen, NodeScreen};
@@ -140,6 +141,9 @@ pub struct LoadedModel {
     /// Hat-weighted means of the channel-c displacement of the responses to each bore
     /// row's unit resultant: [n][c][l][m].
     band_on_face: Vec<Vec<Vec<Vec<f64>>>>,
+    /// The node–node influence on the lattice of teeth, built at its first use
+    /// ([`Self::tooth_influence`]).
+    tooth_influence: std::sync::OnceLock<ToothInfluence>,
     /// Torsional compliance of the wall, rad/(N·m).
     pub torsion: f64,
     /// Tooth-pair stiffness per unit width, N/m².
@@ -380,6 +384,7 @@ impl LoadedModel {
             face_responses,
             face_influence,
             band_on_face,
+            tooth_influence: std::sync::OnceLock::new(),
             torsion,
             layer: drive.mesh.tooth_pair_stiffness_n_per_mm_um * 1e9,
             races: (outer - generator.ball_diameter, outer),
@@ -440,6 +445,12 @@ impl LoadedModel {
             let j = (k as isize + whole as isize).rem_euclid(nk as isize) as usize;
             *out = (1.0 - t) * old[j * rows + l] + t * old[((j + 1) % nk) * rows + l];
         }
+    }
+
+    /// The node–node influence table ([`ToothInfluence`]), built on first use.
+    fn tooth_influence(&self) -> &ToothInfluence {
+        self.tooth_influence
+            .get_or_init(|| ToothInfluence::new(self))
     }
 
     /// [`hat_trig`] for the hats at `offset`: the model's own table for the hats on
@@ -620,6 +631,7 @@ impl LoadedModel {
 mod compliance;
 mod field;
 mod gaps;
+mod influence;
 mod linear;
 mod screen;
 mod solve;

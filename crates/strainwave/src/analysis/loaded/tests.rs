@@ -3,7 +3,7 @@
 
 use super::gaps::{pose_gradient, GAP_STEPS};
 use super::*;
-use crate::mesh::pose::ToothPose;
+use crate::mesh::pose::{wrap, ToothPose};
 
 #[test]
 fn folded_channel_loads_are_the_generalised_load_and_do_the_same_work() {
@@ -518,7 +518,10 @@ pub(crate) fn reduced_paper_1() -> LoadedModel {
 }
 
 /// A model at reduced resolution (both load channels) and five tooth nodes on the
-/// same and on different face hats, with made-up force directions.
+/// same and on different face hats, with made-up force directions. The first four
+/// teeth sit on the lattice of one pose (their angles a whole number of pitches apart,
+/// as in a solve); the fifth keeps an angle 1 mrad off it (a gradient kept from
+/// another pose).
 fn compliance_fixture() -> (LoadedModel, Vec<ToothNode>, Vec<Linear>) {
     let model = reduced_paper_1();
     assert_eq!(
@@ -526,6 +529,7 @@ fn compliance_fixture() -> (LoadedModel, Vec<ToothNode>, Vec<Linear>) {
         "the shell of revolution has both channels"
     );
     let nz = model.face_nodes.len();
+    let pitch = model.geometry.flexspline.angular_pitch();
     let nodes: Vec<ToothNode> = [(3, 0), (3, nz - 1), (40, 2), (77, 2), (120, nz / 2)]
         .iter()
         .enumerate()
@@ -543,16 +547,18 @@ fn compliance_fixture() -> (LoadedModel, Vec<ToothNode>, Vec<Linear>) {
                 0.0,
                 [0.9 - 0.1 * i as f64, 0.3 + 0.05 * i as f64, 1e-3 * i as f64],
                 0.07 + 0.01 * i as f64,
-                0.05 * n.tooth as f64,
+                wrap(0.0123 + n.tooth as f64 * pitch + if i == 4 { 1e-3 } else { 0.0 }),
             )
         })
         .collect();
     (model, nodes, lin)
 }
 
-/// The GEMM assembly of the node–node compliance is the pairwise sum it replaced,
-/// C_ab = Σ_k κ_k Σ_{c,c'} (q^c_a,k · q^c'_b,k) G_k[c,c'](m_a, m_b) + c_θ ∂_θg_a ∂_θg_b,
-/// on both load channels and for nodes on the same and on different face hats.
+/// The node–node compliance from the lattice's influence table is the pairwise sum
+/// C_ab = Σ_k κ_k Σ_{c,c'} (q^c_a,k · q^c'_b,k) G_k[c,c'](m_a, m_b) + c_θ ∂_θg_a ∂_θg_b
+/// at the nodes' own angles, on both load channels, for nodes on the same and on
+/// different face hats, for teeth on either side of each other (d and z − d pitches
+/// apart) and for a node off the lattice; and it is symmetric.
 #[test]
 fn node_node_compliance_is_the_pairwise_sum() {
     let (model, nodes, lin) = compliance_fixture();
@@ -582,6 +588,7 @@ fn node_node_compliance_is_the_pairwise_sum() {
                 "({a}, {b}): {} vs {sum}",
                 c[(a, b)]
             );
+            assert_eq!(c[(a, b)], c[(b, a)], "({a}, {b}) against its mirror");
         }
     }
 }

@@ -1,0 +1,99 @@
+//! The tooth–tooth influence of the flexspline on the lattice of its teeth (MODEL.md
+//! §4–5): the node–node block of the contact compliance, built once per model.
+//!
+//! The shell is one of revolution, so the work of the harmonic loads of one tooth
+//! force on the response to another's depends on the angle between the two teeth
+//! only: each harmonic load is α e(φ) + β e⊥(φ) with e = (cos nφ, sin nφ),
+//! e⊥ = (sin nφ, −cos nφ) and α, β independent of φ ([`harmonic_loads`]), and
+//! e(φ_a)·e(φ_b) = e⊥(φ_a)·e⊥(φ_b) = cos n(φ_a − φ_b), e⊥(φ_a)·e(φ_b) = −e(φ_a)·e⊥(φ_b)
+//! = sin n(φ_a − φ_b). The teeth of one state sit d pitches apart, so the
+//! compliance of every pair of nodes is ∇g_a · K_d(m_a, m_b) ∇g_b with z · n_z² small
+//! matrices K, whatever the load, the generator angle or the windup.
+
+use faer::Mat;
+
+use super::{harmonic_loads, kappa, LoadedModel};
+
+/// The node–node influence matrices K_d(m_a, m_b), for d = 0 … z − 1 pitches between
+/// the teeth and each ordered pair of face hats.
+#[derive(Debug, Clone)]
+pub(super) struct ToothInfluence {
+    /// Column m_a · n_z + m_b; rows d · 9 + 3i + j hold K_d(m_a, m_b)_ij.
+    table: Mat<f64>,
+    /// Face hats n_z.
+    hats: usize,
+}
+
+impl ToothInfluence {
+    /// K_d(m_a, m_b)_ij = Σ_n κ_n Σ_{c,c'} G_n[c,c'](m_a, m_b) (q^c_n(d·2π/z; e_i) ·
+    /// q^{c'}_n(0; e_j)), with q^c_n(φ; f) the (cosine, sine) harmonic loads of channel
+    /// c of a unit generalised force f = e_i at angle φ ([`harmonic_loads`]), G_n the
+    /// face influence and κ_n = 1/(πR) (2πR at n = 0), as in
+    /// [`LoadedModel::node_node_compliance`]. Summed as one matrix product over the
+    /// stacked index (n, c, c′): (9z × (N+1)c²) · ((N+1)c² × n_z²).
+    pub(super) fn new(model: &LoadedModel) -> Self {
+        let z = model.geometry.flexspline.z as usize;
+        let pitch = model.geometry.flexspline.angular_pitch();
+        let hats = model.face_nodes.len();
+        let ch = model.channels;
+        let r = model.geometry.mid_radius;
+        let harmonics = model.face_influence.len().saturating_sub(1);
+        let unit = |i: usize| {
+            let mut e = [0.0; 3];
+            e[i] = 1.0;
+            e
+        };
+        let loads =
+            |n: usize, angle: f64| [0, 1, 2].map(|i| harmonic_loads(n, r, angle, unit(i), ch));
+        let at_zero: Vec<_> = (0..=harmonics).map(|n| loads(n, 0.0)).collect();
+        let stacked = (harmonics + 1) * ch * ch;
+        let mut products = Mat::<f64>::zeros(9 * z, stacked);
+        for d in 0..z {
+            let angle = d as f64 * pitch;
+            for (n, qb) in at_zero.iter().enumerate() {
+                let qa = loads(n, angle);
+                let scale = kappa(n, r);
+                for ca in 0..ch {
+                    for cb in 0..ch {
+                        let column = products.col_as_slice_mut((n * ch + ca) * ch + cb);
+                        for (i, x) in qa.iter().enumerate() {
+                            for (j, y) in qb.iter().enumerate() {
+                                let (x, y) = (x[ca], y[cb]);
+                                column[9 * d + 3 * i + j] = scale * (x.0 * y.0 + x.1 * y.1);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let influence = Mat::<f64>::from_fn(stacked, hats * hats, |row, pair| {
+            model.face_influence[row / (ch * ch)][row % (ch * ch)][pair]
+        });
+        let mut table = Mat::<f64>::zeros(9 * z, hats * hats);
+        faer::linalg::matmul::matmul(
+            table.as_mut(),
+            faer::Accum::Replace,
+            products.as_ref(),
+            influence.as_ref(),
+            1.0,
+            faer::Par::Seq,
+        );
+        ToothInfluence { table, hats }
+    }
+
+    /// ∇g_a · K_d(m_a, m_b) ∇g_b for nodes on face hats `ma`, `mb` whose teeth are `d`
+    /// pitches apart (k_a − k_b mod z), with force directions `fa`, `fb`.
+    pub(super) fn between(
+        &self,
+        d: usize,
+        (ma, mb): (usize, usize),
+        fa: [f64; 3],
+        fb: [f64; 3],
+    ) -> f64 {
+        let k = &self.table.col_as_slice(ma * self.hats + mb)[9 * d..9 * d + 9];
+        fa.iter()
+            .zip(k.chunks_exact(3))
+            .map(|(a, row)| a * (row[0] * fb[0] + row[1] * fb[1] + row[2] * fb[2]))
+            .sum()
+    }
+}
