@@ -154,21 +154,46 @@ impl Checkpoints {
     }
 }
 
+/// The rows of a [`run`], per study in grid order, and how many of them were resumed
+/// from the checkpoints and how many copied from an equal curve.
+pub struct Ran {
+    pub rows: Vec<Vec<Row>>,
+    pub resumed: usize,
+    pub shared: usize,
+}
+
 /// Runs every load curve of every study on `threads` threads (0: rayon's default), all
 /// curves in one pool so that long studies do not leave cores idle; rows come back in
 /// each study's grid order, with the number of points taken from `checkpoints` (a
-/// curve kept there is not solved again; every curve solved is kept).
+/// curve kept there is not solved again; every curve solved is kept). A curve whose
+/// inputs are an earlier curve's ([`Study::curve_inputs`]) is not solved again either:
+/// it takes that curve's rows under its own points' names.
 pub fn run(
     studies: &[&Study],
     threads: usize,
     label: &str,
     checkpoints: &Checkpoints,
-) -> miette::Result<(Vec<Vec<Row>>, usize)> {
+) -> miette::Result<Ran> {
     let points: Vec<Vec<Point>> = studies.iter().map(|s| s.points()).collect();
     let jobs: Vec<(usize, Vec<usize>)> = studies
         .iter()
         .enumerate()
         .flat_map(|(i, s)| s.curves().into_iter().map(move |c| (i, c)))
+        .collect();
+    let curve_points = |(i, curve): &(usize, Vec<usize>)| -> Vec<Point> {
+        curve.iter().map(|&j| points[*i][j].clone()).collect()
+    };
+    // Each job's first job with the same inputs (itself if none before it).
+    let inputs: Vec<_> = jobs
+        .iter()
+        .map(|job| studies[job.0].curve_inputs(&curve_points(job)))
+        .collect();
+    let first: Vec<usize> = (0..jobs.len())
+        .map(|k| {
+            (0..k)
+                .find(|&e| inputs[k].is_some() && inputs[e] == inputs[k])
+                .unwrap_or(k)
+        })
         .collect();
     let total: usize = points.iter().map(Vec::len).sum();
     let bar = crate::commands::efficiency::progress(total as u64, label);
@@ -176,29 +201,51 @@ pub fn run(
         .num_threads(threads)
         .build()
         .map_err(|e| miette::miette!("cannot start the worker threads: {e}"))?;
-    let done: Vec<(usize, Vec<usize>, Vec<Row>, bool)> = pool.install(|| {
-        jobs.into_par_iter()
-            .map(|(i, curve)| {
-                let pts: Vec<Point> = curve.iter().map(|&j| points[i][j].clone()).collect();
-                let (rows, kept) = match checkpoints.load(studies[i], &pts) {
+    let solved: Vec<(usize, Vec<Row>, bool)> = pool.install(|| {
+        (0..jobs.len())
+            .into_par_iter()
+            .filter(|&k| first[k] == k)
+            .map(|k| {
+                let study = studies[jobs[k].0];
+                let pts = curve_points(&jobs[k]);
+                let (rows, kept) = match checkpoints.load(study, &pts) {
                     Some(rows) => {
                         bar.inc(rows.len() as u64);
                         (rows, true)
                     }
                     None => {
-                        let rows = studies[i].evaluate_curve(&pts, |_| bar.inc(1));
-                        checkpoints.save(studies[i], &pts, &rows)?;
+                        let rows = study.evaluate_curve(&pts, |_| bar.inc(1));
+                        checkpoints.save(study, &pts, &rows)?;
                         (rows, false)
                     }
                 };
-                Ok((i, curve, rows, kept))
+                Ok((k, rows, kept))
             })
             .collect::<miette::Result<_>>()
     })?;
+    let mut curves: Vec<Option<(Vec<Row>, bool)>> = vec![None; jobs.len()];
+    let mut shared = 0;
+    for (k, rows, kept) in solved {
+        curves[k] = Some((rows, kept));
+    }
+    for k in 0..jobs.len() {
+        if first[k] != k {
+            let (rows, kept) = curves[first[k]]
+                .clone()
+                .expect("the first of equal curves is solved");
+            let pts = curve_points(&jobs[k]);
+            let rows: Vec<Row> = rows.iter().zip(&pts).map(|(r, p)| r.renamed(p)).collect();
+            bar.inc(rows.len() as u64);
+            shared += rows.len();
+            checkpoints.save(studies[jobs[k].0], &pts, &rows)?;
+            curves[k] = Some((rows, kept));
+        }
+    }
     bar.finish_and_clear();
     let mut out: Vec<Vec<Option<Row>>> = points.iter().map(|p| vec![None; p.len()]).collect();
     let mut resumed = 0;
-    for (i, curve, rows, kept) in done {
+    for ((i, curve), solved) in jobs.into_iter().zip(curves) {
+        let (rows, kept) = solved.expect("every curve solved or copied");
         if kept {
             resumed += rows.len();
         }
@@ -210,7 +257,11 @@ pub fn run(
         .into_iter()
         .map(|rows| rows.into_iter().flatten().collect())
         .collect();
-    Ok((rows, resumed))
+    Ok(Ran {
+        rows,
+        resumed,
+        shared,
+    })
 }
 
 /// The output values of a row, as CSV fields (empty where the point failed).

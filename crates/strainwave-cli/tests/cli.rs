@@ -379,6 +379,37 @@ fn sweep_writes_tidy_csv_named_by_dotted_keys() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Two load curves whose drives are the same (β = 30 and 30.0) are solved once: the
+/// report says so, and the second curve's rows are the first one's under its own name.
+#[test]
+fn a_sweep_solves_equal_curves_once() {
+    let dir = std::env::temp_dir().join(format!("sw-equal-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    let mut args = vec![
+        "sweep",
+        "--preset",
+        "paper-1",
+        "--vary",
+        "cam.beta_deg=30,30.0",
+        "--vary",
+        "load.output_torque_nm=300",
+        "--out",
+        d,
+    ];
+    args.extend(FAST);
+    let out = sw().args(&args).output().unwrap();
+    assert!(out.status.success());
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(stdout.contains("1 copied from an equal curve"), "{stdout}");
+    let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2, "{csv}");
+    let rest = |r: &str| r.splitn(2, ',').nth(1).unwrap().to_string();
+    assert!(rows[0].starts_with("30,") && rows[1].starts_with("30.0,"), "{csv}");
+    assert_eq!(rest(rows[0]), rest(rows[1]));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn bad_sweep_and_load_arguments_are_named() {
     sw().args([

@@ -61,7 +61,11 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let started = std::time::Instant::now();
     let studies_ref: Vec<_> = figures.iter().map(|f| &f.study).collect();
     let checkpoints = studies::Checkpoints::new(&a.out, a.resume)?;
-    let (rows, resumed) = studies::run(
+    let studies::Ran {
+        rows,
+        resumed,
+        shared,
+    } = studies::run(
         &studies_ref,
         a.threads,
         "reproduce: study points",
@@ -99,7 +103,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let failed: usize = rows.iter().flatten().filter(|r| r.result.is_err()).count();
     outln!(
         out,
-        "strainwave reproduce — {} figures, {points} points ({failed} failed, {resumed} resumed) in {elapsed:.0} s at {} resolution",
+        "strainwave reproduce — {} figures, {points} points ({failed} failed, {resumed} resumed, {shared} copied from an equal curve) in {elapsed:.0} s at {} resolution",
         figures.len(),
         if a.quick { "quick" } else { "study" }
     );

@@ -70,7 +70,11 @@ pub fn run(a: &Args) -> miette::Result<String> {
         study.drive(p).map_err(fail)?;
     }
     let checkpoints = studies::Checkpoints::new(&a.out, a.resume)?;
-    let (mut rows, resumed) = studies::run(&[&study], a.threads, "sweep points", &checkpoints)?;
+    let studies::Ran {
+        mut rows,
+        resumed,
+        shared,
+    } = studies::run(&[&study], a.threads, "sweep points", &checkpoints)?;
     let rows = rows.remove(0);
     ensure_dir(&a.out)?;
     let paths = studies::write(
@@ -81,7 +85,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let mut out = String::new();
     outln!(
         out,
-        "strainwave sweep — {} points of {}, {failed} failed, {resumed} resumed",
+        "strainwave sweep — {} points of {}, {failed} failed, {resumed} resumed, {shared} copied from an equal curve",
         rows.len(),
         input.source.name
     );

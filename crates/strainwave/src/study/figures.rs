@@ -292,6 +292,35 @@ pub fn paper_figures(res: Resolution) -> Result<Vec<Figure>> {
 mod tests {
     use super::*;
 
+    /// Figure 2's curve at the printed X_b = 3.95 is drive 1 as it is, and so is
+    /// figure 4's four-force cam at β = 30°: their inputs are equal, so a run solves
+    /// one of them (`Study::curve_inputs`); the other curves of the two figures differ.
+    #[test]
+    fn figure_2s_printed_curve_is_figure_4s_thirty_degree_cam() {
+        let figures = paper_figures(Resolution::Quick).unwrap();
+        let inputs = |id: &str, values: &[&str]| {
+            let study = &figures.iter().find(|f| f.id == id).unwrap().study;
+            let points = study.points();
+            let curve: Vec<_> = study
+                .curves()
+                .into_iter()
+                .map(|c| c.iter().map(|&j| points[j].clone()).collect::<Vec<_>>())
+                .find(|c| values.iter().all(|v| c[0].values.iter().any(|x| x == v)))
+                .unwrap();
+            study.curve_inputs(&curve).unwrap()
+        };
+        let printed = inputs("fig2", &["3.95"]);
+        assert_eq!(printed, inputs("fig4", &["four-force", "30.0"]));
+        for (id, values) in [
+            ("fig2", &["3.97"][..]),
+            ("fig2", &["3.99"]),
+            ("fig4", &["four-force", "35.0"]),
+            ("fig4", &["cos2", "30.0"]),
+        ] {
+            assert_ne!(printed, inputs(id, values), "{id} {values:?}");
+        }
+    }
+
     #[test]
     fn every_figure_point_is_a_valid_drive_name() {
         // The grids only name keys the drive file knows (checked without solving).

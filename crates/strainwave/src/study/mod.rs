@@ -141,6 +141,24 @@ pub struct Row {
     pub result: std::result::Result<Efficiency, String>,
 }
 
+/// The inputs of a load curve ([`Study::curve_inputs`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurveInputs {
+    drives: Vec<Drive>,
+    hold_interference: Option<f64>,
+}
+
+impl Row {
+    /// The same row for another point (a load curve whose inputs are another's,
+    /// [`Study::curve_inputs`]).
+    pub fn renamed(&self, point: &Point) -> Row {
+        Row {
+            point: point.clone(),
+            ..self.clone()
+        }
+    }
+}
+
 impl Study {
     /// All varied keys, in column order.
     pub fn keys(&self) -> Vec<&str> {
@@ -216,6 +234,27 @@ impl Study {
             }
         }
         curves.into_iter().map(|(_, idx)| idx).collect()
+    }
+
+    /// What the rows of the load curve `points` ([`Self::curves`]) are computed from:
+    /// the drive each point's text resolves to and the interference held. Two curves
+    /// with equal inputs have equal rows but for their points' names (the evaluation
+    /// is deterministic, whatever the threads), so a caller may solve one and copy
+    /// its rows to the other ([`Row::renamed`]): in the paper's figures, drive 1 at
+    /// the printed X_b = 3.95 (figure 2) is the four-force cam at β = 30° (figure 4).
+    /// `None` if a point's drive does not resolve (its row says why).
+    pub fn curve_inputs(&self, points: &[Point]) -> Option<CurveInputs> {
+        let drives = points
+            .iter()
+            .map(|p| {
+                let (base, sets) = self.overrides(p).ok()?;
+                drive::load(base, &sets).ok().map(|d| d.drive)
+            })
+            .collect::<Option<Vec<Drive>>>()?;
+        Some(CurveInputs {
+            drives,
+            hold_interference: self.hold_interference,
+        })
     }
 
     /// Evaluates one point on its own (a load curve of one point).
