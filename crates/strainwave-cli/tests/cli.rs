@@ -404,8 +404,11 @@ fn a_sweep_solves_equal_curves_once() {
     let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
     let rows: Vec<&str> = csv.lines().skip(1).collect();
     assert_eq!(rows.len(), 2, "{csv}");
-    let rest = |r: &str| r.splitn(2, ',').nth(1).unwrap().to_string();
-    assert!(rows[0].starts_with("30,") && rows[1].starts_with("30.0,"), "{csv}");
+    let rest = |r: &str| r.split_once(',').unwrap().1.to_string();
+    assert!(
+        rows[0].starts_with("30,") && rows[1].starts_with("30.0,"),
+        "{csv}"
+    );
     assert_eq!(rest(rows[0]), rest(rows[1]));
     let _ = std::fs::remove_dir_all(&dir);
 }
