@@ -3,7 +3,8 @@
 
 use faer::Mat;
 
-use super::{harmonic_loads, kappa, Linear, LoadedModel, ToothNode};
+use super::{harmonic_loads_with, kappa, Linear, LoadedModel, ToothNode};
+use crate::flexspline::response::HarmonicTrig;
 use crate::mesh::pose::wrap;
 
 /// Largest difference of two nodes' angles from a whole number of tooth pitches for
@@ -18,8 +19,9 @@ impl LoadedModel {
         let r = self.geometry.mid_radius;
         lin.iter()
             .map(|l| {
+                let mut trig = HarmonicTrig::new(l.angle);
                 (0..=self.generator.harmonics())
-                    .map(|k| harmonic_loads(k, r, l.angle, l.grad, self.channels))
+                    .map(|k| harmonic_loads_with(k, r, trig.at(k), l.grad, self.channels))
                     .collect()
             })
             .collect()
@@ -43,7 +45,6 @@ impl LoadedModel {
         let (nb, nh, rows) = (g.balls, g.hat_nodes(), g.rows);
         let nt = nodes.len();
         let n = nb + nh + nt;
-        let r = self.geometry.mid_radius;
         let harmonics = g.harmonics();
         let ch = self.channels;
         let q = self.node_harmonic_loads(lin);
@@ -76,15 +77,11 @@ impl LoadedModel {
             let ma = nodes[a].hat;
             for l in 0..rows {
                 let column = weights.col_as_slice_mut(a * rows + l);
-                for (k, qa) in q[a].iter().enumerate() {
-                    let scale = kappa(k, r);
-                    let w = qa[..ch].iter().zip(&self.band_on_face[k]).fold(
-                        (0.0, 0.0),
-                        |acc, (q, bof)| {
-                            let w = bof[l][ma] * scale;
-                            (acc.0 + q.0 * w, acc.1 + q.1 * w)
-                        },
-                    );
+                let band = self.band_weights(ma, l);
+                for (k, (qa, b)) in q[a].iter().zip(band.chunks_exact(ch)).enumerate() {
+                    let w = qa[..ch].iter().zip(b).fold((0.0, 0.0), |acc, (q, &w)| {
+                        (acc.0 + q.0 * w, acc.1 + q.1 * w)
+                    });
                     column[2 * k] = w.0;
                     column[2 * k + 1] = w.1;
                 }
@@ -162,11 +159,19 @@ impl LoadedModel {
             }
             sum
         };
+        // Each node's angle off the lattice of the first node's tooth.
+        let off: Vec<f64> = nodes
+            .iter()
+            .zip(lin)
+            .map(|(nd, l)| {
+                let d = (nd.tooth + z - nodes[0].tooth % z) % z;
+                wrap(l.angle - lin[0].angle - d as f64 * pitch)
+            })
+            .collect();
         for b in 0..nodes.len() {
             for a in b..nodes.len() {
                 let d = (nodes[a].tooth + z - nodes[b].tooth % z) % z;
-                let off = wrap(lin[a].angle - lin[b].angle - d as f64 * pitch).abs();
-                let harmonic = if off <= LATTICE_TOLERANCE {
+                let harmonic = if (off[a] - off[b]).abs() <= LATTICE_TOLERANCE {
                     table.between(d, (nodes[a].hat, nodes[b].hat), lin[a].grad, lin[b].grad)
                 } else {
                     harmonic_sum(a, b)

@@ -77,7 +77,7 @@ use super::generator::{hat_factor, GeneratorModel};
 use crate::drive::Drive;
 use crate::error::{Error, Result};
 use crate::flexspline::hermite::AxialLoad;
-use crate::flexspline::response::Response;
+use crate::flexspline::response::{HarmonicTrig, Response};
 use crate::flexspline::revolution::{Amplitudes, Channel};
 use crate::geometry::DriveGeometry;
 use crate::kinematics;
@@ -138,9 +138,11 @@ pub struct LoadedModel {
     /// Hat-weighted means over hat m of the channel-a displacement (W, or V) of those
     /// responses to the channel-b load on hat m′: [n][a * channels + b][m * nz + m′].
     face_influence: Vec<Vec<Vec<f64>>>,
-    /// Hat-weighted means of the channel-c displacement of the responses to each bore
-    /// row's unit resultant: [n][c][l][m].
-    band_on_face: Vec<Vec<Vec<Vec<f64>>>>,
+    /// κ_n B_n[c](l, m), B_n[c](l, m) the hat-weighted mean over face hat m of the
+    /// channel-c displacement of harmonic n's response to bore row l's unit
+    /// resultant; flat, [((m · rows + l) · (N + 1) + n) · channels + c]
+    /// ([`Self::band_weights`]).
+    band_weights: Vec<f64>,
     /// The node–node influence on the lattice of teeth, built at its first use
     /// ([`Self::tooth_influence`]).
     tooth_influence: std::sync::OnceLock<ToothInfluence>,
@@ -229,11 +231,27 @@ fn harmonic_loads(
     f: [f64; 3],
     channels: usize,
 ) -> [(f64, f64); 2] {
+    let trig = if n == 0 {
+        (0.0, 1.0)
+    } else {
+        (n as f64 * angle).sin_cos()
+    };
+    harmonic_loads_with(n, radius, trig, f, channels)
+}
+
+/// [`harmonic_loads`] with (sin nφ₀, cos nφ₀) given, e.g. from [`HarmonicTrig`] along
+/// the harmonics of one angle.
+fn harmonic_loads_with(
+    n: usize,
+    radius: f64,
+    (s, c): (f64, f64),
+    f: [f64; 3],
+    channels: usize,
+) -> [(f64, f64); 2] {
     if n == 0 {
         return [(f[0], 0.0), (0.0, 0.0)];
     }
     let nf = n as f64;
-    let (s, c) = (nf * angle).sin_cos();
     let normal = (
         f[0] * c + nf * f[2] / radius * s,
         f[0] * s - nf * f[2] / radius * c,
@@ -364,6 +382,17 @@ impl LoadedModel {
             face_influence.push(g);
             band_on_face.push(band);
         }
+        let rows = generator.rows;
+        let mut band_weights = Vec::with_capacity(nz * rows * (harmonics + 1) * channels);
+        for m in 0..nz {
+            for l in 0..rows {
+                for (n, band) in band_on_face.iter().enumerate() {
+                    for c in band.iter() {
+                        band_weights.push(c[l][m] * kappa(n, geometry.mid_radius));
+                    }
+                }
+            }
+        }
         let f = &drive.flexspline;
         let e = f.young_modulus_mpa * 1e6;
         let gmod = e / (2.0 * (1.0 + f.poisson_ratio));
@@ -383,7 +412,7 @@ impl LoadedModel {
             channels,
             face_responses,
             face_influence,
-            band_on_face,
+            band_weights,
             tooth_influence: std::sync::OnceLock::new(),
             torsion,
             layer: drive.mesh.tooth_pair_stiffness_n_per_mm_um * 1e9,
@@ -447,6 +476,14 @@ impl LoadedModel {
         }
     }
 
+    /// κ_n B_n[c](l, m) for n = 0 … N and each channel c, in that order: the band
+    /// responses of bore row `l` on face hat `m`.
+    fn band_weights(&self, m: usize, l: usize) -> &[f64] {
+        let len = self.face_influence.len() * self.channels;
+        let rows = self.generator.rows;
+        &self.band_weights[(m * rows + l) * len..][..len]
+    }
+
     /// The node–node influence table ([`ToothInfluence`]), built on first use.
     fn tooth_influence(&self) -> &ToothInfluence {
         self.tooth_influence
@@ -501,8 +538,9 @@ impl LoadedModel {
                 continue;
             }
             torque_teeth += f * l.windup;
+            let mut trig = HarmonicTrig::new(l.angle);
             for (k, rows) in teeth.iter_mut().enumerate() {
-                let q = harmonic_loads(k, r, l.angle, l.grad, ch);
+                let q = harmonic_loads_with(k, r, trig.at(k), l.grad, ch);
                 let kk = kappa(k, r);
                 for (row, (qc, qs)) in rows.iter_mut().zip(q) {
                     row[node.hat].0 += f * qc * kk;

@@ -602,7 +602,6 @@ fn tooth_bore_compliance_is_the_harmonic_sum() {
     let (model, nodes, lin) = compliance_fixture();
     let g = &model.generator;
     let (nb, nh, rows) = (g.balls, g.hat_nodes(), g.rows);
-    let r = model.geometry.mid_radius;
     let base = g
         .problem_with_hats(model.cam_amplitude, 0.0, 0.0)
         .compliance;
@@ -616,7 +615,7 @@ fn tooth_bore_compliance_is_the_harmonic_sum() {
             let mut sum = 0.0;
             for (n, qn) in q[a].iter().enumerate() {
                 for (cc, qc) in qn[..model.channels].iter().enumerate() {
-                    let w = model.band_on_face[n][cc][l][node.hat] * kappa(n, r);
+                    let w = model.band_weights(node.hat, l)[n * model.channels + cc];
                     sum += w * (qc.0 * trig[k][n].0 + qc.1 * trig[k][n].1);
                 }
             }
