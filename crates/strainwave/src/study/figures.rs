@@ -90,7 +90,11 @@ pub enum Resolution {
     /// 3.95 the chain reaches the rule's state; docs/loaded.md), and the loaded solves
     /// converged to a direction change of 3·10⁻³ instead of the default 10⁻³ (the
     /// means move by at most 5·10⁻⁵ relative against 3·10⁻⁴, for 7–14 % less work on a
-    /// wedge load curve; docs/performance.md).
+    /// wedge load curve; docs/performance.md), and 12 samples along each flank instead
+    /// of 24 (the samples only find the flank gap's local minima, which Brent's runs
+    /// refine: every value of a whole `reproduce` within 4·10⁻⁶ of 24 samples', and 8
+    /// or 48 samples within 1.1·10⁻⁶ at a position on four test efficiencies, the
+    /// floor at which any rounding moves them; 4 % less work; docs/performance.md).
     Study,
     /// A smoke run (CI): 32 harmonics, 32 bore hats, 4 face hats, 2 positions, the
     /// study's direction limit, one torque (800 N·m), two values of each varied shape
@@ -109,6 +113,7 @@ impl Resolution {
                 "numerics.generator_positions=6",
                 "numerics.branch_steps=0",
                 "numerics.direction_tolerance=3e-3",
+                "numerics.flank_samples=12",
             ],
             Resolution::Quick => &[
                 "numerics.harmonics=32",
