@@ -407,18 +407,13 @@ impl<'a> GapSearch<'a> {
         self.value
     }
 
-    /// The [`GapProbe`] at the searched pose: the search's branches frozen. Where the
-    /// minimiser r* of branch (a) sits in the rounding band between the flank distance
-    /// and the radial clearance, it is refined beyond the search's tolerance by a
-    /// second minimiser's run inside the first one's last bracket: there the gap at a
-    /// fixed r has a large ∂²d/∂r∂p, ≈ 1/width, and the frozen gradient's error
-    /// ∂²d/∂r∂p·δr from the search's δr ≈ 10⁻¹⁰ m was ~10⁻⁴ of the gradient — enough
-    /// to break the mirror symmetry of the two flanks' loads at zero torque. On either
-    /// piece itself ∂²d/∂r∂p is of the order of the involute's curvature (1/ρ sin α)
-    /// and of the lever's change along the flank, and the error ≲ 10⁻⁷ of the
-    /// gradient: those probes skip the second run (≈ 26 evaluations each; the four
-    /// test efficiencies within 1.2·10⁻⁶ at a position). Equal, bit for bit, to a probe
-    /// searched afresh at that pose.
+    /// The [`GapProbe`] at the searched pose: the search's branches frozen, with the
+    /// minimiser r* of branch (a) refined beyond the search's tolerance by a second
+    /// minimiser's run inside the first one's last bracket. (Where r* sits in a
+    /// rounding band the gap at a fixed r has a large ∂²d/∂r∂p, ≈ 1/width, and the
+    /// frozen gradient's error ∂²d/∂r∂p·δr from the search's δr ≈ 10⁻¹⁰ m was ~10⁻⁴ of
+    /// the gradient — enough to break the mirror symmetry of the two flanks' loads at
+    /// zero torque.) Equal, bit for bit, to a probe searched afresh at that pose.
     pub fn probe(&self) -> GapProbe<'a> {
         let (frame, pose) = (self.frame, &self.pose);
         let Some((mut fit, outer)) = self.fit else {
@@ -430,7 +425,7 @@ impl<'a> GapSearch<'a> {
                 base: BasePoints::at(&frame, pose, None),
             };
         };
-        if let (Some((r, Piece::Band)), Some([a, b])) = (fit.point, fit.bracket) {
+        if let (Some((r, _)), Some([a, b])) = (fit.point, fit.bracket) {
             let f = |r: f64| frame.point_gap(pose, r, true);
             let (better, at, _) = brent_argmin(&f, a, b, SEARCH_XTOL * (b - a));
             if better <= f(r) {
