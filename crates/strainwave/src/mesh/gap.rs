@@ -234,7 +234,7 @@ impl<'a> MeshSetup<'a> {
                 let (mut inside, mut outside) = (mid, far);
                 for _ in 0..40 {
                     let m = 0.5 * (inside + outside);
-                    if frame.in_annulus(pose, m) {
+                    if fs_point_gap(m).is_finite() {
                         inside = m;
                     } else {
                         outside = m;
@@ -713,25 +713,11 @@ impl<'a> FlankFrame<'a> {
         self.placed_point_gap(pose.place_point(p0), true, None).0
     }
 
-    /// Whether the placed point of radius `rho` is cut from branch (a): beyond the
-    /// circular spline's form radius, or inside its tip circle for the exact gap.
-    fn outside_annulus(&self, rho: f64) -> bool {
-        rho > self.cs_out || (rho < self.cs_in && self.width == 0.0)
-    }
-
-    /// Whether [`Self::point_gap`] with the cut is finite at radius `r` (the flank
-    /// point lies in the circular spline's annulus), without the gap itself.
-    fn in_annulus(&self, pose: &ToothPose, r: f64) -> bool {
-        let p = pose.place_point(self.fs_flank_point(pose, r));
-        let rho = (p[0] * p[0] + p[1] * p[1]).sqrt();
-        rho.is_finite() && !self.outside_annulus(rho)
-    }
-
     /// Branch (a) for the flexspline flank point already placed at `p`.
     fn placed_point_gap(&self, p: [f64; 2], cut: bool, frozen: Option<Piece>) -> (f64, Piece) {
         let width = self.width;
         let rho = (p[0] * p[0] + p[1] * p[1]).sqrt();
-        if cut && self.outside_annulus(rho) {
+        if cut && (rho > self.cs_out || (rho < self.cs_in && width == 0.0)) {
             return (f64::INFINITY, Piece::A);
         }
         let g = self.cs_distance(p);
