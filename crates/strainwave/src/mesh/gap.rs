@@ -409,11 +409,12 @@ impl<'a> GapSearch<'a> {
 
     /// The [`GapProbe`] at the searched pose: the search's branches frozen, with the
     /// minimiser r* of branch (a) refined beyond the search's tolerance by a second
-    /// minimiser's run inside the first one's last bracket. (Where r* sits in a
-    /// rounding band the gap at a fixed r has a large ∂²d/∂r∂p, ≈ 1/width, and the
-    /// frozen gradient's error ∂²d/∂r∂p·δr from the search's δr ≈ 10⁻¹⁰ m was ~10⁻⁴ of
-    /// the gradient — enough to break the mirror symmetry of the two flanks' loads at
-    /// zero torque.) Equal, bit for bit, to a probe searched afresh at that pose.
+    /// minimiser's run inside the first one's last bracket, to [`POLISH_XTOL`]. (Where
+    /// r* sits in a rounding band the gap at a fixed r has a large ∂²d/∂r∂p, ≈ 1/width,
+    /// and the frozen gradient's error ∂²d/∂r∂p·δr from the search's δr ≈ 10⁻¹⁰ m was
+    /// ~10⁻⁴ of the gradient — enough to break the mirror symmetry of the two flanks'
+    /// loads at zero torque.) Equal, bit for bit, to a probe searched afresh at that
+    /// pose.
     pub fn probe(&self) -> GapProbe<'a> {
         let (frame, pose) = (self.frame, &self.pose);
         let Some((mut fit, outer)) = self.fit else {
@@ -427,7 +428,7 @@ impl<'a> GapSearch<'a> {
         };
         if let (Some((r, _)), Some([a, b])) = (fit.point, fit.bracket) {
             let f = |r: f64| frame.point_gap(pose, r, true);
-            let (better, at, _) = brent_argmin(&f, a, b, SEARCH_XTOL * (b - a));
+            let (better, at, _) = brent_argmin(&f, a, b, POLISH_XTOL);
             if better <= f(r) {
                 fit.point = Some((at, frame.point_gap_with(pose, at, true, None).1));
             }
@@ -868,6 +869,15 @@ fn rounded_min(a: f64, b: f64, width: f64, frozen: Option<Piece>) -> (f64, Piece
 pub fn smooth_min(a: f64, b: f64, width: f64) -> f64 {
     -smooth_max(-a, -b, width)
 }
+
+/// The tolerance of the gap probe's second run for r* ([`GapSearch::probe`]), m. In
+/// the rounding band the gap's curvature along the flank is ≈ 1/(2 width) = 5·10⁵ /m,
+/// and its values round at ≈ 10⁻¹⁷ m (an angle of order one times the base radius),
+/// so r* is determined to √(2·10⁻¹⁷ / 5·10⁵) ≈ 6·10⁻¹² m and no better: a bracket of
+/// 4·10⁻¹² m is that, and the gradient's error ∂²d/∂r∂p·δr ≈ 4·10⁻⁶ of it. (The run
+/// to 4·10⁻¹⁶ m of the bracket before took ≈ 26 evaluations a probe, the last ones
+/// comparing rounding.)
+const POLISH_XTOL: f64 = 1e-12;
 
 /// The flank minimiser stops when its bracket is within 4 × this fraction of the
 /// starting bracket around the minimiser: 1.4·10⁻⁶ of it, where 28 golden-section steps
