@@ -12,6 +12,26 @@ use crate::mesh::pose::wrap;
 /// from one pose of the teeth: they differ from the lattice by rounding).
 const LATTICE_TOLERANCE: f64 = 1e-12;
 
+/// The working matrices of [`LoadedModel::contact_compliance`]'s tooth–bore block,
+/// kept from round to round (resized, never zeroed).
+#[derive(Debug)]
+pub(super) struct CompliancePad {
+    weights: Mat<f64>,
+    sums: Mat<f64>,
+    block: Mat<f64>,
+}
+
+impl Default for CompliancePad {
+    fn default() -> Self {
+        let empty = || Mat::<f64>::zeros(0, 0);
+        CompliancePad {
+            weights: empty(),
+            sums: empty(),
+            block: empty(),
+        }
+    }
+}
+
 impl LoadedModel {
     /// The harmonic loads q^c_{a,k} (cosine, sine; per channel c) of a unit force along
     /// each tooth node's gap gradient ∇g_a, for k = 0 … the generator's harmonics.
@@ -32,7 +52,8 @@ impl LoadedModel {
     /// responses of each harmonic plus the wall's torsion, node–hat through the band
     /// responses — for unit forces along each node's gap gradient. Every entry is
     /// written, so `reuse` (a finished round's matrix of the same size, if any) saves
-    /// the allocation and its zeroing.
+    /// the allocation and its zeroing; `pad` holds the tooth–bore block's working
+    /// matrices from round to round for the same reason.
     pub(super) fn contact_compliance(
         &self,
         base: &Mat<f64>,
@@ -40,6 +61,7 @@ impl LoadedModel {
         lin: &[Linear],
         hat_trig: &[Vec<(f64, f64)>],
         reuse: Option<Mat<f64>>,
+        pad: &mut CompliancePad,
     ) -> Mat<f64> {
         let g = &self.generator;
         let (nb, nh, rows) = (g.balls, g.hat_nodes(), g.rows);
@@ -72,7 +94,15 @@ impl LoadedModel {
                 t.1
             }
         });
-        let mut weights = Mat::<f64>::zeros(width, nt * rows);
+        let CompliancePad {
+            weights,
+            sums,
+            block,
+        } = pad;
+        // Every entry of the three is written below: resized, not zeroed.
+        weights.resize_with(width, nt * rows, |_, _| 0.0);
+        sums.resize_with(nk, nt * rows, |_, _| 0.0);
+        block.resize_with(nh, nt, |_, _| 0.0);
         for a in 0..nt {
             let ma = nodes[a].hat;
             for l in 0..rows {
@@ -87,7 +117,6 @@ impl LoadedModel {
                 }
             }
         }
-        let mut sums = Mat::<f64>::zeros(nk, nt * rows);
         faer::linalg::matmul::matmul(
             sums.as_mut(),
             faer::Accum::Replace,
@@ -96,7 +125,6 @@ impl LoadedModel {
             1.0,
             faer::Par::Seq,
         );
-        let mut block = Mat::<f64>::zeros(nh, nt);
         for a in 0..nt {
             let column = block.col_as_slice_mut(a);
             for l in 0..rows {
@@ -108,7 +136,7 @@ impl LoadedModel {
         // The balls touch the teeth only through the bore: no direct term.
         c.submatrix_mut(0, nb + nh, nb, nt).fill(0.0);
         c.submatrix_mut(nb + nh, 0, nt, nb).fill(0.0);
-        c.submatrix_mut(nb, nb + nh, nh, nt).copy_from(&block);
+        c.submatrix_mut(nb, nb + nh, nh, nt).copy_from(&*block);
         c.submatrix_mut(nb + nh, nb, nt, nh)
             .copy_from(block.transpose());
         c

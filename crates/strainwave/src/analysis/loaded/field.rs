@@ -230,7 +230,7 @@ impl<'a> LoadedField<'a> {
         &self,
         phi: f64,
         z: f64,
-        add: fn(&mut [f64; 4], usize, HarmonicSums, (f64, f64)),
+        add: impl Fn(&mut [f64; 4], usize, HarmonicSums, (f64, f64)),
     ) -> MidSurface {
         let mut acc = [0.0; 4];
         let mut trig = HarmonicTrig::new(phi);

@@ -83,6 +83,7 @@ use crate::geometry::DriveGeometry;
 use crate::kinematics;
 use crate::mesh::field::DisplacementField;
 use crate::mesh::gap::{Flank, FlankSamples, MeshSetup};
+use compliance::CompliancePad;
 use field::Cached;
 pub use field::LoadedField;
 use gaps::hat_quadrature;

@@ -77,6 +77,7 @@ impl LoadedModel {
         let mut last_error = f64::INFINITY;
         let mut last_turn = f64::INFINITY;
         let mut assembled: Option<Mat<f64>> = None;
+        let mut pad = CompliancePad::default();
         // The field checked after a solve, when the next round starts from that state.
         let mut carried: Option<(Cached, f64)> = None;
         let mut screen = FlankScreen::new(&self.geometry, &self.face_nodes);
@@ -197,6 +198,7 @@ impl LoadedModel {
                 &lin_in,
                 &hat_trig,
                 assembled.take(),
+                &mut pad,
             );
             // The ring's free unknowns (translation, tilt), then the windup.
             let ring = base.coupling.ncols();

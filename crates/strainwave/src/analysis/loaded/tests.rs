@@ -606,7 +606,8 @@ fn tooth_bore_compliance_is_the_harmonic_sum() {
         .problem_with_hats(model.cam_amplitude, 0.0, 0.0)
         .compliance;
     let trig = model.hat_trig_at(0.0);
-    let c = model.contact_compliance(&base, &nodes, &lin, &trig, None);
+    let mut pad = CompliancePad::default();
+    let c = model.contact_compliance(&base, &nodes, &lin, &trig, None, &mut pad);
     let q = model.node_harmonic_loads(&lin);
     let scale = c[(nb + nh, nb + nh)].abs();
     for (a, node) in nodes.iter().enumerate() {
@@ -633,7 +634,8 @@ fn tooth_bore_compliance_is_the_harmonic_sum() {
         }
     }
     let filled = faer::Mat::<f64>::from_fn(c.nrows(), c.ncols(), |_, _| f64::NAN);
-    let again = model.contact_compliance(&base, &nodes, &lin, &trig, Some(filled));
+    // A used pad and a reused storage filled with NaN give the same matrix.
+    let again = model.contact_compliance(&base, &nodes, &lin, &trig, Some(filled), &mut pad);
     for i in 0..c.nrows() {
         for j in 0..c.ncols() {
             assert!(
