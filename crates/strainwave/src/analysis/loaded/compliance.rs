@@ -187,18 +187,20 @@ impl LoadedModel {
             }
             sum
         };
-        // Each node's angle off the lattice of the first node's tooth.
+        // Pitches from tooth kb to tooth ka (both below z), and each node's angle off
+        // the lattice of the first node's tooth.
+        let apart = |ka: usize, kb: usize| (ka + z - kb) % z;
         let off: Vec<f64> = nodes
             .iter()
             .zip(lin)
             .map(|(nd, l)| {
-                let d = (nd.tooth + z - nodes[0].tooth % z) % z;
+                let d = apart(nd.tooth, nodes[0].tooth);
                 wrap(l.angle - lin[0].angle - d as f64 * pitch)
             })
             .collect();
         for b in 0..nodes.len() {
             for a in b..nodes.len() {
-                let d = (nodes[a].tooth + z - nodes[b].tooth % z) % z;
+                let d = apart(nodes[a].tooth, nodes[b].tooth);
                 let harmonic = if (off[a] - off[b]).abs() <= LATTICE_TOLERANCE {
                     table.between(d, (nodes[a].hat, nodes[b].hat), lin[a].grad, lin[b].grad)
                 } else {
