@@ -875,8 +875,8 @@ pub fn smooth_min(a: f64, b: f64, width: f64) -> f64 {
 /// and its values round at ≈ 10⁻¹⁷ m (an angle of order one times the base radius),
 /// so r* is determined to √(2·10⁻¹⁷ / 5·10⁵) ≈ 6·10⁻¹² m and no better: a bracket of
 /// 4·10⁻¹² m is that, and the gradient's error ∂²d/∂r∂p·δr ≈ 4·10⁻⁶ of it. (The run
-/// to 4·10⁻¹⁶ m of the bracket before took ≈ 26 evaluations a probe, the last ones
-/// comparing rounding.)
+/// to 1.4·10⁻⁶ of the first bracket, ≈ 4·10⁻¹⁶ m, took ≈ 26 evaluations a probe on
+/// paper-2's wedge efficiency, the last ones comparing rounding.)
 const POLISH_XTOL: f64 = 1e-12;
 
 /// The flank minimiser stops when its bracket is within 4 × this fraction of the

@@ -92,9 +92,10 @@ pub enum Resolution {
     /// means move by at most 5·10⁻⁵ relative against 3·10⁻⁴, for 7–14 % less work on a
     /// wedge load curve; docs/performance.md), and 12 samples along each flank instead
     /// of 24 (the samples only find the flank gap's local minima, which Brent's runs
-    /// refine: every value of a whole `reproduce` within 4·10⁻⁶ of 24 samples', and 8
-    /// or 48 samples within 1.1·10⁻⁶ at a position on four test efficiencies, the
-    /// floor at which any rounding moves them; 4 % less work; docs/performance.md).
+    /// refine: every value of a whole `reproduce` within 4.1·10⁻⁶ of 24 samples', 8
+    /// samples within 1.1·10⁻⁶ at a position on four test efficiencies and 48 within
+    /// 7.6·10⁻⁷ on two, the floor at which any rounding moves them; 4 % less work;
+    /// docs/performance.md).
     Study,
     /// A smoke run (CI): 32 harmonics, 32 bore hats, 4 face hats, 2 positions, the
     /// study's direction limit, one torque (800 N·m), two values of each varied shape
