@@ -81,6 +81,10 @@ pub struct GeneratorModel {
     pub w0: f64,
     /// Solver settings.
     pub options: Options,
+    /// The compliance of [`Self::problem_with_hats`] with its hat–hat block filled and
+    /// the ball rows and columns zero: the hats' spacing is fixed, so that block does
+    /// not depend on the cage or the hat offset. Built at first use.
+    hat_block: std::sync::OnceLock<Mat<f64>>,
 }
 
 /// One solved state of the wave generator.
@@ -217,6 +221,7 @@ impl GeneratorModel {
             rows,
             w0: drive.w0_m(),
             options,
+            hat_block: std::sync::OnceLock::new(),
         })
     }
 
@@ -373,43 +378,31 @@ impl GeneratorModel {
         let rows = self.rows;
         let arms = self.row_arms();
         let (nb, nk) = (th.len(), ph.len());
-        let nh = nk * rows;
-        let n = nb + nh;
+        let n = nb + nk * rows;
         let angle = |i: usize| if i < nb { th[i] } else { ph[(i - nb) / rows] };
         // The n = 1 of the flexspline is real; the outer ring's n = 1 is the free
-        // translation and tilt. Kernels depend on the angle difference only: tabulate
-        // the hat–hat ones per pair of rows.
+        // translation and tilt. Kernels depend on the angle difference only.
         let (w_ring, w_cross) = (
             self.weighted(&self.ring_compliance, 0),
             self.weighted(&self.ring_compliance, 1),
         );
-        let hat_hat: Vec<Vec<f64>> = (0..rows * rows)
-            .map(|ll| {
-                let (l, lp) = (ll / rows, ll % rows);
-                let both: Vec<f64> = (0..=self.harmonics())
-                    .map(|m| {
-                        self.ring_compliance[m]
-                            + self.bore_compliance[m][l][lp]
-                            + arms[l] * arms[lp] * self.twist_compliance[m]
-                    })
-                    .collect();
-                let w = self.weighted(&both, 2);
-                (0..nk)
-                    .map(|d| Self::kernel(&w, TAU * d as f64 / nk as f64))
-                    .collect()
-            })
-            .collect();
-        let compliance = Mat::from_fn(n, n, |i, j| {
-            let d = angle(i) - angle(j);
-            match (i < nb, j < nb) {
-                (true, true) => Self::kernel(&w_ring, d),
-                (false, false) => {
-                    let (hi, hj) = (i - nb, j - nb);
-                    hat_hat[(hi % rows) * rows + hj % rows][(hi / rows + nk - hj / rows) % nk]
-                }
-                _ => -Self::kernel(&w_cross, d),
+        let mut compliance = self.hat_block().clone();
+        // The ball–hat kernel depends on the ball and the hat's angle, not its row, and
+        // is even in the angle difference (cos is): one sum per ball and hat fills the
+        // rows of both off-diagonal blocks.
+        for (i, &t) in th.iter().enumerate() {
+            for (j, &b) in th.iter().enumerate() {
+                compliance[(i, j)] = Self::kernel(&w_ring, t - b);
             }
-        });
+            for (k, &p) in ph.iter().enumerate() {
+                let c = -Self::kernel(&w_cross, t - p);
+                for l in 0..rows {
+                    let h = nb + k * rows + l;
+                    compliance[(i, h)] = c;
+                    compliance[(h, i)] = c;
+                }
+            }
+        }
         let s1 = hat_factor(1, self.hat_half_width());
         let coupling = Mat::from_fn(n, self.ring_unknowns(), |i, k| {
             let a = angle(i);
@@ -437,6 +430,39 @@ impl GeneratorModel {
             load: vec![0.0; self.ring_unknowns()],
             laws,
         }
+    }
+
+    /// [`Self::hat_block`]'s matrix: per pair of rows the hat–hat kernel tabulated over
+    /// the hats' spacings, the ball rows and columns zero.
+    fn hat_block(&self) -> &Mat<f64> {
+        self.hat_block.get_or_init(|| {
+            let (nb, nk, rows) = (self.balls, self.hats, self.rows);
+            let arms = self.row_arms();
+            let hat_hat: Vec<Vec<f64>> = (0..rows * rows)
+                .map(|ll| {
+                    let (l, lp) = (ll / rows, ll % rows);
+                    let both: Vec<f64> = (0..=self.harmonics())
+                        .map(|m| {
+                            self.ring_compliance[m]
+                                + self.bore_compliance[m][l][lp]
+                                + arms[l] * arms[lp] * self.twist_compliance[m]
+                        })
+                        .collect();
+                    let w = self.weighted(&both, 2);
+                    (0..nk)
+                        .map(|d| Self::kernel(&w, TAU * d as f64 / nk as f64))
+                        .collect()
+                })
+                .collect();
+            let n = nb + nk * rows;
+            Mat::from_fn(n, n, |i, j| {
+                if i < nb || j < nb {
+                    return 0.0;
+                }
+                let (hi, hj) = (i - nb, j - nb);
+                hat_hat[(hi % rows) * rows + hj % rows][(hi / rows + nk - hj / rows) % nk]
+            })
+        })
     }
 
     /// Initial gaps of the balls for a cam amplitude: g0_j = c − A f(θ_j).
