@@ -214,24 +214,43 @@ impl Frustum {
         }
     }
 
+    /// The fields of each unit global DOF at each Gauss point of [`GAUSS5`]: they do not
+    /// depend on the harmonic, so a meridian computes them once for all its harmonics'
+    /// stiffnesses ([`Self::stiffness_with`]).
+    pub fn unit_fields(&self) -> UnitFields {
+        let l = self.length();
+        GAUSS5.map(|(xi, _)| {
+            let cone = self.cone(xi);
+            std::array::from_fn(|j| {
+                let mut g = [0.0; ELEMENT_DOFS];
+                g[j] = 1.0;
+                fields(l, xi, &to_local(cone, &g))
+            })
+        })
+    }
+
     /// Element stiffness in global DOFs: ∫ Bᵀ C B c_n r ds with c_n of
     /// [`Self::circumference_factor`], 5-point Gauss along the meridian.
     pub fn stiffness(&self, n: usize) -> [[f64; ELEMENT_DOFS]; ELEMENT_DOFS] {
+        self.stiffness_with(n, &self.unit_fields())
+    }
+
+    /// [`Self::stiffness`] from the element's [`Self::unit_fields`].
+    pub fn stiffness_with(
+        &self,
+        n: usize,
+        unit: &UnitFields,
+    ) -> [[f64; ELEMENT_DOFS]; ELEMENT_DOFS] {
         let l = self.length();
         let nf = n as f64;
         let cn = Self::circumference_factor(n);
         let mut k = [[0.0; ELEMENT_DOFS]; ELEMENT_DOFS];
-        for (xi, wg) in GAUSS5 {
+        for ((xi, wg), unit) in GAUSS5.into_iter().zip(unit) {
             let cone = self.cone(xi);
             // Columns of B in global DOFs: the strains of each unit global DOF.
-            let mut b = [[0.0; 6]; ELEMENT_DOFS];
-            for (j, col) in b.iter_mut().enumerate() {
-                let mut g = [0.0; ELEMENT_DOFS];
-                g[j] = 1.0;
-                *col = strains(nf, cone, &fields(l, xi, &to_local(cone, &g)));
-            }
+            let b: [[f64; 6]; ELEMENT_DOFS] = std::array::from_fn(|j| strains(nf, cone, &unit[j]));
             let scale = wg * l * cn * cone.r;
-            let cb: Vec<[f64; 6]> = b.iter().map(|col| self.section.stress(col)).collect();
+            let cb: [[f64; 6]; ELEMENT_DOFS] = b.map(|col| self.section.stress(&col));
             for (row, bi) in k.iter_mut().zip(&b) {
                 for (kij, cbj) in row.iter_mut().zip(&cb) {
                     *kij += scale * bi.iter().zip(cbj).map(|(x, y)| x * y).sum::<f64>();
@@ -241,6 +260,10 @@ impl Frustum {
         k
     }
 }
+
+/// The fields of each unit global DOF of an element at each Gauss point,
+/// [`Frustum::unit_fields`].
+pub type UnitFields = [[Fields; ELEMENT_DOFS]; GAUSS5.len()];
 
 #[cfg(test)]
 mod tests {

@@ -63,7 +63,9 @@ pub mod element;
 
 use std::sync::Arc;
 
-use self::element::{fields, to_global, to_local, Frustum, Section, ELEMENT_DOFS, GAUSS5};
+use self::element::{
+    fields, to_global, to_local, Frustum, Section, UnitFields, ELEMENT_DOFS, GAUSS5,
+};
 use super::band::{BandCholesky, BandMatrix};
 use super::hermite::{shape, AxialLoad};
 use crate::error::{Error, Result};
@@ -84,6 +86,8 @@ pub struct Segment {
 pub struct Meridian {
     nodes: Vec<(f64, f64)>,
     elements: Vec<Frustum>,
+    /// Each element's [`Frustum::unit_fields`], shared by all harmonics.
+    unit_fields: Vec<UnitFields>,
     /// Leading elements along the axis ([`Self::cylinder_elements`]).
     cylinder: usize,
 }
@@ -143,6 +147,7 @@ impl Meridian {
             .take_while(|e| e.b.1 > e.a.1 && (e.b.0 - e.a.0).abs() < 1e-12)
             .count();
         Ok(Meridian {
+            unit_fields: elements.iter().map(Frustum::unit_fields).collect(),
             nodes,
             elements,
             cylinder,
@@ -216,7 +221,7 @@ impl RevolutionHarmonic {
         let ndof = meridian.dof_count();
         let mut k = BandMatrix::zeros(ndof, ELEMENT_DOFS - 1);
         for (e, el) in meridian.elements.iter().enumerate() {
-            let ke = el.stiffness(n);
+            let ke = el.stiffness_with(n, &meridian.unit_fields[e]);
             for (i, row) in ke.iter().enumerate() {
                 for (j, &v) in row.iter().enumerate().take(i + 1) {
                     k.add(STEP * e + i, STEP * e + j, v);
@@ -461,6 +466,7 @@ impl RevolutionDeflection {
             meridian: Arc::new(Meridian {
                 nodes: vec![(1.0, 0.0)],
                 elements: Vec::new(),
+                unit_fields: Vec::new(),
                 cylinder: 0,
             }),
             dofs: vec![0.0; 4],
