@@ -10,7 +10,8 @@
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandMatrix {
     band: usize,
-    rows: Vec<Vec<f64>>,
+    /// Row i's band, A[i][i − d] for d = 0..=b, at `a[i (b + 1) + d]`.
+    a: Vec<f64>,
 }
 
 impl BandMatrix {
@@ -18,20 +19,25 @@ impl BandMatrix {
     pub fn zeros(n: usize, band: usize) -> Self {
         BandMatrix {
             band,
-            rows: vec![vec![0.0; band + 1]; n],
+            a: vec![0.0; n * (band + 1)],
         }
     }
 
     /// Order n.
     pub fn order(&self) -> usize {
-        self.rows.len()
+        self.a.len() / (self.band + 1)
+    }
+
+    /// The stored entry A[i][i − d].
+    fn at(&mut self, i: usize, d: usize) -> &mut f64 {
+        &mut self.a[i * (self.band + 1) + d]
     }
 
     /// Adds `v` to A[i][j] (and, by symmetry, A[j][i]); |i − j| must be within the band.
     pub fn add(&mut self, i: usize, j: usize, v: f64) {
         let (hi, lo) = if i >= j { (i, j) } else { (j, i) };
         debug_assert!(hi - lo <= self.band, "entry outside the band");
-        self.rows[hi][hi - lo] += v;
+        *self.at(hi, hi - lo) += v;
     }
 
     /// A[i][j].
@@ -40,7 +46,7 @@ impl BandMatrix {
         if hi - lo > self.band {
             0.0
         } else {
-            self.rows[hi][hi - lo]
+            self.a[hi * (self.band + 1) + hi - lo]
         }
     }
 
@@ -50,7 +56,7 @@ impl BandMatrix {
         let mut y = vec![0.0; n];
         for i in 0..n {
             for d in 0..=self.band.min(i) {
-                let a = self.rows[i][d];
+                let a = self.get(i, i - d);
                 y[i] += a * x[i - d];
                 if d > 0 {
                     y[i - d] += a * x[i];
@@ -64,38 +70,39 @@ impl BandMatrix {
     /// (made positive), so the DOF decouples and solves as zero for a zero right-hand
     /// side.
     pub fn hold(&mut self, i: usize) {
-        let a = self.rows[i][0].abs();
+        let a = self.at(i, 0).abs();
         let diag = if a > 0.0 { a } else { 1.0 };
         for d in 1..=self.band.min(i) {
-            self.rows[i][d] = 0.0;
+            *self.at(i, d) = 0.0;
         }
         for d in 1..=self.band {
             if i + d < self.order() {
-                self.rows[i + d][d] = 0.0;
+                *self.at(i + d, d) = 0.0;
             }
         }
-        self.rows[i][0] = diag;
+        *self.at(i, 0) = diag;
     }
 
     /// Cholesky factor A = L Lᵀ; `Err(i)` at the first pivot that is not clearly
     /// positive (a singular or indefinite matrix).
     pub fn cholesky(&self) -> Result<BandCholesky, usize> {
         let (n, b) = (self.order(), self.band);
-        let mut l = vec![vec![0.0; b + 1]; n];
+        let w = b + 1;
+        let mut l = vec![0.0; n * w];
         for i in 0..n {
             for d in (0..=b.min(i)).rev() {
                 let j = i - d;
-                let mut s = self.rows[i][d];
+                let mut s = self.a[i * w + d];
                 for k in i.saturating_sub(b)..j {
-                    s -= l[i][i - k] * l[j][j - k];
+                    s -= l[i * w + i - k] * l[j * w + j - k];
                 }
                 if d == 0 {
-                    if s.is_nan() || s <= 1e-13 * self.rows[i][0].abs() {
+                    if s.is_nan() || s <= 1e-13 * self.a[i * w].abs() {
                         return Err(i);
                     }
-                    l[i][0] = s.sqrt();
+                    l[i * w] = s.sqrt();
                 } else {
-                    l[i][d] = s / l[j][0];
+                    l[i * w + d] = s / l[j * w];
                 }
             }
         }
@@ -103,32 +110,35 @@ impl BandMatrix {
     }
 }
 
-/// The Cholesky factor of a [`BandMatrix`].
+/// The Cholesky factor of a [`BandMatrix`], stored like it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandCholesky {
     band: usize,
-    l: Vec<Vec<f64>>,
+    l: Vec<f64>,
 }
 
 impl BandCholesky {
     /// Solves A x = b in place.
     pub fn solve(&self, x: &mut [f64]) {
-        let (n, b) = (self.l.len(), self.band);
+        let w = self.band + 1;
+        let n = self.l.len() / w;
+        assert_eq!(x.len(), n, "right-hand side of the wrong length");
         for i in 0..n {
+            let row = &self.l[i * w..(i + 1) * w];
+            let k = self.band.min(i);
             let mut s = x[i];
-            for d in 1..=b.min(i) {
-                s -= self.l[i][d] * x[i - d];
+            for (a, xv) in row[1..=k].iter().zip(x[i - k..i].iter().rev()) {
+                s -= a * xv;
             }
-            x[i] = s / self.l[i][0];
+            x[i] = s / row[0];
         }
         for i in (0..n).rev() {
+            let k = self.band.min(n - 1 - i);
             let mut s = x[i];
-            for d in 1..=b {
-                if i + d < n {
-                    s -= self.l[i + d][d] * x[i + d];
-                }
+            for (d, xv) in x[i + 1..=i + k].iter().enumerate() {
+                s -= self.l[(i + 1 + d) * w + d + 1] * xv;
             }
-            x[i] = s / self.l[i][0];
+            x[i] = s / self.l[i * w];
         }
     }
 }
