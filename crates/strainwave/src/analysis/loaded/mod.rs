@@ -311,13 +311,38 @@ impl LoadedModel {
             right: face_nodes[(m + 1).min(nz - 1)],
             intensity: 1.0 / face_weights[m],
         };
-        // Hat-weighted mean of a function of z over hat m.
-        let mean = |m: usize, f: &dyn Fn(f64) -> f64| -> f64 {
-            hat_quadrature(&face_nodes, m)
+        // The hats' quadrature points, each once (neighbouring hats share a face
+        // interval's), and per hat its (point, weight) pairs in quadrature order.
+        let mut zs: Vec<f64> = Vec::new();
+        let hat_points: Vec<Vec<(usize, f64)>> = (0..nz)
+            .map(|m| {
+                hat_quadrature(&face_nodes, m)
+                    .into_iter()
+                    .map(|(z, w)| {
+                        let p = zs.iter().position(|q| q.to_bits() == z.to_bits());
+                        (
+                            p.unwrap_or_else(|| {
+                                zs.push(z);
+                                zs.len() - 1
+                            }),
+                            w,
+                        )
+                    })
+                    .collect()
+            })
+            .collect();
+        // Hat-weighted mean over hat m of values at the points `zs`.
+        let mean = |m: usize, values: &[f64]| -> f64 {
+            hat_points[m]
                 .iter()
-                .map(|&(z, w)| w * f(z))
+                .map(|&(p, w)| w * values[p])
                 .sum::<f64>()
                 / face_weights[m]
+        };
+        // Channel c's amplitude of a response at each point.
+        let sampled = |amplitudes: &dyn Fn(f64) -> Amplitudes| -> [Vec<f64>; 2] {
+            let a: Vec<Amplitudes> = zs.iter().map(|&z| amplitudes(z)).collect();
+            [0, 1].map(|c| a.iter().map(|&x| conjugate(x, c)).collect())
         };
         let channels = if fs.folds_tangential() { 1 } else { 2 };
         let radius = fs.radius;
@@ -333,12 +358,12 @@ impl LoadedModel {
             // (Maxwell–Betti holds to the quadrature's rounding).
             let size = channels * nz;
             let mut x = vec![0.0; size * size];
-            for a in 0..channels {
-                for (b, rb) in resp.iter().enumerate() {
-                    for m in 0..nz {
-                        for (mp, r) in rb.iter().enumerate() {
-                            x[(a * nz + m) * size + b * nz + mp] =
-                                mean(m, &|z| conjugate(r.amplitudes(n, z, fs.length, radius), a));
+            for (b, rb) in resp.iter().enumerate() {
+                for (mp, r) in rb.iter().enumerate() {
+                    let values = sampled(&|z| r.amplitudes(n, z, fs.length, radius));
+                    for (a, v) in values.iter().enumerate().take(channels) {
+                        for m in 0..nz {
+                            x[(a * nz + m) * size + b * nz + mp] = mean(m, v);
                         }
                     }
                 }
@@ -358,14 +383,13 @@ impl LoadedModel {
                         .collect()
                 })
                 .collect();
+            let rows: Vec<[Vec<f64>; 2]> = (0..fs.rows.len())
+                .map(|l| sampled(&|z| fs.row_amplitudes(n, l, z)))
+                .collect();
             let band = (0..channels)
                 .map(|c| {
-                    (0..fs.rows.len())
-                        .map(|l| {
-                            (0..nz)
-                                .map(|m| mean(m, &|z| conjugate(fs.row_amplitudes(n, l, z), c)))
-                                .collect()
-                        })
+                    rows.iter()
+                        .map(|values| (0..nz).map(|m| mean(m, &values[c])).collect())
                         .collect()
                 })
                 .collect();
