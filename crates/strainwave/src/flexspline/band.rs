@@ -118,6 +118,45 @@ pub struct BandCholesky {
 }
 
 impl BandCholesky {
+    /// Solves A X = B in place for `count` right-hand sides stored by rows (entry i of
+    /// right-hand side c at `x[i count + c]`): one pass over the factor for all of
+    /// them, each solved with the same operations as [`Self::solve`] (bit for bit).
+    pub fn solve_many(&self, x: &mut [f64], count: usize) {
+        let w = self.band + 1;
+        let n = self.l.len() / w;
+        assert_eq!(x.len(), n * count, "right-hand sides of the wrong length");
+        if count == 0 {
+            return;
+        }
+        let mut s = vec![0.0; count];
+        for i in 0..n {
+            let row = &self.l[i * w..(i + 1) * w];
+            s.copy_from_slice(&x[i * count..(i + 1) * count]);
+            for d in 1..=self.band.min(i) {
+                let a = row[d];
+                for (si, xv) in s.iter_mut().zip(&x[(i - d) * count..(i - d + 1) * count]) {
+                    *si -= a * xv;
+                }
+            }
+            for (xv, si) in x[i * count..(i + 1) * count].iter_mut().zip(&s) {
+                *xv = si / row[0];
+            }
+        }
+        for i in (0..n).rev() {
+            s.copy_from_slice(&x[i * count..(i + 1) * count]);
+            for d in 1..=self.band.min(n - 1 - i) {
+                let a = self.l[(i + d) * w + d];
+                for (si, xv) in s.iter_mut().zip(&x[(i + d) * count..(i + d + 1) * count]) {
+                    *si -= a * xv;
+                }
+            }
+            let diag = self.l[i * w];
+            for (xv, si) in x[i * count..(i + 1) * count].iter_mut().zip(&s) {
+                *xv = si / diag;
+            }
+        }
+    }
+
     /// Solves A x = b in place.
     pub fn solve(&self, x: &mut [f64]) {
         let w = self.band + 1;
@@ -169,6 +208,40 @@ mod tests {
         a.cholesky().unwrap().solve(&mut y);
         for (p, q) in x.iter().zip(&y) {
             assert!((p - q).abs() < 1e-13, "{p} {q}");
+        }
+    }
+
+    #[test]
+    fn many_right_hand_sides_solve_as_each_alone() {
+        let n = 30;
+        let mut a = BandMatrix::zeros(n, 4);
+        for i in 0..n {
+            a.add(i, i, 8.0 + (i as f64 * 0.3).cos());
+            for d in 1..=4.min(i) {
+                a.add(i, i - d, 0.5 / d as f64 * (i as f64 + d as f64).sin());
+            }
+        }
+        let f = a.cholesky().unwrap();
+        let count = 3;
+        let rhs: Vec<Vec<f64>> = (0..count)
+            .map(|c| {
+                (0..n)
+                    .map(|i| ((i * (c + 2)) as f64 * 0.37).sin())
+                    .collect()
+            })
+            .collect();
+        let mut many: Vec<f64> = (0..n * count).map(|k| rhs[k % count][k / count]).collect();
+        f.solve_many(&mut many, count);
+        for (c, b) in rhs.iter().enumerate() {
+            let mut one = b.clone();
+            f.solve(&mut one);
+            for (i, v) in one.iter().enumerate() {
+                assert_eq!(
+                    v.to_bits(),
+                    many[i * count + c].to_bits(),
+                    "rhs {c}, row {i}"
+                );
+            }
         }
     }
 

@@ -552,7 +552,14 @@ impl FlexsplineResponse {
         };
         out.responses = (0..=harmonics)
             .into_par_iter()
-            .map(|n| out.rows.iter().map(|row| out.solve(n, &row.load)).collect())
+            .map(|n| {
+                let loads: Vec<(&AxialLoad, Channel)> = out
+                    .rows
+                    .iter()
+                    .map(|row| (&row.load, Channel::Normal))
+                    .collect();
+                out.solve_channels(n, &loads)
+            })
             .collect::<Result<_>>()?;
         Ok(out)
     }
@@ -585,6 +592,27 @@ impl FlexsplineResponse {
             System::Ring(c) => Response::Uniform(c * resultant(load) / self.face_width),
             System::Revolution(_) => unreachable!("answered above"),
         })
+    }
+
+    /// [`Self::solve_channel`] for several loads of harmonic n; a shell of revolution
+    /// solves them in one pass ([`RevolutionHarmonic::solve_many`]), with the same
+    /// responses.
+    pub fn solve_channels(
+        &self,
+        n: usize,
+        loads: &[(&AxialLoad, Channel)],
+    ) -> Result<Vec<Response>> {
+        if let System::Revolution(h) = &self.systems[n] {
+            return Ok(h
+                .solve_many(loads)?
+                .into_iter()
+                .map(|d| Response::Revolution(Box::new(d)))
+                .collect());
+        }
+        loads
+            .iter()
+            .map(|&(load, channel)| self.solve_channel(n, load, channel))
+            .collect()
     }
 
     /// True if the model answers a circumferential load as the generalised normal load

@@ -350,10 +350,15 @@ impl LoadedModel {
         // hats are its own: computed in parallel (rayon), in order.
         type PerHarmonic = (Vec<Vec<Response>>, Vec<Vec<f64>>, Vec<Vec<Vec<f64>>>);
         let per_harmonic = |n: usize| -> Result<PerHarmonic> {
-            let resp: Vec<Vec<Response>> = CHANNELS[..channels]
+            let hats: Vec<AxialLoad> = (0..nz).map(hat).collect();
+            let loads: Vec<(&AxialLoad, Channel)> = CHANNELS[..channels]
                 .iter()
-                .map(|&c| (0..nz).map(|m| fs.solve_channel(n, &hat(m), c)).collect())
-                .collect::<Result<_>>()?;
+                .flat_map(|&c| hats.iter().map(move |h| (h, c)))
+                .collect();
+            let mut solved = fs.solve_channels(n, &loads)?.into_iter();
+            let resp: Vec<Vec<Response>> = (0..channels)
+                .map(|_| solved.by_ref().take(nz).collect())
+                .collect();
             // The influence as one matrix over (channel, hat), symmetrised
             // (Maxwell–Betti holds to the quadrature's rounding).
             let size = channels * nz;

@@ -350,6 +350,29 @@ impl RevolutionHarmonic {
     pub fn solve(&self, load: &AxialLoad, channel: Channel) -> Result<RevolutionDeflection> {
         Ok(self.solve_vector(&self.load_vector(load, channel)?))
     }
+
+    /// The deflections under several axial loads, in one pass over the factor
+    /// ([`BandCholesky::solve_many`]): each as [`Self::solve`] gives it, bit for bit.
+    pub fn solve_many(&self, loads: &[(&AxialLoad, Channel)]) -> Result<Vec<RevolutionDeflection>> {
+        let (count, ndof) = (loads.len(), self.held.len());
+        let mut x = vec![0.0; ndof * count];
+        for (c, &(load, channel)) in loads.iter().enumerate() {
+            let f = self.load_vector(load, channel)?;
+            for (i, (&v, &h)) in f.iter().zip(&self.held).enumerate() {
+                x[i * count + c] = if h { 0.0 } else { v };
+            }
+        }
+        self.factor.solve_many(&mut x, count);
+        Ok((0..count)
+            .map(|c| RevolutionDeflection {
+                n: self.n,
+                meridian: Arc::clone(&self.meridian),
+                dofs: (0..ndof)
+                    .map(|i| if self.held[i] { 0.0 } else { x[i * count + c] })
+                    .collect(),
+            })
+            .collect())
+    }
 }
 
 /// Integrates a piecewise-linear load along the cylinder: each piece is cut at the
