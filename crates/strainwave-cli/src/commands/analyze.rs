@@ -186,6 +186,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
                 "newton_iterations": sol.newton_iterations,
                 "residual": sol.residual,
                 "linearisation_rounds": st.rounds,
+                "contact_set_iterations": st.contact_set_iterations,
                 "linearisation_error_um": st.linearisation_error * 1e6,
             },
             "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
@@ -244,9 +245,10 @@ pub fn run(a: &Args) -> miette::Result<String> {
     );
     outln!(
         out,
-        "solver: {}, {} linearisation rounds (gap error {:.2e} µm), residual {:.1e}",
+        "solver: {}, {} linearisation rounds, {} contact-set iterations (gap error {:.2e} µm), residual {:.1e}",
         sol.method.name(),
         st.rounds,
+        st.contact_set_iterations,
         st.linearisation_error * 1e6,
         sol.residual
     );

@@ -86,6 +86,7 @@ impl LoadedModel {
         // check skipped it (the next reference being the state it checked).
         let mut predicted: Vec<Option<f64>> = Vec::new();
         let mut screened_checks = 0;
+        let mut contact_set_iterations = 0;
         let mut waited = 0;
         for round in 1..=self.max_rounds {
             let (field, rim) = match carried.take() {
@@ -132,6 +133,7 @@ impl LoadedModel {
             // Candidates: current nodes plus every flank whose gap is small.
             if round == 1 || nodes.is_empty() {
                 let fresh = self.flanks_below(&setup, &field, &nodes, CANDIDATE_GAP, &mut screen);
+                join_unloaded(&mut previous, nb + nh + nodes.len(), fresh.len());
                 for node in fresh {
                     nodes.push(node);
                     forces.push(0.0);
@@ -242,6 +244,7 @@ impl LoadedModel {
                 .filter(|p| p.forces.len() == nb + nh + nt)
                 .map(|p| pick_solution(p, nb + nh, &inside));
             let sol = problem.solve_from(&g.options, warm.as_ref())?;
+            contact_set_iterations += sol.iterations;
             // The solution for all nodes: those outside carry nothing and keep their
             // reference gap (the linear one of a node inside).
             let sol_all = {
@@ -319,11 +322,8 @@ impl LoadedModel {
                 lin_prev.push(None);
             }
             predicted = skipped;
-            previous = if joined == 0 {
-                Some(sol_all.clone())
-            } else {
-                None
-            };
+            previous = Some(sol_all.clone());
+            join_unloaded(&mut previous, nb + nh + nt, joined);
             last_error = err;
             if converged {
                 let ball_angles = g.ball_angles(cage);
@@ -366,6 +366,7 @@ impl LoadedModel {
                     linear: lin,
                     solution: sol_all,
                     rounds: round,
+                    contact_set_iterations,
                     screened_checks,
                     waited,
                     linearisation_error: err,
@@ -401,6 +402,21 @@ fn pick_solution(p: &Solution, head: usize, nodes: &[usize]) -> Solution {
         gaps: pick_nodes(&p.gaps, head, nodes),
         ..p.clone()
     }
+}
+
+/// The complementarity warm start for `len` entries, extended by `joined` nodes that
+/// join unloaded (a warm start that does not fit is dropped). The next solve starts
+/// from the active set of the loaded nodes; a joining node enters it there if it
+/// overlaps (its gap entry, which the solve does not read, is zero).
+fn join_unloaded(previous: &mut Option<Solution>, len: usize, joined: usize) {
+    *previous = previous
+        .take()
+        .filter(|p| p.forces.len() == len)
+        .map(|mut p| {
+            p.forces.resize(len + joined, 0.0);
+            p.gaps.resize(len + joined, 0.0);
+            p
+        });
 }
 
 /// The reference forces and the complementarity warm start, both for `head` entries and

@@ -78,6 +78,9 @@ pub struct LoadedState {
     pub(crate) linear: Vec<Linear>,
     /// Linearisation rounds.
     pub rounds: usize,
+    /// Outer (contact-set) iterations of the rounds' complementarity solves, in all
+    /// (each round's solve starts from the last round's solution, or the start's).
+    pub contact_set_iterations: usize,
     /// Exact gap checks of far, unloaded nodes that the node screen spared over the
     /// rounds ([`LoadedModel::screen_nodes`](super::LoadedModel::screen_nodes)).
     pub screened_checks: usize,

@@ -681,3 +681,22 @@ fn warm_starts_do_not_accumulate_nodes() {
         state.nodes.len()
     );
 }
+
+/// Each round's complementarity solve starts from the last round's solution, the
+/// flanks that joined after its check entering unloaded, and a warm start's first
+/// round from the start's solution, the fresh candidates likewise: a load step of
+/// paper-1 at X_b = 4.34 from 720 to 800 N·m takes at most three active-set
+/// iterations a round (two in its one round). When a round with joining flanks
+/// restarted from the active set of g₀ < 0, the same step took 13.
+#[test]
+fn a_load_step_keeps_the_active_set_across_rounds() {
+    let model = paper_1_with(&["gears.shift_circular=4.34"]);
+    let before = model.solve(0.0, 720.0, None).unwrap();
+    let step = model.solve(0.0, 800.0, Some(&before)).unwrap();
+    assert!(
+        step.contact_set_iterations <= 3 * step.rounds,
+        "{} active-set iterations in {} rounds",
+        step.contact_set_iterations,
+        step.rounds
+    );
+}
