@@ -83,7 +83,8 @@ pub struct GeneratorModel {
     pub options: Options,
     /// The compliance of [`Self::problem_with_hats`] with its hat–hat block filled and
     /// the ball rows and columns zero: the hats' spacing is fixed, so that block does
-    /// not depend on the cage or the hat offset. Built at first use.
+    /// not depend on the cage or the hat offset. Built at first use from the
+    /// compliances above, which must not change after it.
     hat_block: std::sync::OnceLock<Mat<f64>>,
 }
 
