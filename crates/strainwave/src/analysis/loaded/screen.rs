@@ -33,7 +33,11 @@ pub(super) fn moved(pose: &ToothPose, (root, turn): &Mark, reach: f64) -> f64 {
 /// flank, which moves by at most as much (MODEL.md §3).
 /// A flank with g₀ − 2δ ≥ limit cannot be below the limit and is not searched again
 /// (the factor 2 covers the rounding of the switch between flank points and tip
-/// corner). Within one solve the rounds change the poses by micrometres at most, and
+/// corner) — for limits up to ten rounding widths: a tooth corner radially clear by
+/// more takes that clearance as its gap (the out-of-mesh shortcut of
+/// [`MeshSetup::contact_gap_search`]), which can be below g₀ − 2δ but not below ten
+/// widths. Records of earlier rounds serve only the overlap scans (limit 0); the
+/// first round's candidate scan (20 µm) runs on a fresh screen. Within one solve the rounds change the poses by micrometres at most, and
 /// all but the flanks near contact are skipped.
 ///
 /// Most of them are skipped before their pose is even evaluated (a Fourier series of

@@ -700,3 +700,41 @@ fn a_load_step_keeps_the_active_set_across_rounds() {
         step.rounds
     );
 }
+
+/// What the flank screen needs of the contact gap: a tooth moved by δ changes it by at
+/// most 2δ, or the gap is the out-of-mesh shortcut, the tip corner's radial clearance
+/// of at least ten rounding widths (`contact_gap_search`). So a flank recorded at g₀
+/// and moved by δ has a gap of at least min(g₀ − 2δ, 10 widths): the screen is sound
+/// for limits up to ten widths (the overlap scan after each check), not above (a
+/// carried screen's 20 µm candidate scan, tried in the sixth stop, missed flanks).
+/// Tooth 31's opposite flank (paper-1 at X_b = 4.2, ψ = 0.9°, 800 N·m, face hat 6)
+/// sits on the switch: 11.9 µm radially clear, and 0.98 mm by the flank search 3 µm
+/// further out.
+#[test]
+fn the_contact_gap_moves_with_the_tooth_or_is_the_radial_clearance() {
+    use crate::mesh::gap::CONTACT_SMOOTHING;
+    let model = paper_1_with(&["gears.shift_circular=4.2", "numerics.harmonics=64"]);
+    let [_, b] = cold_then_step(&model);
+    let field = model.deformation(&b);
+    let setup = model.setup(b.psi, b.rim_windup);
+    let (center, from_major) = setup.tooth_angles(31);
+    let d0 = field.at(from_major, model.face_nodes[6]);
+    let gap = |dw: f64| {
+        let d = crate::mesh::field::MidSurface { w: d0.w + dw, ..d0 };
+        let pose = ToothPose::new(center, model.geometry.mid_radius, &d);
+        model.gap_of(&setup, &pose, Flank::Opposite)
+    };
+    let floor = 10.0 * CONTACT_SMOOTHING;
+    let (mut jumps, step) = (0, 1e-6);
+    for k in -6..6 {
+        let (g0, g1) = (gap(k as f64 * step), gap((k + 1) as f64 * step));
+        if (g1 - g0).abs() > 2.0 * step + 1e-12 {
+            jumps += 1;
+            assert!(
+                g0.min(g1) >= floor - 1e-12,
+                "at {k} µm the gap went from {g0:e} to {g1:e} m, below {floor:e} m"
+            );
+        }
+    }
+    assert_eq!(jumps, 1, "the pose is on the switch");
+}
