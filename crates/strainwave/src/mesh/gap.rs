@@ -407,6 +407,13 @@ impl<'a> GapSearch<'a> {
         self.value
     }
 
+    /// The flexspline tip corner's radial clearance g_r at the searched pose, m: where
+    /// it is ten rounding widths or more, the gap is this clearance without a flank
+    /// search (out of mesh).
+    pub fn radial_clearance(&self) -> f64 {
+        self.radial
+    }
+
     /// The [`GapProbe`] at the searched pose: the search's branches frozen, with the
     /// minimiser r* of branch (a) refined beyond the search's tolerance by a second
     /// minimiser's run inside the first one's last bracket, to [`POLISH_XTOL`]. (Where

@@ -88,9 +88,17 @@ const GW: [f64; 3] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
 
 impl LoadedModel {
     /// The contact gap at one section ([`MeshSetup::contact_gap_smoothed`] with this
-    /// model's rounding width).
-    pub(super) fn gap_of(&self, setup: &MeshSetup, pose: &ToothPose, flank: Flank) -> f64 {
-        setup.contact_gap_smoothed(pose, flank, self.contact_smoothing)
+    /// model's rounding width) and the tip corner's radial clearance
+    /// ([`crate::mesh::gap::GapSearch::radial_clearance`]), for the flank screen's
+    /// records.
+    pub(super) fn screened_gap(
+        &self,
+        setup: &MeshSetup,
+        pose: &ToothPose,
+        flank: Flank,
+    ) -> (f64, f64) {
+        let search = setup.contact_gap_search(pose, flank, self.contact_smoothing);
+        (search.value(), search.radial_clearance())
     }
 
     /// The contact gap search of tooth section (tooth, flank, z) in `field`
@@ -202,8 +210,8 @@ impl LoadedModel {
                     if self.screen_flanks && screen.clear_of(slot, &pose, limit) {
                         continue;
                     }
-                    let gap = self.gap_of(setup, &pose, flank);
-                    screen.record(slot, &pose, gap);
+                    let (gap, radial) = self.screened_gap(setup, &pose, flank);
+                    screen.record(slot, &pose, gap, radial);
                     if gap < limit {
                         out.push(node);
                     }

@@ -36,9 +36,12 @@ pub(super) fn moved(pose: &ToothPose, (root, turn): &Mark, reach: f64) -> f64 {
 /// corner) — for limits up to ten rounding widths: a tooth corner radially clear by
 /// more takes that clearance as its gap (the out-of-mesh shortcut of
 /// [`MeshSetup::contact_gap_search`]), which can be below g₀ − 2δ but not below ten
-/// widths. Records of earlier rounds serve only the overlap scans (limit 0); the
-/// first round's candidate scan (20 µm) runs on a fresh screen. Within one solve the rounds change the poses by micrometres at most, and
-/// all but the flanks near contact are skipped.
+/// widths. Above ten widths a record clears a limit if it is that shortcut itself,
+/// by g₀ − δ (the corner is then still radially clear by more than the limit, and the
+/// gap is its clearance), or if its corner's clearance g_r was so far below ten widths
+/// that it cannot have reached them, g_r + δ < 10 widths, by g₀ − 2δ. Within one
+/// solve the rounds change the poses by micrometres at most, and all but the flanks
+/// near contact are skipped.
 ///
 /// Most of them are skipped before their pose is even evaluated (a Fourier series of
 /// the field each): [`FlankScreen::surely_clear`] bounds δ by the field's drift at the
@@ -46,6 +49,13 @@ pub(super) fn moved(pose: &ToothPose, (root, turn): &Mark, reach: f64) -> f64 {
 /// centre line, and skips where that bound already clears the flank. The bound is
 /// above δ, so it skips only flanks that [`FlankScreen::clear_of`] would skip: the
 /// same flanks are searched, bit for bit.
+///
+/// A solve's screen goes with its state ([`super::LoadedState`]), and a warm solve at
+/// the same generator and cage angles (a load step) starts from it: across load steps
+/// the teeth move by no more than the drift bounds either (tested at 400, 800 and
+/// 1200 N·m), so the first round's candidate scan (20 µm) need not search the teeth
+/// far out of mesh again.
+#[derive(Debug, Clone)]
 pub(super) struct FlankScreen {
     /// Per slot (tooth · 2 + flank) · face hats + hat: g₀, the pose, and the drift of
     /// the hat's station and the tooth's centre-line angle then.
@@ -57,12 +67,17 @@ pub(super) struct FlankScreen {
     stations: Vec<f64>,
     /// The field's drift at each station since the solve's first field.
     drift: Option<Drift>,
+    /// Ten rounding widths: the radial clearance from which the contact gap is the
+    /// out-of-mesh shortcut (0 for the exact gap, which has none), m.
+    floor: f64,
 }
 
 /// A flank's record in [`FlankScreen`].
-#[derive(Clone, Copy)]
+#[derive(Debug, Clone, Copy)]
 struct Record {
     gap: f64,
+    /// The tip corner's radial clearance g_r then, m.
+    radial: f64,
     mark: Mark,
     center_angle: f64,
     drift: [f64; 3],
@@ -76,6 +91,7 @@ struct Record {
 /// Lipschitz bound Σₙ n (|cₙ| + |sₙ|) times |Δc| (MODEL.md §3, the field as harmonic
 /// sums: w = Σ W cos nφ + W′ sin nφ, v = Σ V sin nφ − V′ cos nφ, γ = (v − ∂w/∂φ)/R).
 /// The drifts add up from field to field (the triangle inequality).
+#[derive(Debug, Clone)]
 struct Drift {
     /// Tooth 0's centre-line angle in the last field, rad.
     center_angle: f64,
@@ -132,13 +148,35 @@ fn change(a: &[[f64; 6]], b: &[[f64; 6]]) -> Vec<[f64; 6]> {
 }
 
 impl FlankScreen {
-    pub(super) fn new(geometry: &DriveGeometry, stations: &[f64]) -> Self {
+    /// An empty screen for the face stations `stations` and the contact gap's rounding
+    /// width `width` (m).
+    pub(super) fn new(geometry: &DriveGeometry, stations: &[f64], width: f64) -> Self {
         FlankScreen {
             last: Vec::new(),
             reach: reach(geometry),
             radius: geometry.mid_radius,
             stations: stations.to_vec(),
             drift: None,
+            floor: 10.0 * width,
+        }
+    }
+
+    /// Whether `rec` surely clears `limit` after its tooth moved by at most `moved`
+    /// (see [`FlankScreen`]): g₀ − 2δ ≥ limit up to ten rounding widths (and always for
+    /// the exact gap, which has no shortcut); above them g₀ − δ ≥ limit for the
+    /// out-of-mesh shortcut, g₀ − 2δ ≥ limit for a corner that stayed below ten widths
+    /// of clearance, and g₀ ≥ limit at the same pose.
+    fn clears(&self, rec: &Record, moved: f64, limit: f64) -> bool {
+        if !rec.gap.is_finite() {
+            false
+        } else if limit <= self.floor || self.floor == 0.0 {
+            rec.gap - 2.0 * moved >= limit
+        } else if moved == 0.0 {
+            rec.gap >= limit
+        } else if rec.radial >= self.floor {
+            rec.gap - moved >= limit
+        } else {
+            rec.radial + moved < self.floor && rec.gap - 2.0 * moved >= limit
         }
     }
 
@@ -187,10 +225,12 @@ impl FlankScreen {
     /// its pose: where this holds, so does [`Self::clear_of`] at the pose (see
     /// [`FlankScreen`]). The field must have been [`Self::follow`]ed.
     pub(super) fn surely_clear(&self, slot: usize, center_angle: f64, limit: f64) -> bool {
-        match self.movement_bound(slot, center_angle) {
-            Some((gap, bound)) => gap.is_finite() && gap - 2.0 * bound >= limit,
-            None => false,
-        }
+        let (Some(Some(rec)), Some((_, bound))) =
+            (self.last.get(slot), self.movement_bound(slot, center_angle))
+        else {
+            return false;
+        };
+        self.clears(rec, bound, limit)
     }
 
     /// The recorded gap of the flank in `slot` and a bound, above [`moved`], of how far
@@ -218,12 +258,14 @@ impl FlankScreen {
         let Some(Some(rec)) = self.last.get(slot) else {
             return false;
         };
-        rec.gap.is_finite() && rec.gap - 2.0 * moved(pose, &rec.mark, self.reach) >= limit
+        self.clears(rec, moved(pose, &rec.mark, self.reach), limit)
     }
 
     /// Records the flank in `slot` searched at `pose` (in the field last
-    /// [`Self::follow`]ed, if any: a record without one is never cleared by the drift).
-    pub(super) fn record(&mut self, slot: usize, pose: &ToothPose, gap: f64) {
+    /// [`Self::follow`]ed, if any: a record without one is never cleared by the drift),
+    /// with its tip corner's radial clearance `radial`
+    /// ([`crate::mesh::gap::GapSearch::radial_clearance`]).
+    pub(super) fn record(&mut self, slot: usize, pose: &ToothPose, gap: f64, radial: f64) {
         if self.last.len() <= slot {
             self.last.resize(slot + 1, None);
         }
@@ -234,6 +276,7 @@ impl FlankScreen {
         };
         self.last[slot] = Some(Record {
             gap,
+            radial,
             mark: mark(pose),
             center_angle: pose.center_angle,
             drift,

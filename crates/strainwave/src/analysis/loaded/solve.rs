@@ -80,7 +80,20 @@ impl LoadedModel {
         let mut pad = CompliancePad::default();
         // The field checked after a solve, when the next round starts from that state.
         let mut carried: Option<(Cached, f64)> = None;
-        let mut screen = FlankScreen::new(&self.geometry, &self.face_nodes);
+        // A load step at the same generator and cage angles takes the start's flank
+        // screen: the mesh is in the same frame, and the teeth have moved by what the
+        // drift bounds ([`FlankScreen`]).
+        let mut screen = match start {
+            Some(s)
+                if s.psi.to_bits() == psi.to_bits() && s.cage_angle.to_bits() == cage.to_bits() =>
+            {
+                s.flank_screen.as_deref().cloned()
+            }
+            _ => None,
+        }
+        .unwrap_or_else(|| {
+            FlankScreen::new(&self.geometry, &self.face_nodes, self.contact_smoothing)
+        });
         let mut node_screen = NodeScreen::new(&self.geometry);
         // Per node, the linear gap that stands in for the exact one where the last
         // check skipped it (the next reference being the state it checked).
@@ -118,8 +131,8 @@ impl LoadedModel {
                             return true;
                         }
                         let pose = setup.pose(node.tooth, self.face_nodes[node.hat], &field).0;
-                        let gap = self.gap_of(&setup, &pose, node.flank);
-                        screen.record(self.slot(node), &pose, gap);
+                        let (gap, radial) = self.screened_gap(&setup, &pose, node.flank);
+                        screen.record(self.slot(node), &pose, gap, radial);
                         gap < CANDIDATE_GAP
                     })
                     .collect();
@@ -365,6 +378,7 @@ impl LoadedModel {
                     traction_torque,
                     linear: lin,
                     solution: sol_all,
+                    flank_screen: Some(std::sync::Arc::new(screen)),
                     rounds: round,
                     contact_set_iterations,
                     screened_checks,

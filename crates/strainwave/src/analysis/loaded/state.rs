@@ -76,6 +76,9 @@ pub struct LoadedState {
     pub solution: Solution,
     /// Linearisation of each node (force directions), for warm starts.
     pub(crate) linear: Vec<Linear>,
+    /// The flank screen after the last check, for a warm solve at the same generator
+    /// and cage angles ([`FlankScreen`](super::screen::FlankScreen)).
+    pub(super) flank_screen: Option<std::sync::Arc<super::screen::FlankScreen>>,
     /// Linearisation rounds.
     pub rounds: usize,
     /// Outer (contact-set) iterations of the rounds' complementarity solves, in all

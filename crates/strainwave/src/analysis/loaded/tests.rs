@@ -286,16 +286,19 @@ fn frozen_gap_probe_gives_the_searched_gradient() {
 }
 
 /// The flank screen only skips searches whose answer it knows: with and without it
-/// a cold solve and a warm step to the next angle give the same states, bit for bit
-/// (paper-1 at X_b = 4.34, reduced harmonics; and a quarter of the interference,
-/// where more flanks come and go between rounds).
+/// a cold solve, a warm step to the next angle and a load step there (800 → 1000 N·m,
+/// which starts from the step's screen) give the same states, bit for bit (paper-1 at
+/// X_b = 4.34, reduced harmonics; and a quarter of the interference, where more flanks
+/// come and go between rounds, and where a carried screen that cleared the candidate
+/// scan's 20 µm by g₀ − 2δ as the overlap scan does missed two flanks).
 #[test]
 fn the_flank_screen_changes_nothing() {
     for shift in ["gears.shift_circular=4.34", "gears.shift_circular=4.2"] {
         let mut model = paper_1_with(&[shift, "numerics.harmonics=64"]);
         let run = |model: &LoadedModel| {
-            cold_then_step(model)
-                .map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.rounds))
+            let [a, b] = cold_then_step(model);
+            let c = model.solve(b.psi, 1000.0, Some(&b)).unwrap();
+            [a, b, c].map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.rounds))
         };
         let screened = run(&model);
         model.screen_flanks = false;
@@ -330,7 +333,7 @@ fn the_flank_screens_drift_bounds_the_teeths_movement() {
             (Cached::new(f), rim)
         })
         .collect();
-    let mut screen = FlankScreen::new(&model.geometry, &model.face_nodes);
+    let mut screen = FlankScreen::new(&model.geometry, &model.face_nodes, model.contact_smoothing);
     let z = model.geometry.flexspline.z as usize;
     let nz = model.face_nodes.len();
     let slot = |k: usize, f: usize, m: usize| (k * 2 + f) * nz + m;
@@ -342,7 +345,7 @@ fn the_flank_screens_drift_bounds_the_teeths_movement() {
         for f in 0..2 {
             for (m, &at) in model.face_nodes.iter().enumerate() {
                 let pose = setup.pose(k, at, first).0;
-                screen.record(slot(k, f, m), &pose, 1.0);
+                screen.record(slot(k, f, m), &pose, 1.0, f64::NEG_INFINITY);
                 marks.push((slot(k, f, m), mark(&pose)));
             }
         }
@@ -722,7 +725,7 @@ fn the_contact_gap_moves_with_the_tooth_or_is_the_radial_clearance() {
     let gap = |dw: f64| {
         let d = crate::mesh::field::MidSurface { w: d0.w + dw, ..d0 };
         let pose = ToothPose::new(center, model.geometry.mid_radius, &d);
-        model.gap_of(&setup, &pose, Flank::Opposite)
+        model.screened_gap(&setup, &pose, Flank::Opposite).0
     };
     let floor = 10.0 * CONTACT_SMOOTHING;
     let (mut jumps, step) = (0, 1e-6);
