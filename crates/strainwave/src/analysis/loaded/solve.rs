@@ -335,8 +335,6 @@ impl LoadedModel {
                 lin_prev.push(None);
             }
             predicted = skipped;
-            previous = Some(sol_all.clone());
-            join_unloaded(&mut previous, nb + nh + nt, joined);
             last_error = err;
             if converged {
                 let ball_angles = g.ball_angles(cage);
@@ -386,10 +384,13 @@ impl LoadedModel {
                     linearisation_error: err,
                 });
             }
-            // The problem's compliance, whose storage the next round reuses, and the
-            // state just checked, which is the next round's reference.
+            // The problem's compliance, whose storage the next round reuses, the state
+            // just checked, which is the next round's reference, and its solution, the
+            // next contact solve's start (with the joining flanks unloaded).
             assembled = Some(problem.compliance);
             carried = Some((field, rim));
+            previous = Some(sol_all);
+            join_unloaded(&mut previous, nb + nh + nt, joined);
         }
         Err(Error::LinearisationNoConvergence {
             rounds: self.max_rounds,
