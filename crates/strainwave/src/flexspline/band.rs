@@ -120,7 +120,7 @@ pub struct BandCholesky {
 impl BandCholesky {
     /// Solves A X = B in place for `count` right-hand sides stored by rows (entry i of
     /// right-hand side c at `x[i count + c]`): one pass over the factor for all of
-    /// them, each solved with the same operations as [`Self::solve`] (bit for bit).
+    /// them, each solved with the same operations whatever their number (bit for bit).
     pub fn solve_many(&self, x: &mut [f64], count: usize) {
         let w = self.band + 1;
         let n = self.l.len() / w;
@@ -157,28 +157,9 @@ impl BandCholesky {
         }
     }
 
-    /// Solves A x = b in place.
+    /// Solves A x = b in place ([`Self::solve_many`] with one right-hand side).
     pub fn solve(&self, x: &mut [f64]) {
-        let w = self.band + 1;
-        let n = self.l.len() / w;
-        assert_eq!(x.len(), n, "right-hand side of the wrong length");
-        for i in 0..n {
-            let row = &self.l[i * w..(i + 1) * w];
-            let k = self.band.min(i);
-            let mut s = x[i];
-            for (a, xv) in row[1..=k].iter().zip(x[i - k..i].iter().rev()) {
-                s -= a * xv;
-            }
-            x[i] = s / row[0];
-        }
-        for i in (0..n).rev() {
-            let k = self.band.min(n - 1 - i);
-            let mut s = x[i];
-            for (d, xv) in x[i + 1..=i + k].iter().enumerate() {
-                s -= self.l[(i + 1 + d) * w + d + 1] * xv;
-            }
-            x[i] = s / self.l[i * w];
-        }
+        self.solve_many(x, 1);
     }
 }
 

@@ -328,22 +328,8 @@ impl RevolutionHarmonic {
     /// The deflection under a load vector (entries at held DOFs are reactions and are
     /// ignored).
     pub fn solve_vector(&self, f: &[f64]) -> RevolutionDeflection {
-        let mut x: Vec<f64> = f
-            .iter()
-            .zip(&self.held)
-            .map(|(&v, &h)| if h { 0.0 } else { v })
-            .collect();
-        self.factor.solve(&mut x);
-        for (v, &h) in x.iter_mut().zip(&self.held) {
-            if h {
-                *v = 0.0;
-            }
-        }
-        RevolutionDeflection {
-            n: self.n,
-            meridian: Arc::clone(&self.meridian),
-            dofs: x,
-        }
+        let mut one = self.solve_vectors(std::slice::from_ref(&f));
+        one.pop().expect("one load vector, one deflection")
     }
 
     /// The deflection under an axial load on `channel`.
@@ -354,16 +340,26 @@ impl RevolutionHarmonic {
     /// The deflections under several axial loads, in one pass over the factor
     /// ([`BandCholesky::solve_many`]): each as [`Self::solve`] gives it, bit for bit.
     pub fn solve_many(&self, loads: &[(&AxialLoad, Channel)]) -> Result<Vec<RevolutionDeflection>> {
-        let (count, ndof) = (loads.len(), self.held.len());
+        let vectors = loads
+            .iter()
+            .map(|&(load, channel)| self.load_vector(load, channel))
+            .collect::<Result<Vec<_>>>()?;
+        let vectors: Vec<&[f64]> = vectors.iter().map(Vec::as_slice).collect();
+        Ok(self.solve_vectors(&vectors))
+    }
+
+    /// The deflections under load vectors, solved together: the held DOFs' entries
+    /// (reactions) ignored on the way in and zero on the way out.
+    fn solve_vectors(&self, vectors: &[&[f64]]) -> Vec<RevolutionDeflection> {
+        let (count, ndof) = (vectors.len(), self.held.len());
         let mut x = vec![0.0; ndof * count];
-        for (c, &(load, channel)) in loads.iter().enumerate() {
-            let f = self.load_vector(load, channel)?;
+        for (c, f) in vectors.iter().enumerate() {
             for (i, (&v, &h)) in f.iter().zip(&self.held).enumerate() {
                 x[i * count + c] = if h { 0.0 } else { v };
             }
         }
         self.factor.solve_many(&mut x, count);
-        Ok((0..count)
+        (0..count)
             .map(|c| RevolutionDeflection {
                 n: self.n,
                 meridian: Arc::clone(&self.meridian),
@@ -371,7 +367,7 @@ impl RevolutionHarmonic {
                     .map(|i| if self.held[i] { 0.0 } else { x[i * count + c] })
                     .collect(),
             })
-            .collect())
+            .collect()
     }
 }
 
