@@ -187,6 +187,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
                 "residual": sol.residual,
                 "linearisation_rounds": st.rounds,
                 "contact_set_iterations": st.contact_set_iterations,
+                "halved_rounds": st.halved_rounds,
                 "linearisation_error_um": st.linearisation_error * 1e6,
             },
             "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
@@ -245,9 +246,10 @@ pub fn run(a: &Args) -> miette::Result<String> {
     );
     outln!(
         out,
-        "solver: {}, {} linearisation rounds, {} contact-set iterations (gap error {:.2e} µm), residual {:.1e}",
+        "solver: {}, {} linearisation rounds ({} on half the nodes by the half turn), {} contact-set iterations (gap error {:.2e} µm), residual {:.1e}",
         sol.method.name(),
         st.rounds,
+        st.halved_rounds,
         st.contact_set_iterations,
         st.linearisation_error * 1e6,
         sol.residual

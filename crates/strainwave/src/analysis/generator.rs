@@ -40,6 +40,7 @@ use std::f64::consts::{PI, TAU};
 use faer::Mat;
 
 use super::complementarity::{Law, Method, Options, Problem, Solution};
+use super::half_turn::solve_halved_from;
 use crate::cam::CamProfile;
 use crate::contact::hertz::{BallContacts, Elastic};
 use crate::drive::{Drive, Solver};
@@ -81,6 +82,10 @@ pub struct GeneratorModel {
     pub w0: f64,
     /// Solver settings.
     pub options: Options,
+    /// Whether contact problems that a half turn maps onto themselves are solved on
+    /// half their nodes ([`crate::analysis::half_turn`]); off only to check that the
+    /// halving changes nothing.
+    pub half_turn: bool,
     /// The compliance of [`Self::problem_with_hats`] with its hat–hat block filled and
     /// the ball rows and columns zero: the hats' spacing is fixed, so that block does
     /// not depend on the cage or the hat offset. Built at first use from the
@@ -222,6 +227,7 @@ impl GeneratorModel {
             rows,
             w0: drive.w0_m(),
             options,
+            half_turn: true,
             hat_block: std::sync::OnceLock::new(),
         })
     }
@@ -238,6 +244,20 @@ impl GeneratorModel {
     /// Bore nodes: hats around the circumference times rows across the width.
     pub fn hat_nodes(&self) -> usize {
         self.hats * self.rows
+    }
+
+    /// The half turn's partners of the balls and bore nodes of [`Self::problem`]
+    /// (ball j ↔ j + N/2, bore node k L + l ↔ ((k + H/2) mod H) L + l), where both
+    /// counts are even; see [`crate::analysis::half_turn`]. Whether a problem has the
+    /// symmetry (a cam of period π) is checked on its numbers.
+    pub fn half_turn_partners(&self) -> Option<Vec<usize>> {
+        let (nb, nk, rows) = (self.balls, self.hats, self.rows);
+        if !self.half_turn || nb % 2 != 0 || nk % 2 != 0 {
+            return None;
+        }
+        let balls = (0..nb).map(|j| (j + nb / 2) % nb);
+        let hats = (0..nk * rows).map(|h| nb + ((h / rows + nk / 2) % nk) * rows + h % rows);
+        Some(balls.chain(hats).collect())
     }
 
     /// The lever ζ_l of each bore row about the ball plane, m.
@@ -579,9 +599,15 @@ impl GeneratorModel {
         let th = self.ball_angles(cage);
         // The compliance does not depend on the cam amplitude: build it once.
         let mut problem = self.problem(amplitude, cage);
+        let partners = self.half_turn_partners();
         for it in 1..=40 {
             self.set_cam(&mut problem.gap0, amplitude, &th);
-            let solution = problem.solve_from(&self.options, previous.as_ref())?;
+            let (solution, _) = solve_halved_from(
+                &problem,
+                partners.as_deref(),
+                &self.options,
+                previous.as_ref(),
+            )?;
             let hats = &solution.forces[nb..];
             let max = self.plane_max(hats);
             if !(max.is_finite() && max > 0.0) {

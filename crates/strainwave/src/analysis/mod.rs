@@ -2,6 +2,7 @@
 
 pub mod complementarity;
 pub mod generator;
+pub mod half_turn;
 pub mod loaded;
 pub mod summary;
 pub mod unloaded;

@@ -65,6 +65,12 @@ impl<'a> Cached<'a> {
         g
     }
 
+    /// z/2 where the field has the half turn's period π: tooth k + z/2's gaps and
+    /// their linearisations are tooth k's ([`LoadedField::half`]).
+    pub(super) fn half(&self) -> Option<usize> {
+        self.inner.half()
+    }
+
     /// The per-harmonic amplitude sums of the field at face station z (see
     /// [`LoadedField::sums`]).
     pub(super) fn station_sums(&self, z: f64) -> StationSums {
@@ -131,6 +137,10 @@ pub struct LoadedField<'a> {
     /// z): a field is evaluated at a few stations (the face nodes and their hat
     /// quadrature) but at hundreds of angles, and the sums do not depend on the angle.
     stations: RefCell<Vec<(u64, StationSums)>>,
+    /// z/2 where the loads are carried onto themselves by the half turn (the field has
+    /// period π, and tooth k + z/2's gaps are tooth k's; see
+    /// [`LoadedModel::paired_loads`]).
+    half: Option<usize>,
 }
 
 /// The [`LoadedField::combined`] deflections of bore and tooth loads.
@@ -176,6 +186,7 @@ impl<'a> LoadedField<'a> {
         model: &'a LoadedModel,
         bore: FlexsplineField<'a>,
         teeth: Vec<Vec<Vec<(f64, f64)>>>,
+        half: Option<usize>,
     ) -> Self {
         LoadedField {
             combined: combine(model, &bore, &teeth),
@@ -183,7 +194,13 @@ impl<'a> LoadedField<'a> {
             bore,
             teeth,
             stations: RefCell::new(Vec::new()),
+            half,
         }
+    }
+
+    /// z/2 where the field has the half turn's period π (see [`LoadedField::half`]).
+    pub(super) fn half(&self) -> Option<usize> {
+        self.half
     }
 
     /// The per-harmonic amplitude sums at face station z, from the memo or computed.

@@ -117,13 +117,15 @@ impl LoadedModel {
     }
 
     /// Exact contact gap of a node ([`MeshSetup::contact_gap`], hat-weighted over its
-    /// face hat).
+    /// face hat); where the field has the half turn's period, its
+    /// [`Self::canonical`] node's.
     pub(super) fn node_gap<'a>(
         &self,
         setup: &MeshSetup<'a>,
         field: &Cached<'a>,
         node: ToothNode,
     ) -> Option<f64> {
+        let node = self.canonical(field, node);
         let m = node.hat;
         let sum: f64 = hat_quadrature(&self.face_nodes, m)
             .iter()
@@ -175,11 +177,13 @@ impl LoadedModel {
     /// Flanks not yet in `nodes` whose contact gap at a face node is below `limit`.
     /// The flanks that `screen` shows cannot have closed to `limit` since their last
     /// search are not searched again (most without their pose: `field` must be the
-    /// one the screen last followed).
+    /// one the screen last followed). Where the field has the half turn's period
+    /// ([`Cached::half`]) the first half of the teeth is searched, and a flank found
+    /// brings its partner (whose records the screen then does not update).
     pub(super) fn flanks_below(
         &self,
         setup: &MeshSetup,
-        field: &dyn DisplacementField,
+        field: &Cached,
         nodes: &[ToothNode],
         limit: f64,
         screen: &mut FlankScreen,
@@ -190,7 +194,8 @@ impl LoadedModel {
         for &node in nodes {
             taken[self.slot(node)] = true;
         }
-        for k in 0..z {
+        let half = field.half();
+        for k in 0..half.unwrap_or(z) {
             for flank in Flank::BOTH {
                 for (m, &at) in self.face_nodes.iter().enumerate() {
                     let node = ToothNode {
@@ -199,7 +204,9 @@ impl LoadedModel {
                         hat: m,
                     };
                     let slot = self.slot(node);
-                    if taken[slot] {
+                    let partner = half.map(|h| self.turned(node, h));
+                    let free = |n: ToothNode| !taken[self.slot(n)];
+                    if !(free(node) || partner.is_some_and(free)) {
                         continue;
                     }
                     let center = setup.tooth_angles(k).0;
@@ -213,7 +220,7 @@ impl LoadedModel {
                     let (gap, radial) = self.screened_gap(setup, &pose, flank);
                     screen.record(slot, &pose, gap, radial);
                     if gap < limit {
-                        out.push(node);
+                        out.extend(std::iter::once(node).chain(partner).filter(|&n| free(n)));
                     }
                 }
             }
@@ -240,10 +247,13 @@ impl LoadedModel {
         node: ToothNode,
     ) -> Option<Linear> {
         let from_major = setup.tooth_angles(node.tooth).1;
+        // The gap and its gradient are the canonical node's (local to the tooth);
+        // the angle is the node's own.
+        let at = self.canonical(field, node);
         let mut sum = [0.0; 5];
         for (z, k) in hat_quadrature(&self.face_nodes, node.hat) {
-            let point = field.point((node.tooth, node.flank, z), || {
-                self.point_linearisation(setup, field, node, z)
+            let point = field.point((at.tooth, at.flank, z), || {
+                self.point_linearisation(setup, field, at, z)
             });
             for (acc, x) in sum.iter_mut().zip(point) {
                 *acc += k * x;

@@ -553,9 +553,16 @@ impl LoadedModel {
         theta: f64,
     ) -> (LoadedField<'a>, f64) {
         let g = &self.generator;
-        let bore = g
-            .flexspline
-            .field(g.load_coefficients_at(hat_forces, hat_offset));
+        // Loads that the half turn carries onto themselves have no odd harmonics
+        // (their terms at φ and φ + π cancel; computed, they are rounding).
+        let half = self.paired_loads(hat_forces, lin, node_forces, nodes);
+        let mut bore_loads = g.load_coefficients_at(hat_forces, hat_offset);
+        if half.is_some() {
+            for row in bore_loads.iter_mut().skip(1).step_by(2) {
+                row.fill((0.0, 0.0));
+            }
+        }
+        let bore = g.flexspline.field(bore_loads);
         let harmonics = g.harmonics();
         let nz = self.face_nodes.len();
         let r = self.geometry.mid_radius;
@@ -570,6 +577,9 @@ impl LoadedModel {
             torque_teeth += f * l.windup;
             let mut trig = HarmonicTrig::new(l.angle);
             for (k, rows) in teeth.iter_mut().enumerate() {
+                if half.is_some() && k % 2 == 1 {
+                    continue;
+                }
                 let q = harmonic_loads_with(k, r, trig.at(k), l.grad, ch);
                 let kk = kappa(k, r);
                 for (row, (qc, qs)) in rows.iter_mut().zip(q) {
@@ -579,7 +589,7 @@ impl LoadedModel {
             }
         }
         let rim = theta + self.torsion * torque_teeth;
-        (LoadedField::new(self, bore, teeth), rim)
+        (LoadedField::new(self, bore, teeth, half), rim)
     }
 
     /// The two starts of a solve at ψ (rad) under `torque` (N·m): cold, and warm from
@@ -699,6 +709,7 @@ impl LoadedModel {
 mod compliance;
 mod field;
 mod gaps;
+mod half_turn;
 mod influence;
 mod linear;
 mod screen;

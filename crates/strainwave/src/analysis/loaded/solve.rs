@@ -4,6 +4,8 @@
 //! the gradients of the state they act in.
 
 use super::*;
+use crate::analysis::half_turn::solve_halved_from;
+use rustc_hash::FxHashMap as HashMap;
 
 impl LoadedModel {
     /// Solves the loaded drive at generator angle `psi` (rad) under output torque
@@ -67,7 +69,8 @@ impl LoadedModel {
                 previous = Some(sol);
             }
             None => {
-                let sol = base.solve(&g.options)?;
+                let partners = g.half_turn_partners();
+                let (sol, _) = solve_halved_from(&base, partners.as_deref(), &g.options, None)?;
                 forces = sol.forces.clone();
                 nodes = Vec::new();
                 lin_prev = Vec::new();
@@ -100,6 +103,7 @@ impl LoadedModel {
         let mut predicted: Vec<Option<f64>> = Vec::new();
         let mut screened_checks = 0;
         let mut contact_set_iterations = 0;
+        let mut halved_rounds = 0;
         let mut waited = 0;
         for round in 1..=self.max_rounds {
             let (field, rim) = match carried.take() {
@@ -124,15 +128,20 @@ impl LoadedModel {
                 // leaves. (Kept, they accumulated along a chain of positions — on
                 // paper-2 from 612 nodes to 995, 546 of them clear by more than
                 // FAR_GAP — and only cost.)
+                let mut searched: HashMap<usize, f64> = HashMap::default();
                 let keep: Vec<usize> = (0..nodes.len())
                     .filter(|&i| {
-                        let node = nodes[i];
                         if forces[nb + nh + i] > 0.0 {
                             return true;
                         }
-                        let pose = setup.pose(node.tooth, self.face_nodes[node.hat], &field).0;
-                        let (gap, radial) = self.screened_gap(&setup, &pose, node.flank);
-                        screen.record(self.slot(node), &pose, gap, radial);
+                        let node = self.canonical(&field, nodes[i]);
+                        let slot = self.slot(node);
+                        let gap = *searched.entry(slot).or_insert_with(|| {
+                            let pose = setup.pose(node.tooth, self.face_nodes[node.hat], &field).0;
+                            let (gap, radial) = self.screened_gap(&setup, &pose, node.flank);
+                            screen.record(slot, &pose, gap, radial);
+                            gap
+                        });
                         gap < CANDIDATE_GAP
                     })
                     .collect();
@@ -256,7 +265,10 @@ impl LoadedModel {
                 .as_ref()
                 .filter(|p| p.forces.len() == nb + nh + nt)
                 .map(|p| pick_solution(p, nb + nh, &inside));
-            let sol = problem.solve_from(&g.options, warm.as_ref())?;
+            let partners = self.problem_partners(&nodes_in);
+            let (sol, halved) =
+                solve_halved_from(&problem, partners.as_deref(), &g.options, warm.as_ref())?;
+            halved_rounds += usize::from(halved);
             contact_set_iterations += sol.iterations;
             // The solution for all nodes: those outside carry nothing and keep their
             // reference gap (the linear one of a node inside).
@@ -288,6 +300,10 @@ impl LoadedModel {
             screen.follow(&field, &setup);
             let mut err: f64 = 0.0;
             let mut skipped: Vec<Option<f64>> = vec![None; nodes.len()];
+            // Per canonical slot, the check of an unloaded node: `None` if the screen
+            // spared it, else its exact gap (a node and its half-turn partner take the
+            // same decision).
+            let mut checked: HashMap<usize, Option<f64>> = HashMap::default();
             for (a, &node) in nodes.iter().enumerate() {
                 let exact = || self.node_gap(&setup, &field, node).unwrap_or(f64::INFINITY);
                 if forces[nb + nh + a] > 0.0 {
@@ -300,15 +316,22 @@ impl LoadedModel {
                 // FAR_GAP, in which case it cannot be in overlap and its linear gap
                 // stands in for the exact one.
                 let exact = if self.screen_nodes {
-                    let poses = self.station_poses(&setup, &field, node);
-                    let slot = self.slot(node);
-                    if node_screen.clear_of(slot, &poses, FAR_GAP) {
+                    let canon = self.canonical(&field, node);
+                    let slot = self.slot(canon);
+                    let check = *checked.entry(slot).or_insert_with(|| {
+                        let poses = self.station_poses(&setup, &field, canon);
+                        if node_screen.clear_of(slot, &poses, FAR_GAP) {
+                            return None;
+                        }
+                        let exact = exact();
+                        node_screen.record(slot, &poses, exact);
+                        Some(exact)
+                    });
+                    let Some(exact) = check else {
                         skipped[a] = Some(sol_all.gaps[nb + nh + a]);
                         screened_checks += 1;
                         continue;
-                    }
-                    let exact = exact();
-                    node_screen.record(slot, &poses, exact);
+                    };
                     exact
                 } else {
                     exact()
@@ -379,6 +402,7 @@ impl LoadedModel {
                     flank_screen: Some(std::sync::Arc::new(screen)),
                     rounds: round,
                     contact_set_iterations,
+                    halved_rounds,
                     screened_checks,
                     waited,
                     linearisation_error: err,

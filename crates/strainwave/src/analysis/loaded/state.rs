@@ -84,6 +84,9 @@ pub struct LoadedState {
     /// Outer (contact-set) iterations of the rounds' complementarity solves, in all
     /// (each round's solve starts from the last round's solution, or the start's).
     pub contact_set_iterations: usize,
+    /// Rounds whose contact problem a half turn maps onto itself, solved on half the
+    /// nodes ([`crate::analysis::half_turn`]).
+    pub halved_rounds: usize,
     /// Exact gap checks of far, unloaded nodes that the node screen spared over the
     /// rounds ([`LoadedModel::screen_nodes`](super::LoadedModel::screen_nodes)).
     pub screened_checks: usize,

@@ -741,3 +741,63 @@ fn the_contact_gap_moves_with_the_tooth_or_is_the_radial_clearance() {
     }
     assert_eq!(jumps, 1, "the pose is on the switch");
 }
+
+/// The half turn ([`crate::analysis::half_turn`]): paper-1 (156 and 158 teeth, 24
+/// balls, 32 bore hats) is carried onto itself by a turn of π, and every round of a
+/// cold solve and a warm step is solved on half its nodes, with tooth k + 78's gaps
+/// taken from tooth k's and the field's odd harmonics left out. The full solve is
+/// symmetric only to its rounding (the partner teeth's flank searches end on minima
+/// 10⁻¹³ m apart, which the gradients' differences enlarge), so the two solves meet
+/// problems that differ at that level, and their states agree to the solve's own
+/// tolerances, as the screens' tests bound them: the same node sets and rounds, every
+/// force within a tenth of what 1 nm of gap is at the softest node (3·10⁻³ N; the
+/// largest difference is 1.1·10⁻³ N, 10⁻⁶ of the largest force), windup and cam
+/// torque within 10⁻⁶ (here 2.9·10⁻⁷ at most); paper-1 at the printed X_b, the wedge,
+/// and at 4.34, reduced resolution.
+#[test]
+fn the_half_turn_keeps_the_states() {
+    for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
+        let mut model = paper_1_with(&[shift, "numerics.harmonics=32", "numerics.bore_hats=32"]);
+        let halved = cold_then_step(&model);
+        model.generator.half_turn = false;
+        let full = cold_then_step(&model);
+        for (h, f) in halved.iter().zip(&full) {
+            assert_eq!(h.halved_rounds, h.rounds, "{shift}: every round halved");
+            assert_eq!(f.halved_rounds, 0, "{shift}: none halved when off");
+            assert_eq!(h.rounds, f.rounds, "{shift}");
+            let sorted = |st: &LoadedState| {
+                let mut nodes = st.nodes.clone();
+                nodes.sort_by_key(|n| (n.tooth, n.flank != Flank::BOTH[0], n.hat));
+                nodes
+            };
+            assert_eq!(sorted(h), sorted(f), "{shift}");
+            assert_same_state(h, f, 0.1 * resolved_force(&model), 1e-6, shift);
+        }
+    }
+}
+
+/// A drive that the half turn does not carry onto itself is solved in full, every
+/// round: with 23 balls (no partners), and with a cam of period 2π (a third harmonic
+/// of 2 % beside the second: the partners exist, but the ball gaps differ, and the
+/// numbers' check refuses the half).
+#[test]
+fn a_drive_without_the_half_turn_is_solved_in_full() {
+    for odd in [
+        "bearing.ball_count=23",
+        "cam.fourier=[{n = 2, cos = 1.0, sin = 0.0}, {n = 3, cos = 0.02, sin = 0.0}]",
+    ] {
+        let mut sets = vec![
+            "gears.shift_circular=4.34",
+            "numerics.harmonics=32",
+            "numerics.bore_hats=32",
+            odd,
+        ];
+        if odd.starts_with("cam") {
+            sets.push("cam.shape=fourier");
+        }
+        let model = paper_1_with(&sets);
+        let st = model.solve(0.0, 800.0, None).unwrap();
+        assert_eq!(st.halved_rounds, 0, "{odd}");
+        assert!(st.node_forces.iter().any(|&f| f > 0.0), "{odd}");
+    }
+}

@@ -1,0 +1,307 @@
+//! A contact problem that a half turn maps onto itself, solved on half its nodes.
+//!
+//! A two-wave drive whose flexspline and circular spline have even tooth numbers, with
+//! an even number of balls and of bore hats, is carried onto itself by a turn of π
+//! about its axis: tooth k onto tooth k + z/2, ball j onto ball j + N/2, bore hat h
+//! onto hat h + H/2, the cam (of period π) onto itself. Its discrete contact problem
+//! ([`Problem`], MODEL.md §5) then has a permutation P of the nodes with P g₀ = g₀,
+//! P C Pᵀ = C and equal laws at partners, and each free unknown's coupling column is
+//! either even (the windup: B P = B) or odd (the ring's translation and tilt, the
+//! n = 1 modes: P B = −B, with no load on them). The problem is the optimality system
+//! of a strictly convex energy, so its solution is unique and carries the symmetry:
+//! f_P(i) = f_i, the odd free unknowns zero. Putting f_P(i) = f_i leaves, for the
+//! canonical node i of each pair (i < P(i)),
+//!
+//!   s_i = g₀_i + Σ_b (C_{i,b} + C_{i,P(b)}) f_b + Σ_even B_{ik} t_k + h_i(f_i),
+//!   Σ_b B_{bk} f_b = r_k / 2 for the even unknowns,
+//!
+//! a problem of the same kind on half the nodes (the reduced compliance is symmetric:
+//! C_{b,P(a)} = C_{P(b),a} = C_{a,P(b)}), whose solution, copied to the partners, is
+//! the full one. The dense factorisations of the active set then cost an eighth and
+//! the gap updates a quarter.
+//!
+//! Whether a problem has the symmetry is checked on its numbers, to [`SYMMETRY_TOL`]
+//! relative: a drive without it (odd tooth numbers, a cam with odd harmonics, a state
+//! that broke it) fails the check and is solved in full.
+
+use faer::Mat;
+
+use super::complementarity::{Options, Problem, Solution};
+use crate::error::Result;
+
+/// Relative tolerance of the symmetry check: entries of partners may differ by this
+/// much of the largest entry (of g₀, C, or a coupling column). The half turn of a
+/// symmetric drive reproduces them to rounding (≈ 10⁻¹⁵); a drive without the
+/// symmetry differs at order one.
+pub const SYMMETRY_TOL: f64 = 1e-10;
+
+/// A [`Problem`] reduced by its half turn: the canonical nodes, the reduced problem,
+/// and how to copy its solution back.
+#[derive(Debug, Clone)]
+pub struct HalfTurn {
+    /// The canonical node of each pair (i < P(i)), in order: the reduced problem's
+    /// nodes.
+    canonical: Vec<usize>,
+    /// P(i) for every node of the full problem.
+    partner: Vec<usize>,
+    /// Per free unknown of the full problem: its index in the reduced problem if its
+    /// coupling is even, `None` if odd (zero at the solution).
+    free: Vec<Option<usize>>,
+    /// The problem on the canonical nodes.
+    reduced: Problem,
+}
+
+impl HalfTurn {
+    /// The reduction of `problem` by the node permutation `partner` (an involution
+    /// without fixed points), or `None` if the problem is not invariant under it (to
+    /// [`SYMMETRY_TOL`]) or `partner` is not such a permutation.
+    pub fn of(problem: &Problem, partner: &[usize]) -> Option<Self> {
+        let n = problem.len();
+        let fits = partner.len() == n
+            && (0..n).all(|i| {
+                let j = partner[i];
+                j < n && j != i && partner[j] == i && problem.laws[i] == problem.laws[j]
+            });
+        if !fits || problem.compliance.nrows() != n || problem.coupling.nrows() != n {
+            return None;
+        }
+        let canonical: Vec<usize> = (0..n).filter(|&i| i < partner[i]).collect();
+        let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= SYMMETRY_TOL * scale;
+        let largest = |v: &mut dyn Iterator<Item = f64>| v.fold(0.0f64, |m, x| m.max(x.abs()));
+
+        let g_scale = largest(&mut problem.gap0.iter().copied());
+        if !(0..n).all(|i| close(problem.gap0[i], problem.gap0[partner[i]], g_scale)) {
+            return None;
+        }
+        let c = &problem.compliance;
+        let c_scale = largest(&mut (0..n).map(|i| c[(i, i)]));
+        // Every pair (i, j) against (P i, P j): the canonical rows against all columns
+        // cover them, as (P i, j) is (i, P j) mirrored. Column by column (the storage).
+        for j in 0..n {
+            let (col, turned) = (c.col_as_slice(j), c.col_as_slice(partner[j]));
+            if !canonical
+                .iter()
+                .all(|&i| close(col[i], turned[partner[i]], c_scale))
+            {
+                return None;
+            }
+        }
+        let b = &problem.coupling;
+        let l_scale = largest(&mut problem.load.iter().copied());
+        let mut free = Vec::with_capacity(b.ncols());
+        let mut even = Vec::new();
+        for k in 0..b.ncols() {
+            let col = b.col_as_slice(k);
+            let scale = largest(&mut col.iter().copied());
+            if (0..n).all(|i| close(col[i], col[partner[i]], scale)) {
+                free.push(Some(even.len()));
+                even.push(k);
+            } else if (0..n).all(|i| close(col[i], -col[partner[i]], scale))
+                && close(problem.load[k], 0.0, l_scale.max(f64::MIN_POSITIVE))
+            {
+                free.push(None);
+            } else {
+                return None;
+            }
+        }
+        let h = canonical.len();
+        let reduced = Problem {
+            gap0: canonical.iter().map(|&i| problem.gap0[i]).collect(),
+            compliance: {
+                let mut m = Mat::<f64>::zeros(h, h);
+                for (b, &j) in canonical.iter().enumerate() {
+                    let (col, turned) = (c.col_as_slice(j), c.col_as_slice(partner[j]));
+                    for (out, &i) in m.col_as_slice_mut(b).iter_mut().zip(&canonical) {
+                        *out = col[i] + turned[i];
+                    }
+                }
+                m
+            },
+            coupling: Mat::from_fn(h, even.len(), |a, k| b[(canonical[a], even[k])]),
+            load: even.iter().map(|&k| 0.5 * problem.load[k]).collect(),
+            laws: canonical.iter().map(|&i| problem.laws[i]).collect(),
+        };
+        Some(HalfTurn {
+            canonical,
+            partner: partner.to_vec(),
+            free,
+            reduced,
+        })
+    }
+
+    /// The reduced problem.
+    pub fn reduced(&self) -> &Problem {
+        &self.reduced
+    }
+
+    /// A full problem's solution (a warm start) on the canonical nodes and the even
+    /// free unknowns; `None` if it does not fit the full problem.
+    pub fn restrict(&self, s: &Solution) -> Option<Solution> {
+        let n = self.partner.len();
+        if s.forces.len() != n || s.gaps.len() != n || s.free.len() != self.free.len() {
+            return None;
+        }
+        Some(Solution {
+            forces: self.canonical.iter().map(|&i| s.forces[i]).collect(),
+            gaps: self.canonical.iter().map(|&i| s.gaps[i]).collect(),
+            free: (0..s.free.len())
+                .filter(|&k| self.free[k].is_some())
+                .map(|k| s.free[k])
+                .collect(),
+            ..s.clone()
+        })
+    }
+
+    /// The reduced problem's solution copied to the partners, the odd free unknowns
+    /// zero: the full problem's solution.
+    pub fn expand(&self, s: Solution) -> Solution {
+        let n = self.partner.len();
+        let (mut forces, mut gaps) = (vec![0.0; n], vec![0.0; n]);
+        for (a, &i) in self.canonical.iter().enumerate() {
+            let j = self.partner[i];
+            forces[i] = s.forces[a];
+            forces[j] = s.forces[a];
+            gaps[i] = s.gaps[a];
+            gaps[j] = s.gaps[a];
+        }
+        let free = self
+            .free
+            .iter()
+            .map(|k| k.map_or(0.0, |k| s.free[k]))
+            .collect();
+        Solution {
+            forces,
+            gaps,
+            free,
+            ..s
+        }
+    }
+
+    /// Solves the full problem on its half, from the full warm start `start` if given.
+    pub fn solve_from(&self, options: &Options, start: Option<&Solution>) -> Result<Solution> {
+        let start = start.and_then(|s| self.restrict(s));
+        let s = self.reduced.solve_from(options, start.as_ref())?;
+        Ok(self.expand(s))
+    }
+}
+
+/// `problem` solved from `start`: on its half where `partner` is given and the problem
+/// has the half turn ([`HalfTurn::of`]), else in full. Returns whether it was halved.
+pub fn solve_halved_from(
+    problem: &Problem,
+    partner: Option<&[usize]>,
+    options: &Options,
+    start: Option<&Solution>,
+) -> Result<(Solution, bool)> {
+    match partner.and_then(|p| HalfTurn::of(problem, p)) {
+        Some(h) => Ok((h.solve_from(options, start)?, true)),
+        None => Ok((problem.solve_from(options, start)?, false)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::complementarity::Law;
+
+    /// A ring of `n` (even) nodes around a punch: node i at angle 2πi/n with gap0 =
+    /// a − b cos 2φ (of period π), compliance from a kernel of the angle difference
+    /// with an odd (n = 1) and even part, a Hertz law on the even nodes' pairs and a
+    /// layer on the others, one even free unknown (a uniform approach, pushed by
+    /// `load`) and two odd ones (a translation, without load).
+    fn ring(n: usize, load: f64, odd_gap: f64) -> Problem {
+        let phi = |i: usize| std::f64::consts::TAU * i as f64 / n as f64;
+        let kernel = |d: f64| 1e-6 * (3.0 + 0.8 * d.cos() + 0.5 * (2.0 * d).cos());
+        Problem {
+            gap0: (0..n)
+                .map(|i| 1e-5 * (1.0 - 2.0 * (2.0 * phi(i)).cos()) + odd_gap * phi(i).cos())
+                .collect(),
+            compliance: Mat::from_fn(n, n, |i, j| kernel(phi(i) - phi(j))),
+            coupling: Mat::from_fn(n, 3, |i, k| match k {
+                0 => -1.0,
+                1 => phi(i).cos(),
+                _ => phi(i).sin(),
+            }),
+            load: vec![-load, 0.0, 0.0],
+            laws: (0..n)
+                .map(|i| {
+                    if (i % (n / 2)) % 3 == 0 {
+                        Law::Hertz { k: 1e9 }
+                    } else {
+                        Law::Linear { stiffness: 1e7 }
+                    }
+                })
+                .collect(),
+        }
+    }
+
+    fn half_turn(n: usize) -> Vec<usize> {
+        (0..n).map(|i| (i + n / 2) % n).collect()
+    }
+
+    #[test]
+    fn the_half_gives_the_full_solution() {
+        let n = 24;
+        let p = ring(n, 50.0, 0.0);
+        let full = p.solve(&Options::default()).unwrap();
+        let h = HalfTurn::of(&p, &half_turn(n)).expect("the ring has the half turn");
+        assert_eq!(h.reduced().len(), n / 2);
+        assert_eq!(h.reduced().coupling.ncols(), 1, "only the approach is even");
+        let half = h.solve_from(&Options::default(), None).unwrap();
+        let fmax = full.forces.iter().fold(0.0f64, |a, b| a.max(*b));
+        assert!(fmax > 1.0, "the punch carries the load: {fmax}");
+        for i in 0..n {
+            assert!(
+                (half.forces[i] - full.forces[i]).abs() <= 1e-9 * fmax,
+                "node {i}: {} against {}",
+                half.forces[i],
+                full.forces[i]
+            );
+            assert!(
+                (half.gaps[i] - full.gaps[i]).abs() <= 1e-9 * 1e-5,
+                "gap of node {i}"
+            );
+        }
+        for k in 0..3 {
+            assert!((half.free[k] - full.free[k]).abs() <= 1e-9 * full.free[0].abs().max(1e-9));
+        }
+        // The full problem's virtual work: the even unknown's balance holds in full.
+        let sum: f64 = half.forces.iter().sum();
+        assert!((sum - 50.0).abs() < 1e-9 * 50.0, "Σ f = {sum}");
+    }
+
+    #[test]
+    fn a_warm_start_from_the_full_solution_is_taken() {
+        let n = 24;
+        let p = ring(n, 50.0, 0.0);
+        let full = p.solve(&Options::default()).unwrap();
+        let h = HalfTurn::of(&p, &half_turn(n)).unwrap();
+        let warm = h.solve_from(&Options::default(), Some(&full)).unwrap();
+        assert_eq!(
+            warm.iterations, 1,
+            "the start's active set is the solution's"
+        );
+    }
+
+    #[test]
+    fn a_problem_without_the_symmetry_is_not_halved() {
+        let n = 24;
+        // An n = 1 term in the gaps (a cam with an odd harmonic).
+        let p = ring(n, 50.0, 1e-7);
+        assert!(HalfTurn::of(&p, &half_turn(n)).is_none());
+        let (s, halved) =
+            solve_halved_from(&p, Some(&half_turn(n)), &Options::default(), None).unwrap();
+        assert!(!halved);
+        assert_eq!(s, p.solve(&Options::default()).unwrap());
+        // A load on an odd unknown.
+        let mut q = ring(n, 50.0, 0.0);
+        q.load[1] = 1.0;
+        assert!(HalfTurn::of(&q, &half_turn(n)).is_none());
+        // Not an involution without fixed points.
+        let p = ring(n, 50.0, 0.0);
+        assert!(HalfTurn::of(&p, &(0..n).collect::<Vec<_>>()).is_none());
+        let mut bad = half_turn(n);
+        bad.swap(0, 1);
+        assert!(HalfTurn::of(&p, &bad).is_none());
+    }
+}
