@@ -560,14 +560,29 @@ impl GeneratorModel {
                 })
                 .sum()
         };
+        // The samples φ_i = 2πi/M: nφ_i is the table's angle (n i mod M), so one
+        // table of M sines and cosines serves every harmonic.
         let samples = 720;
+        let table: Vec<(f64, f64)> = (0..samples)
+            .map(|k| (TAU * k as f64 / samples as f64).sin_cos())
+            .collect();
         let (mut best, mut at) = (f64::NEG_INFINITY, 0.0);
         for i in 0..samples {
-            let phi = TAU * i as f64 / samples as f64;
-            let v = w(phi);
+            let v: f64 = coeffs
+                .iter()
+                .enumerate()
+                .map(|(n, &(c, s))| {
+                    if n == 0 {
+                        c
+                    } else {
+                        let (sn, cn) = table[n * i % samples];
+                        c * cn + s * sn
+                    }
+                })
+                .sum();
             if v > best {
                 best = v;
-                at = phi;
+                at = TAU * i as f64 / samples as f64;
             }
         }
         // Refine by golden section around the best sample.
