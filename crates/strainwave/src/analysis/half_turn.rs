@@ -57,12 +57,19 @@ impl HalfTurn {
     /// [`SYMMETRY_TOL`]) or `partner` is not such a permutation.
     pub fn of(problem: &Problem, partner: &[usize]) -> Option<Self> {
         let n = problem.len();
-        let fits = partner.len() == n
+        // Sizes that do not fit are the full solve's error to report.
+        let sized = problem.compliance.nrows() == n
+            && problem.compliance.ncols() == n
+            && problem.coupling.nrows() == n
+            && problem.load.len() == problem.coupling.ncols()
+            && problem.laws.len() == n
+            && partner.len() == n;
+        let fits = sized
             && (0..n).all(|i| {
                 let j = partner[i];
                 j < n && j != i && partner[j] == i && problem.laws[i] == problem.laws[j]
             });
-        if !fits || problem.compliance.nrows() != n || problem.coupling.nrows() != n {
+        if !fits {
             return None;
         }
         let canonical: Vec<usize> = (0..n).filter(|&i| i < partner[i]).collect();
@@ -205,10 +212,11 @@ mod tests {
     use crate::analysis::complementarity::Law;
 
     /// A ring of `n` (even) nodes around a punch: node i at angle 2πi/n with gap0 =
-    /// a − b cos 2φ (of period π), compliance from a kernel of the angle difference
-    /// with an odd (n = 1) and even part, a Hertz law on the even nodes' pairs and a
-    /// layer on the others, one even free unknown (a uniform approach, pushed by
-    /// `load`) and two odd ones (a translation, without load).
+    /// a − b cos 2φ (of period π) plus `odd_gap` cos φ, compliance from a kernel of
+    /// the angle difference with an odd (n = 1) and an even part, a Hertz law on every
+    /// third pair of partners and a layer on the others, one even free unknown (a
+    /// uniform approach, pushed by `load`) and two odd ones (a translation, without
+    /// load).
     fn ring(n: usize, load: f64, odd_gap: f64) -> Problem {
         let phi = |i: usize| std::f64::consts::TAU * i as f64 / n as f64;
         let kernel = |d: f64| 1e-6 * (3.0 + 0.8 * d.cos() + 0.5 * (2.0 * d).cos());
@@ -303,5 +311,11 @@ mod tests {
         let mut bad = half_turn(n);
         bad.swap(0, 1);
         assert!(HalfTurn::of(&p, &bad).is_none());
+        // Sizes that do not fit are left to the full solve, which names them.
+        let mut short = ring(n, 50.0, 0.0);
+        short.laws.pop();
+        assert!(HalfTurn::of(&short, &half_turn(n)).is_none());
+        let e = solve_halved_from(&short, Some(&half_turn(n)), &Options::default(), None);
+        assert!(e.is_err());
     }
 }
