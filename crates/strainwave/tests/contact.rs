@@ -12,7 +12,7 @@ use strainwave::analysis::complementarity::{Law, Options, Problem};
 fn an_active_block_that_cholesky_refuses_is_solved_by_lu() {
     let um = 1e-6;
     let problem = Problem {
-        gap0: vec![-1.0 * um, -2.0 * um],
+        gap0: vec![-um, -2.0 * um],
         compliance: Mat::from_fn(2, 2, |i, j| if i == j { um } else { 3.0 * um }),
         coupling: Mat::zeros(2, 0),
         load: Vec::new(),
