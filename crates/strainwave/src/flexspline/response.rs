@@ -550,17 +550,13 @@ impl FlexsplineResponse {
             length,
             face_width: b,
         };
-        out.responses = (0..=harmonics)
-            .into_par_iter()
-            .map(|n| {
-                let loads: Vec<(&AxialLoad, Channel)> = out
-                    .rows
-                    .iter()
-                    .map(|row| (&row.load, Channel::Normal))
-                    .collect();
-                out.solve_channels(n, &loads)
-            })
-            .collect::<Result<_>>()?;
+        let loads: Vec<(&AxialLoad, Channel)> = out
+            .rows
+            .iter()
+            .map(|row| (&row.load, Channel::Normal))
+            .collect();
+        let responses = out.solve_channels_all(&loads)?;
+        out.responses = responses;
         Ok(out)
     }
 
@@ -612,6 +608,36 @@ impl FlexsplineResponse {
         loads
             .iter()
             .map(|&(load, channel)| self.solve_channel(n, load, channel))
+            .collect()
+    }
+
+    /// [`Self::solve_channels`] for every harmonic n = 0 … N, in parallel (rayon), in
+    /// order. Harmonics n ≥ 1 of a shell of revolution on one meridian take the load
+    /// vectors built once for the first of them
+    /// ([`RevolutionHarmonic::load_vectors`]): the same responses, bit for bit.
+    pub fn solve_channels_all(
+        &self,
+        loads: &[(&AxialLoad, Channel)],
+    ) -> Result<Vec<Vec<Response>>> {
+        let first = self.systems.iter().skip(1).find_map(|s| match s {
+            System::Revolution(h) => Some(h),
+            _ => None,
+        });
+        let shared = first.map(|h| h.load_vectors(loads)).transpose()?;
+        (0..self.systems.len())
+            .into_par_iter()
+            .map(|n| match (&self.systems[n], first, &shared) {
+                (System::Revolution(h), Some(f), Some(vectors))
+                    if n >= 1 && Arc::ptr_eq(h.meridian(), f.meridian()) =>
+                {
+                    let vectors: Vec<&[f64]> = vectors.iter().map(Vec::as_slice).collect();
+                    Ok(h.solve_vectors(&vectors)
+                        .into_iter()
+                        .map(|d| Response::Revolution(Box::new(d)))
+                        .collect())
+                }
+                _ => self.solve_channels(n, loads),
+            })
             .collect()
     }
 

@@ -346,16 +346,22 @@ impl LoadedModel {
         };
         let channels = if fs.folds_tangential() { 1 } else { 2 };
         let radius = fs.radius;
-        // Each harmonic's face responses, influences and band responses on the face
-        // hats are its own: computed in parallel (rayon), in order.
+        // Each harmonic's face responses (solved together, the load vectors shared
+        // where they can be), then its influences and band responses on the face hats,
+        // computed in parallel (rayon), in order.
+        let hats: Vec<AxialLoad> = (0..nz).map(hat).collect();
+        let loads: Vec<(&AxialLoad, Channel)> = CHANNELS[..channels]
+            .iter()
+            .flat_map(|&c| hats.iter().map(move |h| (h, c)))
+            .collect();
+        let solved_all: Vec<(usize, Vec<Response>)> = fs
+            .solve_channels_all(&loads)?
+            .into_iter()
+            .enumerate()
+            .collect();
         type PerHarmonic = (Vec<Vec<Response>>, Vec<Vec<f64>>, Vec<Vec<Vec<f64>>>);
-        let per_harmonic = |n: usize| -> Result<PerHarmonic> {
-            let hats: Vec<AxialLoad> = (0..nz).map(hat).collect();
-            let loads: Vec<(&AxialLoad, Channel)> = CHANNELS[..channels]
-                .iter()
-                .flat_map(|&c| hats.iter().map(move |h| (h, c)))
-                .collect();
-            let mut solved = fs.solve_channels(n, &loads)?.into_iter();
+        let per_harmonic = |(n, solved): (usize, Vec<Response>)| -> Result<PerHarmonic> {
+            let mut solved = solved.into_iter();
             let resp: Vec<Vec<Response>> = (0..channels)
                 .map(|_| solved.by_ref().take(nz).collect())
                 .collect();
@@ -400,7 +406,7 @@ impl LoadedModel {
                 .collect();
             Ok((resp, g, band))
         };
-        let all: Vec<PerHarmonic> = (0..=harmonics)
+        let all: Vec<PerHarmonic> = solved_all
             .into_par_iter()
             .map(per_harmonic)
             .collect::<Result<_>>()?;

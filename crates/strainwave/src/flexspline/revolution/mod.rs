@@ -340,17 +340,35 @@ impl RevolutionHarmonic {
     /// The deflections under several axial loads, in one pass over the factor
     /// ([`BandCholesky::solve_many`]): each as [`Self::solve`] gives it, bit for bit.
     pub fn solve_many(&self, loads: &[(&AxialLoad, Channel)]) -> Result<Vec<RevolutionDeflection>> {
-        let vectors = loads
-            .iter()
-            .map(|&(load, channel)| self.load_vector(load, channel))
-            .collect::<Result<Vec<_>>>()?;
+        let vectors = self.load_vectors(loads)?;
         let vectors: Vec<&[f64]> = vectors.iter().map(Vec::as_slice).collect();
         Ok(self.solve_vectors(&vectors))
     }
 
-    /// The deflections under load vectors, solved together: the held DOFs' entries
-    /// (reactions) ignored on the way in and zero on the way out.
-    fn solve_vectors(&self, vectors: &[&[f64]]) -> Vec<RevolutionDeflection> {
+    /// [`Self::load_vector`] of each load. They depend on the harmonic only through
+    /// the circumference factor c_n (2π at n = 0, π above), so harmonics n ≥ 1 on one
+    /// meridian ([`Self::meridian`]) share them, bit for bit.
+    pub fn load_vectors(&self, loads: &[(&AxialLoad, Channel)]) -> Result<Vec<Vec<f64>>> {
+        loads
+            .iter()
+            .map(|&(load, channel)| self.load_vector(load, channel))
+            .collect()
+    }
+
+    /// The meridian this harmonic is assembled on.
+    pub fn meridian(&self) -> &Arc<Meridian> {
+        &self.meridian
+    }
+
+    /// The harmonic n.
+    pub fn harmonic(&self) -> usize {
+        self.n
+    }
+
+    /// The deflections under load vectors (of this meridian's DOFs), solved together:
+    /// the held DOFs' entries (reactions) ignored on the way in and zero on the way
+    /// out.
+    pub fn solve_vectors(&self, vectors: &[&[f64]]) -> Vec<RevolutionDeflection> {
         let (count, ndof) = (vectors.len(), self.held.len());
         let mut x = vec![0.0; ndof * count];
         for (c, f) in vectors.iter().enumerate() {
