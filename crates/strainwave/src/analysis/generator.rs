@@ -91,6 +91,10 @@ pub struct GeneratorModel {
     /// not depend on the cage or the hat offset. Built at first use from the
     /// compliances above, which must not change after it.
     hat_block: std::sync::OnceLock<Mat<f64>>,
+    /// (sin nφ_k, cos nφ_k) of the hats at offset 0, [n · hats + k], for
+    /// [`Self::load_coefficients_at`]; built at first use from `hats` and the
+    /// harmonics, which must not change after it.
+    hat_trig: std::sync::OnceLock<Vec<(f64, f64)>>,
 }
 
 /// One solved state of the wave generator.
@@ -229,6 +233,7 @@ impl GeneratorModel {
             options,
             half_turn: true,
             hat_block: std::sync::OnceLock::new(),
+            hat_trig: std::sync::OnceLock::new(),
         })
     }
 
@@ -505,13 +510,27 @@ impl GeneratorModel {
         let r = self.flexspline.radius;
         let rows = self.rows;
         let ph = self.hat_angles_from(offset);
+        let nk = ph.len();
+        let trig = |n: usize, a: f64| (n as f64 * a).sin_cos();
+        // The hats on the wave (offset 0, the default) take their sines and cosines
+        // from the table, the same values.
+        let table = (offset == 0.0).then(|| {
+            self.hat_trig.get_or_init(|| {
+                (0..=self.harmonics())
+                    .flat_map(|n| ph.iter().map(move |&a| trig(n, a)))
+                    .collect()
+            })
+        });
         (0..=self.harmonics())
             .map(|n| {
                 let s = hat_factor(n, h);
                 let div = if n == 0 { TAU } else { PI } * r;
                 let mut out = vec![(0.0, 0.0); rows];
-                for (forces, a) in hat_forces.chunks(rows).zip(&ph) {
-                    let (sn, cn) = (n as f64 * a).sin_cos();
+                for (k, (forces, a)) in hat_forces.chunks(rows).zip(&ph).enumerate() {
+                    let (sn, cn) = match table {
+                        Some(t) => t[n * nk + k],
+                        None => trig(n, *a),
+                    };
                     for (o, f) in out.iter_mut().zip(forces) {
                         o.0 += f * s * cn / div;
                         o.1 += f * s * sn / div;
