@@ -45,7 +45,8 @@ use crate::cam::CamProfile;
 use crate::contact::hertz::{BallContacts, Elastic};
 use crate::drive::{Drive, Solver};
 use crate::error::{Error, Result};
-use crate::flexspline::response::{FlexsplineField, FlexsplineResponse};
+use crate::flexspline::response::FlexsplineResponse;
+use crate::flexspline::series::FlexsplineField;
 use crate::geometry::DriveGeometry;
 
 /// Everything about the wave generator that does not depend on the load or the cage

@@ -92,3 +92,4 @@ pub mod hermite;
 pub mod patch;
 pub mod response;
 pub mod revolution;
+pub mod series;

@@ -4,7 +4,7 @@
 use faer::Mat;
 
 use super::{harmonic_loads_with, kappa, Linear, LoadedModel, ToothNode};
-use crate::flexspline::response::HarmonicTrig;
+use crate::flexspline::series::HarmonicTrig;
 use crate::mesh::pose::wrap;
 
 /// Largest difference of two nodes' angles from a whole number of tooth pitches for

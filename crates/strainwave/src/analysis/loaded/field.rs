@@ -8,11 +8,12 @@ use std::rc::Rc;
 use rustc_hash::FxHashMap as HashMap;
 
 use super::LoadedModel;
-use crate::flexspline::response::{
-    accumulate, add_harmonic_slope, add_harmonic_sums, mid_surface, FlexsplineField, HarmonicSums,
-    HarmonicTrig, Response,
-};
+use crate::flexspline::response::Response;
 use crate::flexspline::revolution::RevolutionDeflection;
+use crate::flexspline::series::{
+    accumulate, add_harmonic_slope, add_harmonic_sums, mid_surface, FlexsplineField, HarmonicSums,
+    HarmonicTrig,
+};
 use crate::mesh::field::{DisplacementField, MidSurface};
 use crate::mesh::gap::{Flank, GapSearch};
 
