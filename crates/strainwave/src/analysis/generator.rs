@@ -507,6 +507,18 @@ impl GeneratorModel {
 
     /// [`Self::load_coefficients`] with the hats at [`Self::hat_angles_from`]`(offset)`.
     pub fn load_coefficients_at(&self, hat_forces: &[f64], offset: f64) -> Vec<Vec<(f64, f64)>> {
+        self.load_coefficients_with(hat_forces, offset, false)
+    }
+
+    /// [`Self::load_coefficients_at`], with the odd harmonics zero if `even_only` (bore
+    /// forces that a half turn carries onto themselves have none;
+    /// [`crate::analysis::half_turn`]).
+    pub fn load_coefficients_with(
+        &self,
+        hat_forces: &[f64],
+        offset: f64,
+        even_only: bool,
+    ) -> Vec<Vec<(f64, f64)>> {
         let h = self.hat_half_width();
         let r = self.flexspline.radius;
         let rows = self.rows;
@@ -527,6 +539,9 @@ impl GeneratorModel {
                 let s = hat_factor(n, h);
                 let div = if n == 0 { TAU } else { PI } * r;
                 let mut out = vec![(0.0, 0.0); rows];
+                if even_only && n % 2 == 1 {
+                    return out;
+                }
                 for (k, (forces, a)) in hat_forces.chunks(rows).zip(&ph).enumerate() {
                     let (sn, cn) = match table {
                         Some(t) => t[n * nk + k],

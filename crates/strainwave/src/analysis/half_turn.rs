@@ -83,13 +83,17 @@ impl HalfTurn {
         let c = &problem.compliance;
         let c_scale = largest(&mut (0..n).map(|i| c[(i, i)]));
         // Every pair (i, j) against (P i, P j): the canonical rows against all columns
-        // cover them, as (P i, j) is (i, P j) mirrored. Column by column (the storage).
+        // cover them, as (P i, j) is (i, P j) mirrored. Column by column (the storage),
+        // without a branch per entry.
+        let turned_rows: Vec<usize> = canonical.iter().map(|&i| partner[i]).collect();
+        let c_tol = SYMMETRY_TOL * c_scale;
         for j in 0..n {
             let (col, turned) = (c.col_as_slice(j), c.col_as_slice(partner[j]));
-            if !canonical
-                .iter()
-                .all(|&i| close(col[i], turned[partner[i]], c_scale))
-            {
+            let mut same = true;
+            for (&i, &pi) in canonical.iter().zip(&turned_rows) {
+                same &= (col[i] - turned[pi]).abs() <= c_tol;
+            }
+            if !same {
                 return None;
             }
         }

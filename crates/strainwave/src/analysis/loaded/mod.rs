@@ -563,12 +563,7 @@ impl LoadedModel {
         // Loads that the half turn carries onto themselves have no odd harmonics
         // (their terms at φ and φ + π cancel; computed, they are rounding).
         let half = self.paired_loads(hat_forces, lin, node_forces, nodes);
-        let mut bore_loads = g.load_coefficients_at(hat_forces, hat_offset);
-        if half.is_some() {
-            for row in bore_loads.iter_mut().skip(1).step_by(2) {
-                row.fill((0.0, 0.0));
-            }
-        }
+        let bore_loads = g.load_coefficients_with(hat_forces, hat_offset, half.is_some());
         let bore = g.flexspline.field(bore_loads);
         let harmonics = g.harmonics();
         let nz = self.face_nodes.len();
