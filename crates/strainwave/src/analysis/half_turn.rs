@@ -87,8 +87,8 @@ impl HalfTurn {
         // without a branch per entry.
         let turned_rows: Vec<usize> = canonical.iter().map(|&i| partner[i]).collect();
         let c_tol = SYMMETRY_TOL * c_scale;
-        for j in 0..n {
-            let (col, turned) = (c.col_as_slice(j), c.col_as_slice(partner[j]));
+        for (j, &pj) in partner.iter().enumerate() {
+            let (col, turned) = (c.col_as_slice(j), c.col_as_slice(pj));
             let mut same = true;
             for (&i, &pi) in canonical.iter().zip(&turned_rows) {
                 same &= (col[i] - turned[pi]).abs() <= c_tol;
