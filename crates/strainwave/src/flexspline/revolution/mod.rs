@@ -360,11 +360,6 @@ impl RevolutionHarmonic {
         &self.meridian
     }
 
-    /// The harmonic n.
-    pub fn harmonic(&self) -> usize {
-        self.n
-    }
-
     /// The deflections under load vectors (of this meridian's DOFs), solved together:
     /// the held DOFs' entries (reactions) ignored on the way in and zero on the way
     /// out.
