@@ -35,6 +35,7 @@
 //! plane z_b is w_0: the cam amplitude A is iterated, A ← A w_0 / max_φ w(φ, z_b),
 //! until it holds to 1e-9 (the map is nearly linear; 3–6 solves).
 
+use std::borrow::Cow;
 use std::f64::consts::{PI, TAU};
 
 use faer::Mat;
@@ -92,9 +93,8 @@ pub struct GeneratorModel {
     /// not depend on the cage or the hat offset. Built at first use from the
     /// compliances above, which must not change after it.
     hat_block: std::sync::OnceLock<Mat<f64>>,
-    /// (sin nφ_k, cos nφ_k) of the hats at offset 0, [n · hats + k], for
-    /// [`Self::load_coefficients_at`]; built at first use from `hats` and the
-    /// harmonics, which must not change after it.
+    /// [`Self::hat_sin_cos`] of the hats on the wave (offset 0), built at first use
+    /// from `hats` and the harmonics, which must not change after it.
     hat_trig: std::sync::OnceLock<Vec<(f64, f64)>>,
 }
 
@@ -522,18 +522,8 @@ impl GeneratorModel {
         let h = self.hat_half_width();
         let r = self.flexspline.radius;
         let rows = self.rows;
-        let ph = self.hat_angles_from(offset);
-        let nk = ph.len();
-        let trig = |n: usize, a: f64| (n as f64 * a).sin_cos();
-        // The hats on the wave (offset 0, the default) take their sines and cosines
-        // from the table, the same values.
-        let table = (offset == 0.0).then(|| {
-            self.hat_trig.get_or_init(|| {
-                (0..=self.harmonics())
-                    .flat_map(|n| ph.iter().map(move |&a| trig(n, a)))
-                    .collect()
-            })
-        });
+        let nk = self.hats;
+        let trig = self.hat_sin_cos(offset);
         (0..=self.harmonics())
             .map(|n| {
                 let s = hat_factor(n, h);
@@ -542,11 +532,8 @@ impl GeneratorModel {
                 if even_only && n % 2 == 1 {
                     return out;
                 }
-                for (k, (forces, a)) in hat_forces.chunks(rows).zip(&ph).enumerate() {
-                    let (sn, cn) = match table {
-                        Some(t) => t[n * nk + k],
-                        None => trig(n, *a),
-                    };
+                for (k, forces) in hat_forces.chunks(rows).take(nk).enumerate() {
+                    let (sn, cn) = trig[n * nk + k];
                     for (o, f) in out.iter_mut().zip(forces) {
                         o.0 += f * s * cn / div;
                         o.1 += f * s * sn / div;
@@ -555,6 +542,23 @@ impl GeneratorModel {
                 out
             })
             .collect()
+    }
+
+    /// (sin nφ_k, cos nφ_k) of hat k at [`Self::hat_angles_from`]`(offset)` for
+    /// n = 0 … N, flat [n · hats + k]; for the hats on the wave (offset 0, the default)
+    /// the model's table, built once.
+    pub fn hat_sin_cos(&self, offset: f64) -> Cow<'_, [(f64, f64)]> {
+        let build = || -> Vec<(f64, f64)> {
+            let ph = self.hat_angles_from(offset);
+            (0..=self.harmonics())
+                .flat_map(|n| ph.iter().map(move |&a| (n as f64 * a).sin_cos()))
+                .collect()
+        };
+        if offset == 0.0 {
+            Cow::Borrowed(self.hat_trig.get_or_init(build))
+        } else {
+            Cow::Owned(build())
+        }
     }
 
     /// The flexspline's displacement field for a solved state.

@@ -200,15 +200,15 @@ pub struct ToothNode {
 /// factor ((1, 0) for k = 0), for the hats at `offset`.
 fn hat_trig(g: &GeneratorModel, offset: f64) -> Vec<Vec<(f64, f64)>> {
     let hat_half = TAU / g.hats as f64;
-    g.hat_angles_from(offset)
-        .iter()
-        .map(|&ph| {
+    let trig = g.hat_sin_cos(offset);
+    (0..g.hats)
+        .map(|h| {
             (0..=g.harmonics())
                 .map(|k| {
                     if k == 0 {
                         (1.0, 0.0)
                     } else {
-                        let (sn, cs) = (k as f64 * ph).sin_cos();
+                        let (sn, cs) = trig[k * g.hats + h];
                         let f = hat_factor(k, hat_half);
                         (f * cs, f * sn)
                     }
