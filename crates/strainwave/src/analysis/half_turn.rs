@@ -31,9 +31,21 @@ use crate::error::Result;
 
 /// Relative tolerance of the symmetry check: entries of partners may differ by this
 /// much of the largest entry (of g₀, C, or a coupling column). The half turn of a
-/// symmetric drive reproduces them to rounding (≈ 10⁻¹⁵); a drive without the
-/// symmetry differs at order one.
+/// symmetric drive reproduces them to rounding (at most 2.7·10⁻¹⁵ of g₀ and 1.5·10⁻¹⁵
+/// of C over the rounds of `analyze` on paper-1 at X_b = 4.34 and paper-2); a drive
+/// without the symmetry differs at order one.
 pub const SYMMETRY_TOL: f64 = 1e-10;
+
+/// Whether a and b, entries of partners, agree to [`SYMMETRY_TOL`] of `scale` (the
+/// largest entry of their kind).
+pub(crate) fn partners_agree(a: f64, b: f64, scale: f64) -> bool {
+    (a - b).abs() <= SYMMETRY_TOL * scale
+}
+
+/// The largest |x| of `values` (0 if none).
+pub(crate) fn largest(values: impl IntoIterator<Item = f64>) -> f64 {
+    values.into_iter().fold(0.0f64, |m, x| m.max(x.abs()))
+}
 
 /// A [`Problem`] reduced by its half turn: the canonical nodes, the reduced problem,
 /// and how to copy its solution back.
@@ -73,15 +85,13 @@ impl HalfTurn {
             return None;
         }
         let canonical: Vec<usize> = (0..n).filter(|&i| i < partner[i]).collect();
-        let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= SYMMETRY_TOL * scale;
-        let largest = |v: &mut dyn Iterator<Item = f64>| v.fold(0.0f64, |m, x| m.max(x.abs()));
-
-        let g_scale = largest(&mut problem.gap0.iter().copied());
+        let close = partners_agree;
+        let g_scale = largest(problem.gap0.iter().copied());
         if !(0..n).all(|i| close(problem.gap0[i], problem.gap0[partner[i]], g_scale)) {
             return None;
         }
         let c = &problem.compliance;
-        let c_scale = largest(&mut (0..n).map(|i| c[(i, i)]));
+        let c_scale = largest((0..n).map(|i| c[(i, i)]));
         // Every pair (i, j) against (P i, P j): the canonical rows against all columns
         // cover them, as (P i, j) is (i, P j) mirrored. Column by column (the storage),
         // without a branch per entry.
@@ -98,12 +108,12 @@ impl HalfTurn {
             }
         }
         let b = &problem.coupling;
-        let l_scale = largest(&mut problem.load.iter().copied());
+        let l_scale = largest(problem.load.iter().copied());
         let mut free = Vec::with_capacity(b.ncols());
         let mut even = Vec::new();
         for k in 0..b.ncols() {
             let col = b.col_as_slice(k);
-            let scale = largest(&mut col.iter().copied());
+            let scale = largest(col.iter().copied());
             if (0..n).all(|i| close(col[i], col[partner[i]], scale)) {
                 free.push(Some(even.len()));
                 even.push(k);

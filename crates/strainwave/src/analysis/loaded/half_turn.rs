@@ -2,8 +2,10 @@
 //! numbers on both gears, tooth k + z/2 is tooth k turned by π, and a state whose
 //! loads are carried onto themselves by that turn has a field of period π.
 
+use rustc_hash::FxHashMap;
+
 use super::{Cached, Linear, LoadedModel, ToothNode};
-use crate::analysis::half_turn::SYMMETRY_TOL;
+use crate::analysis::half_turn::{largest, partners_agree};
 
 impl LoadedModel {
     /// z/2 of the flexspline where both gears have even tooth numbers (the half turn
@@ -29,11 +31,7 @@ impl LoadedModel {
         let half = self.half_teeth()?;
         let mut partners = self.generator.half_turn_partners()?;
         let head = partners.len();
-        let index: rustc_hash::FxHashMap<(usize, usize, usize), usize> = nodes
-            .iter()
-            .enumerate()
-            .map(|(i, n)| (self.key(*n), i))
-            .collect();
+        let index = self.node_index(nodes);
         for &node in nodes {
             let j = index.get(&self.key(self.turned(node, half)))?;
             partners.push(head + j);
@@ -42,7 +40,7 @@ impl LoadedModel {
     }
 
     /// z/2 if the loads are carried onto themselves by the half turn (to
-    /// [`SYMMETRY_TOL`] of the largest bore and tooth force): each bore node's force is
+    /// [`crate::analysis::half_turn::SYMMETRY_TOL`] of the largest bore and tooth force): each bore node's force is
     /// its partner's, and each loaded tooth node has its partner loaded alike, along
     /// the same direction. The field of such loads has period π.
     pub(super) fn paired_loads(
@@ -55,9 +53,8 @@ impl LoadedModel {
         let half = self.half_teeth()?;
         let partners = self.generator.half_turn_partners()?;
         let nb = self.generator.balls;
-        let largest = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= SYMMETRY_TOL * scale;
-        let hats = largest(hat_forces);
+        let close = partners_agree;
+        let hats = largest(hat_forces.iter().copied());
         let bore_paired = hat_forces
             .iter()
             .enumerate()
@@ -65,12 +62,8 @@ impl LoadedModel {
         if !bore_paired || lin.len() != nodes.len() || node_forces.len() != nodes.len() {
             return None;
         }
-        let teeth = largest(node_forces);
-        let index: rustc_hash::FxHashMap<(usize, usize, usize), usize> = nodes
-            .iter()
-            .enumerate()
-            .map(|(i, n)| (self.key(*n), i))
-            .collect();
+        let teeth = largest(node_forces.iter().copied());
+        let index = self.node_index(nodes);
         for (i, &node) in nodes.iter().enumerate() {
             let (f, Some(l)) = (node_forces[i], lin[i]) else {
                 continue;
@@ -80,7 +73,7 @@ impl LoadedModel {
             }
             let j = *index.get(&self.key(self.turned(node, half)))?;
             let m = lin[j]?;
-            let g = l.grad.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let g = largest(l.grad);
             let same = close(node_forces[j], f, teeth)
                 && (0..3).all(|c| close(m.grad[c], l.grad[c], g))
                 && close(m.windup, l.windup, l.windup.abs());
@@ -101,6 +94,15 @@ impl LoadedModel {
             },
             None => node,
         }
+    }
+
+    /// Each node's index in `nodes`, by its key.
+    fn node_index(&self, nodes: &[ToothNode]) -> FxHashMap<(usize, usize, usize), usize> {
+        nodes
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (self.key(*n), i))
+            .collect()
     }
 
     /// A node as a hashable key: (tooth, flank, face hat).
