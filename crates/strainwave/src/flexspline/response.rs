@@ -699,3 +699,57 @@ impl FlexsplineResponse {
         FlexsplineField::new(self, coefficients)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The responses of [`FlexsplineResponse::solve_channels_all`], whose harmonics
+    /// n ≥ 1 share the first one's load vectors, are each harmonic's own
+    /// [`FlexsplineResponse::solve_channels`], bit for bit: paper-1's face hats on both
+    /// channels and a bore row, on the shell of revolution (the default, which shares)
+    /// and the semi-momentless shell (which does not), amplitudes along the cup.
+    #[test]
+    fn shared_load_vectors_give_each_harmonics_own_responses() {
+        for model in ["revolution", "semi-momentless"] {
+            let set = [format!("flexspline.model={model}")];
+            let drive = crate::presets::find("paper-1")
+                .unwrap()
+                .load(&set)
+                .unwrap()
+                .drive;
+            let geometry = DriveGeometry::new(&drive);
+            let fs = FlexsplineResponse::new(&drive, &geometry, 12).unwrap();
+            let b = fs.face_width;
+            let hats = [
+                AxialLoad::unit_hat(0.0, 0.0, 0.5 * b),
+                AxialLoad::unit_hat(0.25 * b, 0.5 * b, 0.75 * b),
+            ];
+            let mut loads: Vec<(&AxialLoad, Channel)> = Vec::new();
+            for channel in [Channel::Normal, Channel::Circumferential] {
+                loads.extend(hats.iter().map(|h| (h, channel)));
+            }
+            loads.push((&fs.rows[0].load, Channel::Normal));
+            let all = fs.solve_channels_all(&loads).unwrap();
+            assert_eq!(all.len(), 13);
+            for (n, responses) in all.iter().enumerate() {
+                let own = fs.solve_channels(n, &loads).unwrap();
+                for (a, o) in responses.iter().zip(&own) {
+                    for i in 0..=10 {
+                        let z = fs.length * i as f64 / 10.0;
+                        let (x, y) = (
+                            a.amplitudes(n, z, fs.length, fs.radius),
+                            o.amplitudes(n, z, fs.length, fs.radius),
+                        );
+                        assert!(
+                            x.w.to_bits() == y.w.to_bits()
+                                && x.v.to_bits() == y.v.to_bits()
+                                && x.u.to_bits() == y.u.to_bits(),
+                            "{model}, n = {n}, z = {z}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
