@@ -12,7 +12,8 @@
 
 use faer::Mat;
 
-use super::{harmonic_loads, kappa, LoadedModel};
+use super::{harmonic_loads, kappa};
+use crate::geometry::DriveGeometry;
 
 /// The node–node influence matrices K_d(m_a, m_b), for d = 0 … z − 1 pitches between
 /// the teeth and each ordered pair of face hats.
@@ -29,15 +30,19 @@ impl ToothInfluence {
     /// q^{c'}_n(0; e_j)), with q^c_n(φ; f) the (cosine, sine) harmonic loads of channel
     /// c of a unit generalised force f = e_i at angle φ ([`harmonic_loads`]), G_n the
     /// face influence and κ_n = 1/(πR) (2πR at n = 0), as in
-    /// [`LoadedModel::node_node_compliance`]. Summed as one matrix product over the
-    /// stacked index (n, c, c′): (9z × (N+1)c²) · ((N+1)c² × n_z²).
-    pub(super) fn new(model: &LoadedModel) -> Self {
-        let z = model.geometry.flexspline.z as usize;
-        let pitch = model.geometry.flexspline.angular_pitch();
-        let hats = model.face_nodes.len();
-        let ch = model.channels;
-        let r = model.geometry.mid_radius;
-        let harmonics = model.face_influence.len().saturating_sub(1);
+    /// [`super::LoadedModel::node_node_compliance`]. Summed as one matrix product over
+    /// the stacked index (n, c, c′): (9z × (N+1)c²) · ((N+1)c² × n_z²). `hats` face
+    /// hats, `ch` channels, `face_influence` the model's G_n.
+    pub(super) fn new(
+        geometry: &DriveGeometry,
+        hats: usize,
+        ch: usize,
+        face_influence: &[Vec<Vec<f64>>],
+    ) -> Self {
+        let z = geometry.flexspline.z as usize;
+        let pitch = geometry.flexspline.angular_pitch();
+        let r = geometry.mid_radius;
+        let harmonics = face_influence.len().saturating_sub(1);
         let unit = |i: usize| {
             let mut e = [0.0; 3];
             e[i] = 1.0;
@@ -67,7 +72,7 @@ impl ToothInfluence {
             }
         }
         let influence = Mat::<f64>::from_fn(stacked, hats * hats, |row, pair| {
-            model.face_influence[row / (ch * ch)][row % (ch * ch)][pair]
+            face_influence[row / (ch * ch)][row % (ch * ch)][pair]
         });
         let mut table = Mat::<f64>::zeros(9 * z, hats * hats);
         faer::linalg::matmul::matmul(

@@ -145,9 +145,8 @@ pub struct LoadedModel {
     /// resultant; flat, [((m · rows + l) · (N + 1) + n) · channels + c]
     /// ([`Self::band_weights`]).
     band_weights: Vec<f64>,
-    /// The node–node influence on the lattice of teeth, built at its first use
-    /// ([`Self::tooth_influence`]).
-    tooth_influence: std::sync::OnceLock<ToothInfluence>,
+    /// The node–node influence on the lattice of teeth.
+    tooth_influence: ToothInfluence,
     /// Torsional compliance of the wall, rad/(N·m).
     pub torsion: f64,
     /// Tooth-pair stiffness per unit width, N/m².
@@ -183,6 +182,18 @@ pub struct LoadedModel {
     /// Rounding width of the contact gap's max/min switches, m
     /// ([`crate::mesh::gap::CONTACT_SMOOTHING`] by default).
     pub contact_smoothing: f64,
+}
+
+/// What [`LoadedModel::face_responses`] builds: the model's fields of those names.
+struct FaceResponses {
+    nodes: Vec<f64>,
+    weights: Vec<f64>,
+    channels: usize,
+    responses: Vec<Vec<Vec<Response>>>,
+    influence: Vec<Vec<Vec<f64>>>,
+    /// B_n[c](l, m) ([`LoadedModel`]'s `band_weights` without κ_n): [n][c][l][m].
+    band: Vec<Vec<Vec<Vec<f64>>>>,
+    teeth: ToothInfluence,
 }
 
 /// One tooth node.
@@ -296,7 +307,76 @@ impl LoadedModel {
     pub fn new(drive: &Drive) -> Result<Self> {
         let geometry = DriveGeometry::new(drive);
         let generator = GeneratorModel::new(drive, &geometry)?;
-        let cam_amplitude = generator.solve(0.0)?.cam_amplitude;
+        // The cam sizing (one thread's bore solves) beside the face responses and the
+        // tooth influence (parallel over the harmonics, then one product): neither
+        // reads the other, and each computes what it would alone.
+        let (sizing, faces) = rayon::join(
+            || generator.solve(0.0),
+            || Self::face_responses(drive, &geometry, &generator),
+        );
+        let cam_amplitude = sizing?.cam_amplitude;
+        let faces = faces?;
+        let rows = generator.rows;
+        let mut band_weights =
+            Vec::with_capacity(faces.nodes.len() * rows * faces.influence.len() * faces.channels);
+        for m in 0..faces.nodes.len() {
+            for l in 0..rows {
+                for (n, band) in faces.band.iter().enumerate() {
+                    for c in band.iter() {
+                        band_weights.push(c[l][m] * kappa(n, geometry.mid_radius));
+                    }
+                }
+            }
+        }
+        let f = &drive.flexspline;
+        let e = f.young_modulus_mpa * 1e6;
+        let gmod = e / (2.0 * (1.0 + f.poisson_ratio));
+        let r = geometry.mid_radius;
+        let (h0, h1, l, b) = (
+            f.rim_thickness_mm * 1e-3,
+            f.wall_thickness_mm * 1e-3,
+            f.length_mm * 1e-3,
+            f.face_width_mm * 1e-3,
+        );
+        let torsion = ((b / 2.0) / h0 + (l - b).max(0.0) / h1) / (TAU * r.powi(3) * gmod);
+        let outer = generator.outer_race_radius;
+        Ok(LoadedModel {
+            drive: drive.clone(),
+            cam_amplitude,
+            face_nodes: faces.nodes,
+            face_weights: faces.weights,
+            channels: faces.channels,
+            face_responses: faces.responses,
+            face_influence: faces.influence,
+            band_weights,
+            tooth_influence: faces.teeth,
+            torsion,
+            layer: drive.mesh.tooth_pair_stiffness_n_per_mm_um * 1e9,
+            races: (outer - generator.ball_diameter, outer),
+            max_rounds: 100,
+            contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
+            material_hats: false,
+            screen_flanks: true,
+            screen_nodes: true,
+            far_nodes_wait: true,
+            wave_hat_trig: hat_trig(&generator, 0.0),
+            flank_samples: FlankSamples::new(
+                &geometry,
+                drive.numerics.flank_samples.max(2) as usize,
+            ),
+            geometry,
+            generator,
+        })
+    }
+
+    /// The face hats and, per harmonic, the responses to their loads, their influences
+    /// on one another and the bore rows' on them, and the tooth influence built from
+    /// those ([`LoadedModel`]'s fields of the same names).
+    fn face_responses(
+        drive: &Drive,
+        geometry: &DriveGeometry,
+        generator: &GeneratorModel,
+    ) -> Result<FaceResponses> {
         let b = drive.flexspline.face_width_mm * 1e-3;
         let nz = drive.numerics.face_hats.max(2) as usize;
         let dz = b / (nz - 1) as f64;
@@ -411,62 +491,23 @@ impl LoadedModel {
             .into_par_iter()
             .map(per_harmonic)
             .collect::<Result<_>>()?;
-        let mut face_responses = Vec::with_capacity(harmonics + 1);
-        let mut face_influence = Vec::with_capacity(harmonics + 1);
-        let mut band_on_face = Vec::with_capacity(harmonics + 1);
-        for (resp, g, band) in all {
-            face_responses.push(resp);
-            face_influence.push(g);
-            band_on_face.push(band);
+        let mut responses = Vec::with_capacity(harmonics + 1);
+        let mut influence = Vec::with_capacity(harmonics + 1);
+        let mut band = Vec::with_capacity(harmonics + 1);
+        for (resp, g, on_face) in all {
+            responses.push(resp);
+            influence.push(g);
+            band.push(on_face);
         }
-        let rows = generator.rows;
-        let mut band_weights = Vec::with_capacity(nz * rows * (harmonics + 1) * channels);
-        for m in 0..nz {
-            for l in 0..rows {
-                for (n, band) in band_on_face.iter().enumerate() {
-                    for c in band.iter() {
-                        band_weights.push(c[l][m] * kappa(n, geometry.mid_radius));
-                    }
-                }
-            }
-        }
-        let f = &drive.flexspline;
-        let e = f.young_modulus_mpa * 1e6;
-        let gmod = e / (2.0 * (1.0 + f.poisson_ratio));
-        let r = geometry.mid_radius;
-        let (h0, h1, l) = (
-            f.rim_thickness_mm * 1e-3,
-            f.wall_thickness_mm * 1e-3,
-            f.length_mm * 1e-3,
-        );
-        let torsion = ((b / 2.0) / h0 + (l - b).max(0.0) / h1) / (TAU * r.powi(3) * gmod);
-        let outer = generator.outer_race_radius;
-        Ok(LoadedModel {
-            drive: drive.clone(),
-            cam_amplitude,
-            face_nodes,
-            face_weights,
+        let teeth = ToothInfluence::new(geometry, face_nodes.len(), channels, &influence);
+        Ok(FaceResponses {
+            nodes: face_nodes,
+            weights: face_weights,
             channels,
-            face_responses,
-            face_influence,
-            band_weights,
-            tooth_influence: std::sync::OnceLock::new(),
-            torsion,
-            layer: drive.mesh.tooth_pair_stiffness_n_per_mm_um * 1e9,
-            races: (outer - generator.ball_diameter, outer),
-            max_rounds: 100,
-            contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
-            material_hats: false,
-            screen_flanks: true,
-            screen_nodes: true,
-            far_nodes_wait: true,
-            wave_hat_trig: hat_trig(&generator, 0.0),
-            flank_samples: FlankSamples::new(
-                &geometry,
-                drive.numerics.flank_samples.max(2) as usize,
-            ),
-            geometry,
-            generator,
+            responses,
+            influence,
+            band,
+            teeth,
         })
     }
 
@@ -521,10 +562,9 @@ impl LoadedModel {
         &self.band_weights[(m * rows + l) * len..][..len]
     }
 
-    /// The node–node influence table ([`ToothInfluence`]), built on first use.
+    /// The node–node influence table ([`ToothInfluence`]).
     fn tooth_influence(&self) -> &ToothInfluence {
-        self.tooth_influence
-            .get_or_init(|| ToothInfluence::new(self))
+        &self.tooth_influence
     }
 
     /// [`hat_trig`] for the hats at `offset`: the model's own table for the hats on
