@@ -11,6 +11,7 @@
 //! matrices K, whatever the load, the generator angle or the windup.
 
 use faer::Mat;
+use rayon::prelude::*;
 
 use super::{harmonic_loads, kappa};
 use crate::geometry::DriveGeometry;
@@ -52,37 +53,57 @@ impl ToothInfluence {
             |n: usize, angle: f64| [0, 1, 2].map(|i| harmonic_loads(n, r, angle, unit(i), ch));
         let at_zero: Vec<_> = (0..=harmonics).map(|n| loads(n, 0.0)).collect();
         let stacked = (harmonics + 1) * ch * ch;
-        let mut products = Mat::<f64>::zeros(9 * z, stacked);
-        for d in 0..z {
-            let angle = d as f64 * pitch;
-            for (n, qb) in at_zero.iter().enumerate() {
-                let qa = loads(n, angle);
+        // Harmonic n's c² columns of the stacked products, the harmonics in parallel.
+        let columns: Vec<Vec<f64>> = at_zero
+            .par_iter()
+            .enumerate()
+            .map(|(n, qb)| {
+                let rows = 9 * z;
+                let mut part = vec![0.0; ch * ch * rows];
                 let scale = kappa(n, r);
-                for ca in 0..ch {
-                    for cb in 0..ch {
-                        let column = products.col_as_slice_mut((n * ch + ca) * ch + cb);
-                        for (i, x) in qa.iter().enumerate() {
-                            for (j, y) in qb.iter().enumerate() {
-                                let (x, y) = (x[ca], y[cb]);
-                                column[9 * d + 3 * i + j] = scale * (x.0 * y.0 + x.1 * y.1);
+                for d in 0..z {
+                    let qa = loads(n, d as f64 * pitch);
+                    for ca in 0..ch {
+                        for cb in 0..ch {
+                            let column = &mut part[(ca * ch + cb) * rows..][..rows];
+                            for (i, x) in qa.iter().enumerate() {
+                                for (j, y) in qb.iter().enumerate() {
+                                    let (x, y) = (x[ca], y[cb]);
+                                    column[9 * d + 3 * i + j] = scale * (x.0 * y.0 + x.1 * y.1);
+                                }
                             }
                         }
                     }
                 }
-            }
-        }
+                part
+            })
+            .collect();
+        let products = Mat::<f64>::from_fn(9 * z, stacked, |row, col| {
+            columns[col / (ch * ch)][(col % (ch * ch)) * 9 * z + row]
+        });
         let influence = Mat::<f64>::from_fn(stacked, hats * hats, |row, pair| {
             face_influence[row / (ch * ch)][row % (ch * ch)][pair]
         });
-        let mut table = Mat::<f64>::zeros(9 * z, hats * hats);
-        faer::linalg::matmul::matmul(
-            table.as_mut(),
-            faer::Accum::Replace,
-            products.as_ref(),
-            influence.as_ref(),
-            1.0,
-            faer::Par::Seq,
-        );
+        // One product per first hat m_a (its n_z columns), in parallel: the split is
+        // fixed, so the table is the same whatever the thread count.
+        let parts: Vec<Mat<f64>> = (0..hats)
+            .into_par_iter()
+            .map(|ma| {
+                let mut part = Mat::<f64>::zeros(9 * z, hats);
+                faer::linalg::matmul::matmul(
+                    part.as_mut(),
+                    faer::Accum::Replace,
+                    products.as_ref(),
+                    influence.as_ref().subcols(ma * hats, hats),
+                    1.0,
+                    faer::Par::Seq,
+                );
+                part
+            })
+            .collect();
+        let table = Mat::<f64>::from_fn(9 * z, hats * hats, |row, col| {
+            parts[col / hats][(row, col % hats)]
+        });
         ToothInfluence { table, hats }
     }
 
