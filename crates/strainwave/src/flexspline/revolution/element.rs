@@ -101,6 +101,35 @@ pub fn strains(n: f64, c: Cone, f: &Fields) -> [f64; 6] {
     ]
 }
 
+/// [`strains`] as a polynomial in the harmonic n: [S₀, S₁, S₂] with
+/// ε(n) = S₀ + n S₁ + n² S₂ (only κ_φ has an n² term, n² W / r²).
+pub fn strain_powers(c: Cone, f: &Fields) -> [[f64; 6]; 3] {
+    let Cone { r, dr, dz } = c;
+    let (u, du) = f.u;
+    let (v, dv) = f.v;
+    let (w, dw, ddw) = f.w;
+    let rr = r * r;
+    [
+        [
+            du,
+            (dr * u + dz * w) / r,
+            dv - dr * v / r,
+            -ddw,
+            -dr * dw / r,
+            -2.0 * dr * dz * v / rr + dz * dv / r + dz / r * 0.5 * (dv + dr * v / r),
+        ],
+        [
+            0.0,
+            v / r,
+            -u / r,
+            0.0,
+            dz * v / rr,
+            2.0 * dw / r - 2.0 * dr * w / rr + dz / r * 0.5 * u / r,
+        ],
+        [0.0, 0.0, 0.0, 0.0, w / rr, 0.0],
+    ]
+}
+
 /// Degrees of freedom of an element, local order: U_a, V_a, W_a, W′_a, then U and V at
 /// ξ = 1/3 and 2/3, then U_b, V_b, W_b, W′_b.
 pub const ELEMENT_DOFS: usize = 12;
@@ -215,8 +244,7 @@ impl Frustum {
     }
 
     /// The fields of each unit global DOF at each Gauss point of [`GAUSS5`]: they do not
-    /// depend on the harmonic, so a meridian computes them once for all its harmonics'
-    /// stiffnesses ([`Self::stiffness_with`]).
+    /// depend on the harmonic ([`Self::stiffness`], [`Self::stiffness_powers`]).
     pub fn unit_fields(&self) -> UnitFields {
         let l = self.length();
         GAUSS5.map(|(xi, _)| {
@@ -230,22 +258,16 @@ impl Frustum {
     }
 
     /// Element stiffness in global DOFs: ∫ Bᵀ C B c_n r ds with c_n of
-    /// [`Self::circumference_factor`], 5-point Gauss along the meridian.
+    /// [`Self::circumference_factor`], 5-point Gauss along the meridian, the strains B
+    /// of harmonic n evaluated at each point (the reference for
+    /// [`Self::stiffness_powers`]).
     pub fn stiffness(&self, n: usize) -> [[f64; ELEMENT_DOFS]; ELEMENT_DOFS] {
-        self.stiffness_with(n, &self.unit_fields())
-    }
-
-    /// [`Self::stiffness`] from the element's [`Self::unit_fields`].
-    pub fn stiffness_with(
-        &self,
-        n: usize,
-        unit: &UnitFields,
-    ) -> [[f64; ELEMENT_DOFS]; ELEMENT_DOFS] {
+        let unit = self.unit_fields();
         let l = self.length();
         let nf = n as f64;
         let cn = Self::circumference_factor(n);
         let mut k = [[0.0; ELEMENT_DOFS]; ELEMENT_DOFS];
-        for ((xi, wg), unit) in GAUSS5.into_iter().zip(unit) {
+        for ((xi, wg), unit) in GAUSS5.into_iter().zip(&unit) {
             let cone = self.cone(xi);
             // Columns of B in global DOFs: the strains of each unit global DOF.
             let b: [[f64; 6]; ELEMENT_DOFS] = std::array::from_fn(|j| strains(nf, cone, &unit[j]));
@@ -259,6 +281,51 @@ impl Frustum {
         }
         k
     }
+
+    /// The element stiffness as a polynomial in the harmonic: K(n) = c_n Σ_p n^p K_p,
+    /// p = 0 … 4, with K_p = Σ_{q+t=p} ∫ B_qᵀ C B_t r ds and B_q the strains' powers
+    /// ([`strain_powers`]; the strains are quadratic in n, so the energy is quartic).
+    /// Built once per element, it gives every harmonic's matrix in five products an
+    /// entry ([`stiffness_at`]) instead of a Gauss sum over the strains of each n.
+    pub fn stiffness_powers(&self) -> StiffnessPowers {
+        let l = self.length();
+        let mut k = [[[0.0; ELEMENT_DOFS]; ELEMENT_DOFS]; 5];
+        for ((xi, wg), unit) in GAUSS5.into_iter().zip(self.unit_fields()) {
+            let cone = self.cone(xi);
+            // B_q's columns: the strain powers of each unit global DOF.
+            let powers = unit.map(|f| strain_powers(cone, &f));
+            let b: [[[f64; 6]; ELEMENT_DOFS]; 3] =
+                std::array::from_fn(|q| std::array::from_fn(|j| powers[j][q]));
+            let cb = b.map(|bq| bq.map(|col| self.section.stress(&col)));
+            let scale = wg * l * cone.r;
+            for (q, bq) in b.iter().enumerate() {
+                for (t, cbt) in cb.iter().enumerate() {
+                    for (row, bi) in k[q + t].iter_mut().zip(bq) {
+                        for (kij, cbj) in row.iter_mut().zip(cbt) {
+                            *kij += scale * bi.iter().zip(cbj).map(|(x, y)| x * y).sum::<f64>();
+                        }
+                    }
+                }
+            }
+        }
+        k
+    }
+}
+
+/// An element stiffness's powers in the harmonic, [`Frustum::stiffness_powers`]:
+/// [p][i][j] = (K_p)_ij.
+pub type StiffnessPowers = [[[f64; ELEMENT_DOFS]; ELEMENT_DOFS]; 5];
+
+/// Harmonic n's element stiffness c_n Σ_p n^p K_p from its powers (Horner in n).
+pub fn stiffness_at(n: usize, k: &StiffnessPowers) -> [[f64; ELEMENT_DOFS]; ELEMENT_DOFS] {
+    let nf = n as f64;
+    let cn = Frustum::circumference_factor(n);
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let p = |q: usize| k[q][i][j];
+            cn * ((((p(4) * nf + p(3)) * nf + p(2)) * nf + p(1)) * nf + p(0))
+        })
+    })
 }
 
 /// The fields of each unit global DOF of an element at each Gauss point,
@@ -334,6 +401,51 @@ mod tests {
         assert!((e[4] - (n * n * f.w.0 + n * f.v.0) / (r * r)).abs() < 1e-12);
         assert!((e[1] - (n * f.v.0 + f.w.0) / r).abs() < 1e-12);
         assert!((e[2] - (f.v.1 - n * f.u.0 / r)).abs() < 1e-12);
+    }
+
+    /// The strains' powers in n sum to the strains of every harmonic, on a cylinder, a
+    /// cone and a flat ring.
+    #[test]
+    fn the_strains_are_their_powers_summed() {
+        let f = Fields {
+            u: (0.3, -0.2),
+            v: (0.7, 0.4),
+            w: (-0.5, 0.9, 1.3),
+        };
+        for (dr, dz) in [(0.0, 1.0), (0.6, 0.8), (-1.0, 0.0)] {
+            let c = Cone { r: 0.08, dr, dz };
+            let [s0, s1, s2] = strain_powers(c, &f);
+            for n in [0.0, 1.0, 2.0, 7.0, 128.0] {
+                let e = strains(n, c, &f);
+                for k in 0..6 {
+                    let sum = s0[k] + n * s1[k] + n * n * s2[k];
+                    assert!((e[k] - sum).abs() <= 1e-13 * e[k].abs().max(1.0), "{n} {k}");
+                }
+            }
+        }
+    }
+
+    /// Every harmonic's element stiffness from the powers is the Gauss sum over that
+    /// harmonic's strains, to 10⁻¹³ of its largest entry (n = 0 … 300, a toothed rim's
+    /// cylinder, a cone and a flat disc); it fails if a power is left out.
+    #[test]
+    fn the_stiffness_powers_give_each_harmonics_stiffness() {
+        let section = Section::isotropic(2.06e11, 0.3, 0.0016, 3.0e7);
+        for (a, b) in [
+            ((0.08, 0.0), (0.08, 0.004)),
+            ((0.08, 0.0), (0.075, 0.003)),
+            ((0.08, 0.0), (0.07, 0.0)),
+        ] {
+            let el = Frustum { a, b, section };
+            let powers = el.stiffness_powers();
+            for n in 0..=300 {
+                let (direct, from) = (el.stiffness(n), stiffness_at(n, &powers));
+                let largest = direct.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+                for (x, y) in direct.iter().flatten().zip(from.iter().flatten()) {
+                    assert!((x - y).abs() <= 1e-13 * largest, "n = {n}: {x} against {y}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -64,7 +64,8 @@ pub mod element;
 use std::sync::Arc;
 
 use self::element::{
-    fields, to_global, to_local, Frustum, Section, UnitFields, ELEMENT_DOFS, GAUSS5,
+    fields, stiffness_at, to_global, to_local, Frustum, Section, StiffnessPowers, ELEMENT_DOFS,
+    GAUSS5,
 };
 use super::band::{BandCholesky, BandMatrix};
 use super::hermite::{shape, AxialLoad};
@@ -86,8 +87,9 @@ pub struct Segment {
 pub struct Meridian {
     nodes: Vec<(f64, f64)>,
     elements: Vec<Frustum>,
-    /// Each element's [`Frustum::unit_fields`], shared by all harmonics.
-    unit_fields: Vec<UnitFields>,
+    /// Each element's stiffness as a polynomial in the harmonic
+    /// ([`Frustum::stiffness_powers`]), shared by all harmonics.
+    stiffness_powers: Vec<StiffnessPowers>,
     /// Leading elements along the axis ([`Self::cylinder_elements`]).
     cylinder: usize,
 }
@@ -147,7 +149,7 @@ impl Meridian {
             .take_while(|e| e.b.1 > e.a.1 && (e.b.0 - e.a.0).abs() < 1e-12)
             .count();
         Ok(Meridian {
-            unit_fields: elements.iter().map(Frustum::unit_fields).collect(),
+            stiffness_powers: elements.iter().map(Frustum::stiffness_powers).collect(),
             nodes,
             elements,
             cylinder,
@@ -220,8 +222,8 @@ impl RevolutionHarmonic {
     pub fn new(n: usize, meridian: Arc<Meridian>, holds: &[(usize, Dof)]) -> Result<Self> {
         let ndof = meridian.dof_count();
         let mut k = BandMatrix::zeros(ndof, ELEMENT_DOFS - 1);
-        for (e, el) in meridian.elements.iter().enumerate() {
-            let ke = el.stiffness_with(n, &meridian.unit_fields[e]);
+        for (e, powers) in meridian.stiffness_powers.iter().enumerate() {
+            let ke = stiffness_at(n, powers);
             for (i, row) in ke.iter().enumerate() {
                 for (j, &v) in row.iter().enumerate().take(i + 1) {
                     k.add(STEP * e + i, STEP * e + j, v);
@@ -498,7 +500,7 @@ impl RevolutionDeflection {
             meridian: Arc::new(Meridian {
                 nodes: vec![(1.0, 0.0)],
                 elements: Vec::new(),
-                unit_fields: Vec::new(),
+                stiffness_powers: Vec::new(),
                 cylinder: 0,
             }),
             dofs: vec![0.0; 4],
