@@ -149,13 +149,17 @@ impl CamProfile {
 
     /// max f over one turn (sampled, then refined by a parabola through the best
     /// sample and its neighbours).
-    /// The best sample is found on [`Self::samples`] and evaluated again by
-    /// [`Self::value`], as are its neighbours and the parabola's peak.
     pub fn max_value(&self) -> f64 {
         let h = TAU / SAMPLES as f64;
-        let best_i = extreme(&self.samples(SAMPLES), |v, best| v > best);
+        let (mut best_i, mut best) = (0usize, f64::NEG_INFINITY);
+        for i in 0..SAMPLES {
+            let v = self.value(i as f64 * h);
+            if v > best {
+                best = v;
+                best_i = i;
+            }
+        }
         let x = best_i as f64 * h;
-        let best = self.value(x);
         let (l, c, r) = (self.value(x - h), best, self.value(x + h));
         let denom = l - 2.0 * c + r;
         if denom < 0.0 {
@@ -165,44 +169,6 @@ impl CamProfile {
             best
         }
     }
-}
-
-impl CamProfile {
-    /// f(2πi/M) for i = 0 … M − 1, the sines and cosines of nφ_i from one table of M
-    /// (nφ_i is the table's angle n i mod M): for scans, not for values that are
-    /// kept (its rounding differs from [`Self::value`]'s recurrence).
-    pub fn samples(&self, m: usize) -> Vec<f64> {
-        let table: Vec<(f64, f64)> = (0..m)
-            .map(|k| (TAU * k as f64 / m as f64).sin_cos())
-            .collect();
-        (0..m)
-            .map(|i| {
-                let mut at = (2 * i) % m;
-                let mut sum = 0.0;
-                for (a, b) in self.cos.iter().zip(&self.sin).skip(2) {
-                    let (sn, cn) = table[at];
-                    sum += a * cn + b * sn;
-                    at += i;
-                    if at >= m {
-                        at -= m;
-                    }
-                }
-                sum
-            })
-            .collect()
-    }
-}
-
-/// The index of the sample that `better` prefers to every earlier one (the first of
-/// equals).
-pub(crate) fn extreme(samples: &[f64], better: impl Fn(f64, f64) -> bool) -> usize {
-    let mut best = 0;
-    for (i, &v) in samples.iter().enumerate() {
-        if better(v, samples[best]) {
-            best = i;
-        }
-    }
-    best
 }
 
 /// Fourier coefficients of a sampled periodic function (trapezoid rule, exact for
@@ -323,24 +289,6 @@ mod tests {
             );
         }
         assert!((p.max_value() - 1.0).abs() < 1e-9);
-    }
-
-    /// The table scan's samples are the profile's values (a four-force cam of 128
-    /// harmonics and an ellipse, on 4096 and on 3600 samples).
-    #[test]
-    fn the_table_samples_are_the_profiles_values() {
-        for shape in [CamShape::FourForce, CamShape::Ellipse] {
-            let p = CamProfile::new(&cam(shape), 0.08, 0.7e-3, 128).unwrap();
-            for m in [4096, 3600] {
-                for (i, v) in p.samples(m).iter().enumerate() {
-                    let want = p.value(TAU * i as f64 / m as f64);
-                    assert!(
-                        (v - want).abs() < 1e-12,
-                        "{shape:?}, {i} of {m}: {v} {want}"
-                    );
-                }
-            }
-        }
     }
 
     #[test]

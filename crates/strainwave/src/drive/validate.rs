@@ -478,9 +478,9 @@ impl Drive {
     }
 }
 
-/// Smallest value of a cam profile over a turn (sampled at 0.1°: the smallest sample
-/// found on the profile's table scan, evaluated again).
+/// Smallest value of a cam profile over a turn (sampled at 0.1°).
 fn profile_min(p: &crate::cam::CamProfile) -> f64 {
-    let i = crate::cam::extreme(&p.samples(3600), |v, best| v < best);
-    p.value(f64::from(i as u32).to_radians() / 10.0)
+    (0..3600)
+        .map(|i| p.value(f64::from(i).to_radians() / 10.0))
+        .fold(f64::INFINITY, f64::min)
 }
