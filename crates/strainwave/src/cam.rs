@@ -120,6 +120,30 @@ impl CamProfile {
         self.terms(phi).map(|(_, a, b, c, s)| a * c + b * s).sum()
     }
 
+    /// f at each angle of `phis`: eight angles at a time, each by the same operations
+    /// as [`Self::value`] (so the same bits), side by side so that they vectorise.
+    pub fn values(&self, phis: &[f64]) -> Vec<f64> {
+        const LANES: usize = 8;
+        let mut out = Vec::with_capacity(phis.len());
+        for chunk in phis.chunks(LANES) {
+            let (mut s1, mut c1) = ([0.0; LANES], [0.0; LANES]);
+            for (k, phi) in chunk.iter().enumerate() {
+                (s1[k], c1[k]) = phi.sin_cos();
+            }
+            let mut c: [f64; LANES] = std::array::from_fn(|k| c1[k] * c1[k] - s1[k] * s1[k]);
+            let mut s: [f64; LANES] = std::array::from_fn(|k| 2.0 * s1[k] * c1[k]);
+            let mut sum = [-0.0; LANES];
+            for (a, b) in self.cos.iter().zip(&self.sin).skip(2) {
+                for k in 0..LANES {
+                    sum[k] += a * c[k] + b * s[k];
+                    (c[k], s[k]) = (c[k] * c1[k] - s[k] * s1[k], s[k] * c1[k] + c[k] * s1[k]);
+                }
+            }
+            out.extend_from_slice(&sum[..chunk.len()]);
+        }
+        out
+    }
+
     /// df/dφ.
     pub fn derivative(&self, phi: f64) -> f64 {
         self.terms(phi)
@@ -151,9 +175,9 @@ impl CamProfile {
     /// sample and its neighbours).
     pub fn max_value(&self) -> f64 {
         let h = TAU / SAMPLES as f64;
+        let phis: Vec<f64> = (0..SAMPLES).map(|i| i as f64 * h).collect();
         let (mut best_i, mut best) = (0usize, f64::NEG_INFINITY);
-        for i in 0..SAMPLES {
-            let v = self.value(i as f64 * h);
+        for (i, v) in self.values(&phis).into_iter().enumerate() {
             if v > best {
                 best = v;
                 best_i = i;
@@ -289,6 +313,19 @@ mod tests {
             );
         }
         assert!((p.max_value() - 1.0).abs() < 1e-9);
+    }
+
+    /// The eight-lane evaluation gives `value`'s bits, also for a last chunk of fewer
+    /// than eight angles.
+    #[test]
+    fn values_side_by_side_are_each_value() {
+        for shape in [CamShape::FourForce, CamShape::Ellipse, CamShape::Cos2] {
+            let p = CamProfile::new(&cam(shape), 0.08, 0.7e-3, 128).unwrap();
+            let phis: Vec<f64> = (0..29).map(|i| -1.0 + 0.37 * i as f64).collect();
+            for (v, phi) in p.values(&phis).iter().zip(&phis) {
+                assert_eq!(v.to_bits(), p.value(*phi).to_bits(), "{shape:?} at {phi}");
+            }
+        }
     }
 
     #[test]

@@ -480,7 +480,8 @@ impl Drive {
 
 /// Smallest value of a cam profile over a turn (sampled at 0.1°).
 fn profile_min(p: &crate::cam::CamProfile) -> f64 {
-    (0..3600)
-        .map(|i| p.value(f64::from(i).to_radians() / 10.0))
-        .fold(f64::INFINITY, f64::min)
+    let phis: Vec<f64> = (0..3600)
+        .map(|i| f64::from(i).to_radians() / 10.0)
+        .collect();
+    p.values(&phis).into_iter().fold(f64::INFINITY, f64::min)
 }
