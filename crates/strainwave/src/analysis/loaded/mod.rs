@@ -36,8 +36,9 @@
 //! first two rounds take the fresh gradients as they are (Newton-like); from the third
 //! each node's fresh gradient is blended into its last direction, with a weight that
 //! halves while the node's gradient keeps flipping (a contact point crossing a rounded
-//! switch, where the plain iteration cycles) and doubles while it creeps one way
-//! ([`Linear::blend`]). A solve ends when the gaps agree to 1 nm *and* no loaded
+//! switch, where the plain iteration cycles), doubles while it creeps one way, and
+//! rises towards 1 when the fresh gradient has come to rest ([`Linear::blend`]). A solve
+//! ends when the gaps agree to 1 nm *and* no loaded
 //! node's direction moved by more than `numerics.direction_tolerance` (10⁻³) in the
 //! last round — only then do the forces derive from the strain energy (tests: the
 //! stored energy's conjugates and the fixed-point property).
