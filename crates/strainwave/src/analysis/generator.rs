@@ -29,7 +29,7 @@
 //! β(φ) = Σ c^β_n cos n(φ − θ′), c^β_n = 1/(π R k_β(n)) (2π R for n = 0); a unit hat of
 //! half-width h has the coefficients c_n σ_n, σ_n = (sin(nh/2)/(nh/2))², and its
 //! Galerkin mean another σ_n. A bore node at lever ζ_l puts the moment f ζ_l on the
-//! ring, so two nodes see each other through c_n + c^bore_n[l][l′] + ζ_l ζ_l′ c^β_n.
+//! ring, so two nodes see each other through c_n + c^bore_n(l, l′) + ζ_l ζ_l′ c^β_n.
 //!
 //! The cam is sized so that the flexspline's largest radial displacement in the ball
 //! plane z_b is w_0: the cam amplitude A is iterated, A ← A w_0 / max_φ w(φ, z_b),
@@ -74,7 +74,7 @@ pub struct GeneratorModel {
     /// Outer ring twist compliance coefficients c^β_n (c^β_1 = 0: the rigid tilt is an
     /// unknown).
     pub twist_compliance: Vec<f64>,
-    /// Flexspline bore compliance between the rows, [n][l][l′].
+    /// Flexspline bore compliance between the rows, `[n][l][l′]`.
     pub bore_compliance: Vec<Vec<Vec<f64>>>,
     /// Number of bore hats around the circumference.
     pub hats: usize,
@@ -499,7 +499,7 @@ impl GeneratorModel {
         }
     }
 
-    /// Flexspline load coefficients (C_n, S_n) of each bore row, [n][l], per unit πR
+    /// Flexspline load coefficients (C_n, S_n) of each bore row, `[n][l]`, per unit πR
     /// (2πR for n = 0) from the bore node forces.
     pub fn load_coefficients(&self, hat_forces: &[f64]) -> Vec<Vec<(f64, f64)>> {
         self.load_coefficients_at(hat_forces, 0.0)

@@ -33,14 +33,14 @@ impl BandMatrix {
         &mut self.a[i * (self.band + 1) + d]
     }
 
-    /// Adds `v` to A[i][j] (and, by symmetry, A[j][i]); |i − j| must be within the band.
+    /// Adds `v` to `A[i][j]` (and, by symmetry, `A[j][i]`); |i − j| must be within the band.
     pub fn add(&mut self, i: usize, j: usize, v: f64) {
         let (hi, lo) = if i >= j { (i, j) } else { (j, i) };
         debug_assert!(hi - lo <= self.band, "entry outside the band");
         *self.at(hi, hi - lo) += v;
     }
 
-    /// A[i][j].
+    /// `A[i][j]`.
     pub fn get(&self, i: usize, j: usize) -> f64 {
         let (hi, lo) = if i >= j { (i, j) } else { (j, i) };
         if hi - lo > self.band {

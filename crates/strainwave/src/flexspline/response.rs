@@ -673,7 +673,7 @@ impl FlexsplineResponse {
 
     /// The bore compliance of harmonic n between the rows, per unit force: the mean over
     /// row l of W under a unit force on row l′ spread as that row around a unit
-    /// circumferential harmonic, c_n[l][l′] = mean_l(W_n,l′)/(πR) (2πR for n = 0),
+    /// circumferential harmonic, c_n(l, l′) = mean_l(W_n,l′)/(πR) (2πR for n = 0),
     /// symmetrised (Maxwell–Betti holds to the quadrature).
     pub fn bore_compliance(&self, n: usize) -> Vec<Vec<f64>> {
         let rows = self.rows.len();
@@ -694,7 +694,7 @@ impl FlexsplineResponse {
     }
 
     /// The displacement field for load coefficients `(C_n, S_n)` of each bore row,
-    /// [n][l], per unit resultant of the row (see the module docs).
+    /// `[n][l]`, per unit resultant of the row (see the module docs).
     pub fn field(&self, coefficients: Vec<Vec<(f64, f64)>>) -> FlexsplineField<'_> {
         FlexsplineField::new(self, coefficients)
     }

@@ -416,7 +416,7 @@ impl<'a> GapSearch<'a> {
 
     /// The [`GapProbe`] at the searched pose: the search's branches frozen, with the
     /// minimiser r* of branch (a) refined beyond the search's tolerance by a second
-    /// minimiser's run inside the first one's last bracket, to [`POLISH_XTOL`]. (Where
+    /// minimiser's run inside the first one's last bracket, to `POLISH_XTOL`. (Where
     /// r* sits in a rounding band the gap at a fixed r has a large ∂²d/∂r∂p, ≈ 1/width,
     /// and the frozen gradient's error ∂²d/∂r∂p·δr from the search's δr ≈ 10⁻¹⁰ m was
     /// ~10⁻⁴ of the gradient — enough to break the mirror symmetry of the two flanks'

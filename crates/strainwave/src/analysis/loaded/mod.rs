@@ -37,7 +37,7 @@
 //! each node's fresh gradient is blended into its last direction, with a weight that
 //! halves while the node's gradient keeps flipping (a contact point crossing a rounded
 //! switch, where the plain iteration cycles), doubles while it creeps one way, and
-//! rises towards 1 when the fresh gradient has come to rest ([`Linear::blend`]). A solve
+//! rises towards 1 when the fresh gradient has come to rest (`Linear::blend`). A solve
 //! ends when the gaps agree to 1 nm *and* no loaded
 //! node's direction moved by more than `numerics.direction_tolerance` (10⁻³) in the
 //! last round — only then do the forces derive from the strain energy (tests: the
@@ -161,15 +161,15 @@ pub struct LoadedModel {
     /// (docs/loaded.md, "The energy budget"); for energy checks.
     pub material_hats: bool,
     /// Whether the search for flanks entering contact skips the flanks that cannot
-    /// have closed since they were last searched ([`FlankScreen`]); off only to check
+    /// have closed since they were last searched (`FlankScreen`); off only to check
     /// that the skipping changes nothing.
     pub screen_flanks: bool,
     /// Whether the exact gap check skips the unloaded nodes that cannot have closed
-    /// to within [`FAR_GAP`] since it last searched them ([`NodeScreen`]; their
+    /// to within `FAR_GAP` since it last searched them (`NodeScreen`; their
     /// linear gap stands in); off only to check what the skipping changes.
     pub screen_nodes: bool,
     /// Whether, once teeth carry the torque, the unloaded nodes farther off than
-    /// [`WAIT_GAP`] wait outside a round's contact problem (they join when the exact
+    /// `WAIT_GAP` wait outside a round's contact problem (they join when the exact
     /// check finds them closer); off only to check that the waiting changes nothing.
     pub far_nodes_wait: bool,
     /// [`hat_trig`] of the hats on the wave (offset 0), built once.

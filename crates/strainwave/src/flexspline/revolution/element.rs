@@ -313,7 +313,7 @@ impl Frustum {
 }
 
 /// An element stiffness's powers in the harmonic, [`Frustum::stiffness_powers`]:
-/// [p][i][j] = (K_p)_ij.
+/// `[p][i][j]` = (K_p)_ij.
 pub type StiffnessPowers = [[[f64; ELEMENT_DOFS]; ELEMENT_DOFS]; 5];
 
 /// Harmonic n's element stiffness c_n Σ_p n^p K_p from its powers (Horner in n).
