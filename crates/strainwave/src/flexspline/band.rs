@@ -89,71 +89,123 @@ impl BandMatrix {
         let (n, b) = (self.order(), self.band);
         let w = b + 1;
         let mut l = vec![0.0; n * w];
+        // Lᵀ by rows as well, for the backward substitution: U[j][j + d] = L[j + d][j].
+        let mut upper = vec![0.0; n * w];
         for i in 0..n {
+            // L[i][j] = (A[i][j] − Σ_k L[i][k] L[j][k]) / L[j][j] for k from i − b up to
+            // j − 1, the rows of L ahead of row i, which is filled from its left end.
+            let (before, row) = l.split_at_mut(i * w);
+            let row = &mut row[..w];
+            let first = i.saturating_sub(b);
             for d in (0..=b.min(i)).rev() {
                 let j = i - d;
+                let terms = j - first;
+                // L[i][k] and L[j][k] for k = j − 1 down to `first`, taken from k = first up.
+                let lj = if d == 0 {
+                    &row[1..=terms]
+                } else {
+                    &before[j * w + 1..=j * w + terms]
+                };
+                let li = &row[d + 1..=d + terms];
                 let mut s = self.a[i * w + d];
-                for k in i.saturating_sub(b)..j {
-                    s -= l[i * w + i - k] * l[j * w + j - k];
+                for t in (0..terms).rev() {
+                    s -= li[t] * lj[t];
                 }
                 if d == 0 {
                     if s.is_nan() || s <= 1e-13 * self.a[i * w].abs() {
                         return Err(i);
                     }
-                    l[i * w] = s.sqrt();
+                    row[0] = s.sqrt();
                 } else {
-                    l[i * w + d] = s / l[j * w];
+                    row[d] = s / before[j * w];
                 }
+                upper[j * w + d] = row[d];
             }
         }
-        Ok(BandCholesky { band: b, l })
+        Ok(BandCholesky { band: b, l, upper })
     }
 }
+
+/// Right-hand sides that [`BandCholesky::solve_many`] takes side by side: each pass
+/// over the factor does the same operation on all of them (vector instructions).
+pub const LANES: usize = 8;
 
 /// The Cholesky factor of a [`BandMatrix`], stored like it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandCholesky {
     band: usize,
+    /// L by rows of its band, `l[i (b + 1) + d]` = L[i][i − d].
     l: Vec<f64>,
+    /// Lᵀ by rows of its band, `upper[i (b + 1) + d]` = L[i + d][i].
+    upper: Vec<f64>,
 }
 
 impl BandCholesky {
     /// Solves A X = B in place for `count` right-hand sides stored by rows (entry i of
-    /// right-hand side c at `x[i count + c]`): one pass over the factor for all of
-    /// them, each solved with the same operations whatever their number (bit for bit).
+    /// right-hand side c at `x[i count + c]`): one pass over the factor for each
+    /// [`LANES`] of them side by side, each solved with the same operations whatever
+    /// their number (bit for bit).
     pub fn solve_many(&self, x: &mut [f64], count: usize) {
-        let w = self.band + 1;
-        let n = self.l.len() / w;
+        let n = self.order();
         assert_eq!(x.len(), n * count, "right-hand sides of the wrong length");
-        if count == 0 {
-            return;
+        let mut lanes = vec![[0.0; LANES]; n];
+        for start in (0..count).step_by(LANES) {
+            let width = LANES.min(count - start);
+            for (i, lane) in lanes.iter_mut().enumerate() {
+                *lane = [0.0; LANES];
+                lane[..width].copy_from_slice(&x[i * count + start..i * count + start + width]);
+            }
+            self.forward(&mut lanes);
+            self.backward(&mut lanes);
+            for (i, lane) in lanes.iter().enumerate() {
+                x[i * count + start..i * count + start + width].copy_from_slice(&lane[..width]);
+            }
         }
-        let mut s = vec![0.0; count];
-        for i in 0..n {
+    }
+
+    /// Order n.
+    fn order(&self) -> usize {
+        self.l.len() / (self.band + 1)
+    }
+
+    /// L y = b in place, row by row: y_i = (b_i − Σ_{d=1..b} L[i][i − d] y_{i−d}) / L[i][i].
+    fn forward(&self, y: &mut [[f64; LANES]]) {
+        let w = self.band + 1;
+        for i in 0..y.len() {
             let row = &self.l[i * w..(i + 1) * w];
-            s.copy_from_slice(&x[i * count..(i + 1) * count]);
-            for d in 1..=self.band.min(i) {
-                let a = row[d];
-                for (si, xv) in s.iter_mut().zip(&x[(i - d) * count..(i - d + 1) * count]) {
-                    *si -= a * xv;
+            let reach = self.band.min(i);
+            let (done, rest) = y.split_at_mut(i);
+            let mut s = rest[0];
+            for (a, yd) in row[1..=reach].iter().zip(done.iter().rev()) {
+                for (sk, yk) in s.iter_mut().zip(yd) {
+                    *sk -= a * yk;
                 }
             }
-            for (xv, si) in x[i * count..(i + 1) * count].iter_mut().zip(&s) {
-                *xv = si / row[0];
+            for sk in &mut s {
+                *sk /= row[0];
             }
+            rest[0] = s;
         }
+    }
+
+    /// Lᵀ x = y in place, from the last row: x_i = (y_i − Σ_{d=1..b} L[i + d][i] x_{i+d}) / L[i][i].
+    fn backward(&self, y: &mut [[f64; LANES]]) {
+        let w = self.band + 1;
+        let n = y.len();
         for i in (0..n).rev() {
-            s.copy_from_slice(&x[i * count..(i + 1) * count]);
-            for d in 1..=self.band.min(n - 1 - i) {
-                let a = self.l[(i + d) * w + d];
-                for (si, xv) in s.iter_mut().zip(&x[(i + d) * count..(i + d + 1) * count]) {
-                    *si -= a * xv;
+            let row = &self.upper[i * w..(i + 1) * w];
+            let reach = self.band.min(n - 1 - i);
+            let (head, after) = y.split_at_mut(i + 1);
+            let mut s = head[i];
+            for (a, xd) in row[1..=reach].iter().zip(after.iter()) {
+                for (sk, xk) in s.iter_mut().zip(xd) {
+                    *sk -= a * xk;
                 }
             }
-            let diag = self.l[i * w];
-            for (xv, si) in x[i * count..(i + 1) * count].iter_mut().zip(&s) {
-                *xv = si / diag;
+            for sk in &mut s {
+                *sk /= row[0];
             }
+            head[i] = s;
         }
     }
 
@@ -221,6 +273,69 @@ mod tests {
                     v.to_bits(),
                     many[i * count + c].to_bits(),
                     "rhs {c}, row {i}"
+                );
+            }
+        }
+    }
+
+    /// The factorisation and the substitutions as the textbook writes them, one entry
+    /// at a time: the reference for the sliced and lane-wise forms above.
+    fn textbook(a: &BandMatrix, x: &mut [f64], count: usize) -> Vec<f64> {
+        let (n, b) = (a.order(), a.band);
+        let w = b + 1;
+        let mut l = vec![0.0; n * w];
+        for i in 0..n {
+            for d in (0..=b.min(i)).rev() {
+                let j = i - d;
+                let mut s = a.a[i * w + d];
+                for k in i.saturating_sub(b)..j {
+                    s -= l[i * w + i - k] * l[j * w + j - k];
+                }
+                l[i * w + d] = if d == 0 { s.sqrt() } else { s / l[j * w] };
+            }
+        }
+        for c in 0..count {
+            for i in 0..n {
+                let mut s = x[i * count + c];
+                for d in 1..=b.min(i) {
+                    s -= l[i * w + d] * x[(i - d) * count + c];
+                }
+                x[i * count + c] = s / l[i * w];
+            }
+            for i in (0..n).rev() {
+                let mut s = x[i * count + c];
+                for d in 1..=b.min(n - 1 - i) {
+                    s -= l[(i + d) * w + d] * x[(i + d) * count + c];
+                }
+                x[i * count + c] = s / l[i * w];
+            }
+        }
+        l
+    }
+
+    #[test]
+    fn the_factor_and_the_solves_are_the_textbook_loops_bit_for_bit() {
+        for (n, b) in [(1, 0), (5, 1), (12, 3), (40, 11), (9, 11)] {
+            let mut a = BandMatrix::zeros(n, b);
+            for i in 0..n {
+                a.add(i, i, 4.0 * b as f64 + 2.0 + (i as f64 * 0.41).sin());
+                for d in 1..=b.min(i) {
+                    a.add(i, i - d, (1.3 * (i * 7 + d) as f64).cos() / d as f64);
+                }
+            }
+            let factor = a.cholesky().unwrap();
+            for count in [1, 2, 3, 4, 5, 7, 8, 9, 16, 21] {
+                let rhs: Vec<f64> = (0..n * count).map(|k| (k as f64 * 0.73).sin()).collect();
+                let mut want = rhs.clone();
+                let l = textbook(&a, &mut want, count);
+                assert_eq!(factor.l, l, "factor of n = {n}, b = {b}");
+                let mut got = rhs;
+                factor.solve_many(&mut got, count);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(
+                    bits(&got),
+                    bits(&want),
+                    "n = {n}, b = {b}, {count} right-hand sides"
                 );
             }
         }
