@@ -2,6 +2,8 @@
 //! harmonic the amplitude sums of the loads at an axial station, then one harmonic term
 //! each at any angle, with sin nφ and cos nφ by the angle-addition recurrence.
 
+use std::sync::{Arc, Mutex, OnceLock, PoisonError};
+
 use super::response::FlexsplineResponse;
 use super::revolution::Amplitudes;
 use crate::mesh::field::{DisplacementField, MidSurface};
@@ -15,11 +17,43 @@ pub struct FlexsplineField<'a> {
     /// The harmonic sums at each axial station asked for so far (keyed by the bits of
     /// z): the field is evaluated at a few stations but many angles (every tooth of
     /// the interference table), and the sums do not depend on the angle.
-    stations: std::cell::RefCell<Vec<(u64, StationSums)>>,
+    stations: StationMemo,
 }
 
 /// The harmonics with a load at one axial station and their amplitude sums there.
-pub type StationSums = std::rc::Rc<[(usize, HarmonicSums)]>;
+pub type StationSums = Arc<[(usize, HarmonicSums)]>;
+
+/// The [`StationSums`] of a field at each axial station asked for so far, keyed by the
+/// bits of z, each computed once even where threads ask for it together (the others
+/// wait for it).
+#[derive(Debug, Default)]
+pub struct StationMemo(Mutex<Vec<(u64, Arc<OnceLock<StationSums>>)>>);
+
+impl StationMemo {
+    /// The sums at z, from the memo or `compute`d.
+    pub fn get(&self, z: f64, compute: impl FnOnce() -> StationSums) -> StationSums {
+        let key = z.to_bits();
+        let cell = {
+            let mut memo = self.0.lock().unwrap_or_else(PoisonError::into_inner);
+            match memo.iter().find(|(k, _)| *k == key) {
+                Some((_, cell)) => Arc::clone(cell),
+                None => {
+                    let cell = Arc::new(OnceLock::new());
+                    memo.push((key, Arc::clone(&cell)));
+                    cell
+                }
+            }
+        };
+        Arc::clone(cell.get_or_init(compute))
+    }
+}
+
+impl Clone for StationMemo {
+    fn clone(&self) -> Self {
+        let memo = self.0.lock().unwrap_or_else(PoisonError::into_inner);
+        StationMemo(Mutex::new(memo.clone()))
+    }
+}
 
 impl<'a> FlexsplineField<'a> {
     /// The field of bore-row load coefficients `(C_n, S_n)`, [n][l], already divided
@@ -43,27 +77,22 @@ impl<'a> FlexsplineField<'a> {
     /// The per-harmonic amplitude sums of the bore loads at z, from the memo or
     /// computed.
     fn sums(&self, z: f64) -> StationSums {
-        let key = z.to_bits();
-        if let Some((_, s)) = self.stations.borrow().iter().find(|(k, _)| *k == key) {
-            return s.clone();
-        }
         let fs = self.response;
-        let sums: StationSums = self
-            .coefficients
-            .iter()
-            .enumerate()
-            .filter_map(|(n, row)| {
-                let mut sums = [0.0; 6];
-                for (l, &cs) in row.iter().enumerate() {
-                    if cs != (0.0, 0.0) {
-                        accumulate(&mut sums, cs, fs.row_amplitudes(n, l, z));
+        self.stations.get(z, || {
+            self.coefficients
+                .iter()
+                .enumerate()
+                .filter_map(|(n, row)| {
+                    let mut sums = [0.0; 6];
+                    for (l, &cs) in row.iter().enumerate() {
+                        if cs != (0.0, 0.0) {
+                            accumulate(&mut sums, cs, fs.row_amplitudes(n, l, z));
+                        }
                     }
-                }
-                (sums != [0.0; 6]).then_some((n, sums))
-            })
-            .collect();
-        self.stations.borrow_mut().push((key, sums.clone()));
-        sums
+                    (sums != [0.0; 6]).then_some((n, sums))
+                })
+                .collect()
+        })
     }
 }
 

@@ -2,17 +2,18 @@
 //! state: the per-harmonic responses summed once per face station, then evaluated at
 //! any angle (MODEL.md §3, the Fourier series of the shell).
 
-use std::cell::RefCell;
-use std::rc::Rc;
+use std::sync::{Mutex, PoisonError};
 
+use rayon::prelude::*;
 use rustc_hash::FxHashMap as HashMap;
 
 use super::LoadedModel;
 use crate::flexspline::response::Response;
 use crate::flexspline::revolution::RevolutionDeflection;
+pub(super) use crate::flexspline::series::StationSums;
 use crate::flexspline::series::{
     accumulate, add_harmonic_slope, add_harmonic_sums, mid_surface, FlexsplineField, HarmonicSums,
-    HarmonicTrig,
+    HarmonicTrig, StationMemo,
 };
 use crate::mesh::field::{DisplacementField, MidSurface};
 use crate::mesh::gap::{Flank, GapSearch};
@@ -28,12 +29,34 @@ use crate::mesh::gap::{Flank, GapSearch};
 /// well, which is the same wherever one field is used (the setup follows from the
 /// field's rim windup). The slopes along φ are remembered like the displacements
 /// (the two flanks of a tooth section linearise with the same one).
+///
+/// Threads may share it: each memo is a lock held only to look up or insert, and
+/// each value is a function of its key alone, so a value two threads compute at once
+/// is the same either way.
 pub(super) struct Cached<'a> {
     inner: LoadedField<'a>,
-    memo: RefCell<HashMap<(u64, u64), MidSurface>>,
-    slopes: RefCell<HashMap<(u64, u64), MidSurface>>,
-    searches: RefCell<HashMap<Section, GapSearch<'a>>>,
-    points: RefCell<HashMap<Section, [f64; 5]>>,
+    memo: Memo<(u64, u64), MidSurface>,
+    slopes: Memo<(u64, u64), MidSurface>,
+    searches: Memo<Section, GapSearch<'a>>,
+    points: Memo<Section, [f64; 5]>,
+}
+
+/// A memo that threads share.
+type Memo<K, V> = Mutex<HashMap<K, V>>;
+
+/// The value of `memo` at `key`, or `compute`d and kept.
+fn remembered<K: std::hash::Hash + Eq, V: Copy>(
+    memo: &Memo<K, V>,
+    key: K,
+    compute: impl FnOnce() -> V,
+) -> V {
+    let lock = || memo.lock().unwrap_or_else(PoisonError::into_inner);
+    if let Some(&v) = lock().get(&key) {
+        return v;
+    }
+    let v = compute();
+    lock().insert(key, v);
+    v
 }
 
 /// A tooth section: tooth, flank and the bits of the face station z.
@@ -57,13 +80,7 @@ impl<'a> Cached<'a> {
         (tooth, flank, z): (usize, Flank, f64),
         compute: impl FnOnce() -> GapSearch<'a>,
     ) -> GapSearch<'a> {
-        let key = (tooth, flank, z.to_bits());
-        if let Some(&g) = self.searches.borrow().get(&key) {
-            return g;
-        }
-        let g = compute();
-        self.searches.borrow_mut().insert(key, g);
-        g
+        remembered(&self.searches, (tooth, flank, z.to_bits()), compute)
     }
 
     /// z/2 where the field has the half turn's period π: tooth k + z/2's gaps and
@@ -85,43 +102,21 @@ impl<'a> Cached<'a> {
         (tooth, flank, z): (usize, Flank, f64),
         compute: impl FnOnce() -> [f64; 5],
     ) -> [f64; 5] {
-        let key = (tooth, flank, z.to_bits());
-        if let Some(&p) = self.points.borrow().get(&key) {
-            return p;
-        }
-        let p = compute();
-        self.points.borrow_mut().insert(key, p);
-        p
+        remembered(&self.points, (tooth, flank, z.to_bits()), compute)
     }
 }
 
 impl DisplacementField for Cached<'_> {
     fn slope(&self, phi: f64, z: f64) -> MidSurface {
-        remembered(&self.slopes, (phi, z), || self.inner.slope(phi, z))
+        let key = (phi.to_bits(), z.to_bits());
+        remembered(&self.slopes, key, || self.inner.slope(phi, z))
     }
 
     fn at(&self, phi: f64, z: f64) -> MidSurface {
-        remembered(&self.memo, (phi, z), || self.inner.at(phi, z))
+        let key = (phi.to_bits(), z.to_bits());
+        remembered(&self.memo, key, || self.inner.at(phi, z))
     }
 }
-
-/// The value of `memo` at (φ, z) (keyed by their bits), or `compute`d and kept.
-fn remembered(
-    memo: &RefCell<HashMap<(u64, u64), MidSurface>>,
-    (phi, z): (f64, f64),
-    compute: impl FnOnce() -> MidSurface,
-) -> MidSurface {
-    let key = (phi.to_bits(), z.to_bits());
-    if let Some(d) = memo.borrow().get(&key) {
-        return *d;
-    }
-    let d = compute();
-    memo.borrow_mut().insert(key, d);
-    d
-}
-
-/// The harmonics with a load at one face station and their amplitude sums there.
-pub(super) type StationSums = Rc<[(usize, HarmonicSums)]>;
 
 /// The flexspline's displacement field under bore and tooth loads.
 pub struct LoadedField<'a> {
@@ -137,14 +132,15 @@ pub struct LoadedField<'a> {
     /// The harmonic sums at each face station asked for so far (keyed by the bits of
     /// z): a field is evaluated at a few stations (the face nodes and their hat
     /// quadrature) but at hundreds of angles, and the sums do not depend on the angle.
-    stations: RefCell<Vec<(u64, StationSums)>>,
+    stations: StationMemo,
     /// z/2 where the loads are carried onto themselves by the half turn (the field has
     /// period π, and tooth k + z/2's gaps are tooth k's; see
     /// [`LoadedModel::paired_loads`]).
     half: Option<usize>,
 }
 
-/// The [`LoadedField::combined`] deflections of bore and tooth loads.
+/// The [`LoadedField::combined`] deflections of bore and tooth loads (the harmonics in
+/// parallel).
 fn combine(
     model: &LoadedModel,
     bore: &FlexsplineField,
@@ -152,7 +148,7 @@ fn combine(
 ) -> Vec<Option<[RevolutionDeflection; 2]>> {
     let fs = &model.generator.flexspline;
     teeth
-        .iter()
+        .par_iter()
         .enumerate()
         .map(|(n, rows)| {
             let mut parts: Vec<((f64, f64), &RevolutionDeflection)> = Vec::new();
@@ -194,7 +190,7 @@ impl<'a> LoadedField<'a> {
             model,
             bore,
             teeth,
-            stations: RefCell::new(Vec::new()),
+            stations: StationMemo::default(),
             half,
         }
     }
@@ -206,13 +202,7 @@ impl<'a> LoadedField<'a> {
 
     /// The per-harmonic amplitude sums at face station z, from the memo or computed.
     fn sums(&self, z: f64) -> StationSums {
-        let key = z.to_bits();
-        if let Some((_, s)) = self.stations.borrow().iter().find(|(k, _)| *k == key) {
-            return s.clone();
-        }
-        let sums: StationSums = self.sums_at(z).collect();
-        self.stations.borrow_mut().push((key, sums.clone()));
-        sums
+        self.stations.get(z, || self.sums_at(z).collect())
     }
 
     /// The per-harmonic amplitude sums ([`HarmonicSums`]) of bore and tooth loads at

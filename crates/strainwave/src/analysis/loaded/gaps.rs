@@ -3,6 +3,8 @@
 //! come into contact, and the gradient of a node's gap by central differences of the
 //! frozen probe.
 
+use rayon::prelude::*;
+
 use super::{Cached, FlankScreen, Linear, LoadedModel, ToothNode};
 use crate::mesh::field::{DisplacementField, MidSurface};
 use crate::mesh::gap::{Flank, GapSearch, MeshSetup};
@@ -188,16 +190,18 @@ impl LoadedModel {
         limit: f64,
         screen: &mut FlankScreen,
     ) -> Vec<ToothNode> {
-        let mut out = Vec::new();
         let z = self.geometry.flexspline.z as usize;
         let mut taken = vec![false; z * 2 * self.face_nodes.len()];
         for &node in nodes {
             taken[self.slot(node)] = true;
         }
         let half = field.half();
+        // The flanks to look at: free, and not surely clear by the drift alone.
+        let mut candidates = Vec::new();
         for k in 0..half.unwrap_or(z) {
+            let center = setup.tooth_angles(k).0;
             for flank in Flank::BOTH {
-                for (m, &at) in self.face_nodes.iter().enumerate() {
+                for m in 0..self.face_nodes.len() {
                     let node = ToothNode {
                         tooth: k,
                         flank,
@@ -209,20 +213,36 @@ impl LoadedModel {
                     if !(free(node) || partner.is_some_and(free)) {
                         continue;
                     }
-                    let center = setup.tooth_angles(k).0;
                     if self.screen_flanks && screen.surely_clear(slot, center, limit) {
                         continue;
                     }
-                    let pose = setup.pose(k, at, field).0;
-                    if self.screen_flanks && screen.clear_of(slot, &pose, limit) {
-                        continue;
-                    }
-                    let (gap, radial) = self.screened_gap(setup, &pose, flank);
-                    screen.record(slot, &pose, gap, radial);
-                    if gap < limit {
-                        out.extend(std::iter::once(node).chain(partner).filter(|&n| free(n)));
-                    }
+                    candidates.push((node, slot, partner));
                 }
+            }
+        }
+        // Each flank's pose and, unless the screen clears it there, its search: in
+        // parallel; the screen's records and the flanks found then in order.
+        let view: &FlankScreen = screen;
+        let searched: Vec<_> = candidates
+            .par_iter()
+            .map(|&(node, slot, _)| {
+                let pose = setup.pose(node.tooth, self.face_nodes[node.hat], field).0;
+                if self.screen_flanks && view.clear_of(slot, &pose, limit) {
+                    return None;
+                }
+                let gap = self.screened_gap(setup, &pose, node.flank);
+                Some((pose, gap))
+            })
+            .collect();
+        let mut out = Vec::new();
+        for (&(node, slot, partner), found) in candidates.iter().zip(searched) {
+            let Some((pose, (gap, radial))) = found else {
+                continue;
+            };
+            screen.record(slot, &pose, gap, radial);
+            if gap < limit {
+                let free = |n: &ToothNode| !taken[self.slot(*n)];
+                out.extend(std::iter::once(node).chain(partner).filter(free));
             }
         }
         out
