@@ -25,6 +25,7 @@
 //! that broke it) fails the check and is solved in full.
 
 use faer::Mat;
+use rayon::prelude::*;
 
 use super::complementarity::{Options, Problem, Solution};
 use crate::error::Result;
@@ -96,16 +97,18 @@ impl HalfTurn {
         // cover them, as (P i, j) is (i, P j) mirrored. Column by column (the storage),
         // without a branch per entry.
         let turned_rows: Vec<usize> = canonical.iter().map(|&i| partner[i]).collect();
+        // The columns in parallel.
         let c_tol = SYMMETRY_TOL * c_scale;
-        for (j, &pj) in partner.iter().enumerate() {
+        let symmetric = partner.par_iter().enumerate().all(|(j, &pj)| {
             let (col, turned) = (c.col_as_slice(j), c.col_as_slice(pj));
             let mut same = true;
             for (&i, &pi) in canonical.iter().zip(&turned_rows) {
                 same &= (col[i] - turned[pi]).abs() <= c_tol;
             }
-            if !same {
-                return None;
-            }
+            same
+        });
+        if !symmetric {
+            return None;
         }
         let b = &problem.coupling;
         let l_scale = largest(problem.load.iter().copied());
@@ -129,13 +132,17 @@ impl HalfTurn {
         let reduced = Problem {
             gap0: canonical.iter().map(|&i| problem.gap0[i]).collect(),
             compliance: {
+                // C_ab + C_a,P(b), the columns in parallel.
                 let mut m = Mat::<f64>::zeros(h, h);
-                for (b, &j) in canonical.iter().enumerate() {
-                    let (col, turned) = (c.col_as_slice(j), c.col_as_slice(partner[j]));
-                    for (out, &i) in m.col_as_slice_mut(b).iter_mut().zip(&canonical) {
-                        *out = col[i] + turned[i];
-                    }
-                }
+                m.col_iter_mut()
+                    .zip(&canonical)
+                    .par_bridge()
+                    .for_each(|(mut out, &j)| {
+                        let (col, turned) = (c.col_as_slice(j), c.col_as_slice(partner[j]));
+                        for (a, &i) in canonical.iter().enumerate() {
+                            out[a] = col[i] + turned[i];
+                        }
+                    });
                 m
             },
             coupling: Mat::from_fn(h, even.len(), |a, k| b[(canonical[a], even[k])]),

@@ -2,6 +2,7 @@
 //! unit forces along each tooth node's gap gradient (MODEL.md §4–5).
 
 use faer::Mat;
+use rayon::prelude::*;
 
 use super::{harmonic_loads_with, kappa, Linear, LoadedModel, ToothNode};
 use crate::flexspline::series::HarmonicTrig;
@@ -11,6 +12,9 @@ use crate::mesh::pose::wrap;
 /// which their compliance is taken from the lattice's table, rad (their angles come
 /// from one pose of the teeth: they differ from the lattice by rounding).
 const LATTICE_TOLERANCE: f64 = 1e-12;
+
+/// Columns of the tooth–bore block's product taken as one block of the parallel product.
+const PRODUCT_COLUMNS: usize = 128;
 
 /// The working matrices of [`LoadedModel::contact_compliance`]'s tooth–bore block,
 /// kept from round to round (resized, never zeroed).
@@ -117,14 +121,27 @@ impl LoadedModel {
                 }
             }
         }
-        faer::linalg::matmul::matmul(
-            sums.as_mut(),
-            faer::Accum::Replace,
-            factors.as_ref(),
-            weights.as_ref(),
-            1.0,
-            faer::Par::Seq,
-        );
+        // In blocks of PRODUCT_COLUMNS columns, whatever the thread count, in parallel.
+        let mut blocks = Vec::new();
+        let mut rest = sums.as_mut();
+        let mut start = 0;
+        while rest.ncols() > 0 {
+            let take = PRODUCT_COLUMNS.min(rest.ncols());
+            let (head, tail) = rest.split_at_col_mut(take);
+            blocks.push((head, weights.as_ref().subcols(start, take)));
+            rest = tail;
+            start += take;
+        }
+        blocks.into_par_iter().for_each(|(out, w)| {
+            faer::linalg::matmul::matmul(
+                out,
+                faer::Accum::Replace,
+                factors.as_ref(),
+                w,
+                1.0,
+                faer::Par::Seq,
+            );
+        });
         for a in 0..nt {
             let column = block.col_as_slice_mut(a);
             for l in 0..rows {
