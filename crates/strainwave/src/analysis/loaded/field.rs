@@ -89,6 +89,15 @@ impl<'a> Cached<'a> {
         self.inner.half()
     }
 
+    /// Computes the field's harmonic sums at `stations` (in parallel), so that no
+    /// later evaluation there computes them on its own thread while others wait.
+    pub(super) fn warm(self, stations: &[f64]) -> Self {
+        stations.par_iter().for_each(|&z| {
+            self.inner.sums(z);
+        });
+        self
+    }
+
     /// The per-harmonic amplitude sums of the field at face station z (see
     /// [`LoadedField::sums`]).
     pub(super) fn station_sums(&self, z: f64) -> StationSums {

@@ -88,7 +88,7 @@ use crate::mesh::gap::{Flank, FlankSamples, MeshSetup};
 use compliance::CompliancePad;
 use field::Cached;
 pub use field::LoadedField;
-use gaps::hat_quadrature;
+use gaps::{face_stations, hat_quadrature};
 use influence::ToothInfluence;
 use linear::direction_change;
 pub(crate) use linear::Linear;

@@ -42,6 +42,7 @@ impl LoadedModel {
         let (nb, nh) = (g.balls, g.hat_nodes());
         let hat_angles = g.node_angles_from(hat_offset);
         let hat_trig = self.hat_trig_at(hat_offset);
+        let stations = face_stations(&self.face_nodes);
 
         // Reference state: the previous solution, or the generator alone.
         let mut forces: Vec<f64>;
@@ -116,7 +117,7 @@ impl LoadedModel {
                         &nodes,
                         theta,
                     );
-                    (Cached::new(f), rim)
+                    (Cached::new(f).warm(&stations), rim)
                 }
             };
             let setup = self.setup(psi, rim);
@@ -296,7 +297,7 @@ impl LoadedModel {
                 &nodes,
                 theta,
             );
-            let field = Cached::new(field);
+            let field = Cached::new(field).warm(&stations);
             let setup = self.setup(psi, rim);
             screen.follow(&field, &setup);
             let mut err: f64 = 0.0;
