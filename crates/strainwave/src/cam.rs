@@ -8,6 +8,8 @@
 
 use std::f64::consts::{PI, TAU};
 
+use rayon::prelude::*;
+
 use crate::drive::{Cam, CamShape};
 use crate::error::{Error, Result};
 use crate::ring;
@@ -120,6 +122,14 @@ impl CamProfile {
         self.terms(phi).map(|(_, a, b, c, s)| a * c + b * s).sum()
     }
 
+    /// [`Self::values`] with the angles in chunks on the rayon pool, in order (the
+    /// same values).
+    pub fn values_parallel(&self, phis: &[f64]) -> Vec<f64> {
+        phis.par_chunks(512)
+            .flat_map_iter(|chunk| self.values(chunk))
+            .collect()
+    }
+
     /// f at each angle of `phis`: eight angles at a time, each by the same operations
     /// as [`Self::value`] (so the same bits), side by side so that they vectorise.
     pub fn values(&self, phis: &[f64]) -> Vec<f64> {
@@ -177,7 +187,7 @@ impl CamProfile {
         let h = TAU / SAMPLES as f64;
         let phis: Vec<f64> = (0..SAMPLES).map(|i| i as f64 * h).collect();
         let (mut best_i, mut best) = (0usize, f64::NEG_INFINITY);
-        for (i, v) in self.values(&phis).into_iter().enumerate() {
+        for (i, v) in self.values_parallel(&phis).into_iter().enumerate() {
             if v > best {
                 best = v;
                 best_i = i;

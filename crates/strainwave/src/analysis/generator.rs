@@ -38,6 +38,8 @@
 use std::borrow::Cow;
 use std::f64::consts::{PI, TAU};
 
+use rayon::prelude::*;
+
 use faer::Mat;
 
 use super::complementarity::{Law, Method, Options, Problem, Solution};
@@ -203,12 +205,21 @@ impl GeneratorModel {
                 _ => 1.0 / (PI * r_ring * ring_twist_stiffness(n, r_ring, ei_r, gj)),
             })
             .collect();
-        let flexspline = FlexsplineResponse::new(drive, geometry, harmonics)?;
-        let bore: Vec<Vec<Vec<f64>>> = (0..=harmonics)
-            .map(|n| flexspline.bore_compliance(n))
-            .collect();
+        // The shell's bore responses and the cam's profile side by side; the bore
+        // compliance harmonic by harmonic in parallel.
+        let (shell, cam) = rayon::join(
+            || -> Result<_> {
+                let flexspline = FlexsplineResponse::new(drive, geometry, harmonics)?;
+                let bore: Vec<Vec<Vec<f64>>> = (0..=harmonics)
+                    .into_par_iter()
+                    .map(|n| flexspline.bore_compliance(n))
+                    .collect();
+                Ok((flexspline, bore))
+            },
+            || CamProfile::new(&drive.cam, geometry.mid_radius, drive.w0_m(), harmonics),
+        );
+        let ((flexspline, bore), cam) = (shell?, cam?);
         let rows = flexspline.rows.len();
-        let cam = CamProfile::new(&drive.cam, geometry.mid_radius, drive.w0_m(), harmonics)?;
         let options = Options {
             method: match drive.numerics.solver {
                 Solver::ActiveSet => Method::ActiveSet,

@@ -483,5 +483,7 @@ fn profile_min(p: &crate::cam::CamProfile) -> f64 {
     let phis: Vec<f64> = (0..3600)
         .map(|i| f64::from(i).to_radians() / 10.0)
         .collect();
-    p.values(&phis).into_iter().fold(f64::INFINITY, f64::min)
+    p.values_parallel(&phis)
+        .into_iter()
+        .fold(f64::INFINITY, f64::min)
 }
