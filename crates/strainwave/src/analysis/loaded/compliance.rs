@@ -55,8 +55,8 @@ impl LoadedModel {
     /// (balls and hats) bordered by the tooth nodes' rows — node–node through the face
     /// responses of each harmonic plus the wall's torsion, node–hat through the band
     /// responses — for unit forces along each node's gap gradient. Every entry is
-    /// written, so `reuse` (a finished round's matrix of the same size, if any) saves
-    /// the allocation and its zeroing; `pad` holds the tooth–bore block's working
+    /// written, so `reuse` (a finished round's matrix, if any) saves the allocation and
+    /// its zeroing; `pad` holds the tooth–bore block's working
     /// matrices from round to round for the same reason.
     pub(super) fn contact_compliance(
         &self,
@@ -74,9 +74,15 @@ impl LoadedModel {
         let harmonics = g.harmonics();
         let ch = self.channels;
         let q = self.node_harmonic_loads(lin);
+        // A finished round's matrix of another size is resized in place: within its
+        // capacity only the added rows and columns are filled, and every entry is
+        // written below anyway.
         let mut c = match reuse {
-            Some(m) if m.nrows() == n && m.ncols() == n => m,
-            _ => Mat::<f64>::zeros(n, n),
+            Some(mut m) => {
+                m.resize_with(n, n, |_, _| 0.0);
+                m
+            }
+            None => Mat::<f64>::zeros(n, n),
         };
         c.submatrix_mut(0, 0, nb + nh, nb + nh)
             .copy_from(base.submatrix(0, 0, nb + nh, nb + nh));
