@@ -27,6 +27,7 @@
 
 use faer::prelude::*;
 use faer::Mat;
+use rayon::prelude::*;
 
 use crate::error::{Error, Result};
 
@@ -153,6 +154,9 @@ pub struct Solution {
     pub method: Method,
 }
 
+/// Rows of [`Problem::gaps`] taken as one block of its parallel sum.
+const GAP_ROWS: usize = 128;
+
 /// The submatrix of `m` on `rows` and `cols`, gathered a column at a time.
 fn gather(m: &Mat<f64>, rows: &[usize], cols: &[usize]) -> Mat<f64> {
     let mut out = Mat::<f64>::zeros(rows.len(), cols.len());
@@ -216,22 +220,36 @@ impl Problem {
     /// Gaps s for forces given through node unknowns y (active nodes) and t:
     /// s = g₀ + C f + B t (+ each active node's own approach), the columns of C and
     /// B added where the force or the free unknown is not zero (most nodes carry none).
+    /// The rows are taken in blocks of [`GAP_ROWS`] in parallel, each row's sum in the
+    /// same order whatever the blocks.
     fn gaps(&self, f: &[f64], t: &[f64], y: &[f64], active: &[bool]) -> Vec<f64> {
         let mut s = self.gap0.clone();
-        for (j, &fj) in f.iter().enumerate() {
-            if fj != 0.0 {
-                for (si, c) in s.iter_mut().zip(self.compliance.col_as_slice(j)) {
-                    *si += c * fj;
+        let loaded: Vec<(usize, f64)> = f
+            .iter()
+            .copied()
+            .enumerate()
+            .filter(|&(_, fj)| fj != 0.0)
+            .collect();
+        s.par_chunks_mut(GAP_ROWS)
+            .enumerate()
+            .for_each(|(block, rows)| {
+                let start = block * GAP_ROWS;
+                let range = start..start + rows.len();
+                for &(j, fj) in &loaded {
+                    let column = &self.compliance.col_as_slice(j)[range.clone()];
+                    for (si, c) in rows.iter_mut().zip(column) {
+                        *si += c * fj;
+                    }
                 }
-            }
-        }
-        for (k, &tk) in t.iter().enumerate() {
-            if tk != 0.0 {
-                for (si, b) in s.iter_mut().zip(self.coupling.col_as_slice(k)) {
-                    *si += b * tk;
+                for (k, &tk) in t.iter().enumerate() {
+                    if tk != 0.0 {
+                        let column = &self.coupling.col_as_slice(k)[range.clone()];
+                        for (si, b) in rows.iter_mut().zip(column) {
+                            *si += b * tk;
+                        }
+                    }
                 }
-            }
-        }
+            });
         for (i, si) in s.iter_mut().enumerate() {
             if active[i] {
                 *si += self.laws[i].approach(y[i]).0;
