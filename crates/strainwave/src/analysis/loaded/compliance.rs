@@ -38,10 +38,11 @@ impl Default for CompliancePad {
 
 impl LoadedModel {
     /// The harmonic loads q^c_{a,k} (cosine, sine; per channel c) of a unit force along
-    /// each tooth node's gap gradient ∇g_a, for k = 0 … the generator's harmonics.
+    /// each tooth node's gap gradient ∇g_a, for k = 0 … the generator's harmonics (the
+    /// nodes in parallel).
     pub(super) fn node_harmonic_loads(&self, lin: &[Linear]) -> Vec<Vec<[(f64, f64); 2]>> {
         let r = self.geometry.mid_radius;
-        lin.iter()
+        lin.par_iter()
             .map(|l| {
                 let mut trig = HarmonicTrig::new(l.angle);
                 (0..=self.generator.harmonics())
@@ -113,11 +114,14 @@ impl LoadedModel {
         weights.resize_with(width, nt * rows, |_, _| 0.0);
         sums.resize_with(nk, nt * rows, |_, _| 0.0);
         block.resize_with(nh, nt, |_, _| 0.0);
-        for a in 0..nt {
-            let ma = nodes[a].hat;
-            for l in 0..rows {
-                let column = weights.col_as_slice_mut(a * rows + l);
-                let band = self.band_weights(ma, l);
+        // Column a · rows + l, the columns in parallel.
+        weights
+            .col_iter_mut()
+            .enumerate()
+            .par_bridge()
+            .for_each(|(col, mut column)| {
+                let (a, l) = (col / rows, col % rows);
+                let band = self.band_weights(nodes[a].hat, l);
                 for (k, (qa, b)) in q[a].iter().zip(band.chunks_exact(ch)).enumerate() {
                     let w = qa[..ch].iter().zip(b).fold((0.0, 0.0), |acc, (q, &w)| {
                         (acc.0 + q.0 * w, acc.1 + q.1 * w)
@@ -125,8 +129,7 @@ impl LoadedModel {
                     column[2 * k] = w.0;
                     column[2 * k + 1] = w.1;
                 }
-            }
-        }
+            });
         // In blocks of PRODUCT_COLUMNS columns, whatever the thread count, in parallel.
         let mut blocks = Vec::new();
         let mut rest = sums.as_mut();
