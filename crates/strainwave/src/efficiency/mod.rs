@@ -193,7 +193,10 @@ pub fn evaluate_from(
     };
     let mut states: Vec<LoadedState> = Vec::with_capacity(n);
     let mut frictions: Vec<Option<Result<f64>>> = (0..n).map(|_| None).collect();
-    let chain = rayon::in_place_scope(|scope| -> Result<()> {
+    // The chain runs on a thread of the pool (`scope`, not `in_place_scope`): a
+    // solve's own parallel loops, started from a thread outside it, would wait in the
+    // pool's queue behind the friction states (the period mean 30 % slower).
+    let chain = rayon::scope(|scope| -> Result<()> {
         let mut s0 = first.clone();
         for (i, (&psi, slot)) in psis.iter().zip(frictions.iter_mut()).enumerate() {
             if i > 0 {

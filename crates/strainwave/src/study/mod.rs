@@ -318,7 +318,9 @@ impl Study {
         };
         let mut rows: Vec<Option<Row>> = vec![None; points.len()];
         let (model, row) = (&model, &row);
-        rayon::in_place_scope(|scope| {
+        // On a thread of the pool, as in `efficiency::evaluate_from`: the first
+        // positions' solves run their own parallel loops there.
+        rayon::scope(|scope| {
             let mut start: Option<crate::analysis::loaded::LoadedState> = None;
             let mut slots: Vec<Option<&mut Option<Row>>> = rows.iter_mut().map(Some).collect();
             for i in order {
