@@ -5,7 +5,9 @@
 
 use rayon::prelude::*;
 
-use super::{Cached, FlankScreen, Linear, LoadedModel, ToothNode};
+use rustc_hash::FxHashMap as HashMap;
+
+use super::{Cached, FlankScreen, Linear, LoadedModel, NodeScreen, ToothNode, FAR_GAP};
 use crate::mesh::field::{DisplacementField, MidSurface};
 use crate::mesh::gap::{Flank, GapSearch, MeshSetup};
 use crate::mesh::pose::ToothPose;
@@ -44,6 +46,14 @@ pub(super) fn face_stations(nodes: &[f64]) -> Vec<f64> {
         }
     }
     out
+}
+
+/// What [`LoadedModel::check_exact`] found: the largest gap error (m), per node the
+/// linear gap that stood in for a search the screen spared, and how many it spared.
+pub(super) struct ExactCheck {
+    pub(super) error: f64,
+    pub(super) skipped: Vec<Option<f64>>,
+    pub(super) screened: usize,
 }
 
 /// Finite-difference steps (displacement m, rotation rad) of the gap's linearisation.
@@ -257,6 +267,100 @@ impl LoadedModel {
             if gap < limit {
                 let free = |n: &ToothNode| !taken[self.slot(*n)];
                 out.extend(std::iter::once(node).chain(partner).filter(free));
+            }
+        }
+        out
+    }
+
+    /// The exact gap check after a solve (MODEL.md §5): each loaded node's exact gap
+    /// against its linear one (the solved gap less its layer's compression), each
+    /// unloaded node's exact gap against overlap; `forces` and `gaps` are the tooth
+    /// nodes' solved forces and gaps. An unloaded node is searched unless `screen`
+    /// shows it still clear by FAR_GAP, in which case it cannot be in overlap and its
+    /// linear gap stands in for the exact one (the `skipped` entry); a node and its
+    /// half-turn partner take the decision of their canonical slot. The searches run
+    /// in parallel; the screen's records and the error are then taken in the order of
+    /// the nodes.
+    pub(super) fn check_exact<'a>(
+        &self,
+        setup: &MeshSetup<'a>,
+        field: &Cached<'a>,
+        nodes: &[ToothNode],
+        (forces, gaps): (&[f64], &[f64]),
+        screen: &mut NodeScreen,
+    ) -> ExactCheck {
+        let loaded = |a: usize| forces[a] > 0.0;
+        let exact = |node| self.node_gap(setup, field, node).unwrap_or(f64::INFINITY);
+        // The canonical slots of the unloaded nodes, in the order the nodes reach them.
+        let mut slots: Vec<(usize, ToothNode)> = Vec::new();
+        let mut slot_of: HashMap<usize, usize> = HashMap::default();
+        if self.screen_nodes {
+            for (a, &node) in nodes.iter().enumerate() {
+                if !loaded(a) {
+                    let canon = self.canonical(field, node);
+                    let slot = self.slot(canon);
+                    slot_of.entry(slot).or_insert_with(|| {
+                        slots.push((slot, canon));
+                        slots.len() - 1
+                    });
+                }
+            }
+        }
+        let view: &NodeScreen = screen;
+        let (exacts, checks): (Vec<Option<f64>>, Vec<_>) = rayon::join(
+            || {
+                nodes
+                    .par_iter()
+                    .enumerate()
+                    .map(|(a, &node)| (loaded(a) || !self.screen_nodes).then(|| exact(node)))
+                    .collect()
+            },
+            || {
+                slots
+                    .par_iter()
+                    .map(|&(slot, canon)| {
+                        let poses = self.station_poses(setup, field, canon);
+                        let clear = view.clear_of(slot, &poses, FAR_GAP);
+                        let gap = (!clear).then(|| exact(canon));
+                        (poses, gap)
+                    })
+                    .collect()
+            },
+        );
+        let checked: Vec<Option<f64>> = slots
+            .iter()
+            .zip(checks)
+            .map(|(&(slot, _), (poses, gap))| {
+                if let Some(g) = gap {
+                    screen.record(slot, &poses, g);
+                }
+                gap
+            })
+            .collect();
+        let mut out = ExactCheck {
+            error: 0.0,
+            skipped: vec![None; nodes.len()],
+            screened: 0,
+        };
+        for (a, &node) in nodes.iter().enumerate() {
+            let check = match exacts[a] {
+                Some(g) => Some(g),
+                None => {
+                    let slot = self.slot(self.canonical(field, node));
+                    slot_of.get(&slot).and_then(|&k| checked[k])
+                }
+            };
+            let Some(exact) = check else {
+                out.skipped[a] = Some(gaps[a]);
+                out.screened += 1;
+                continue;
+            };
+            if loaded(a) {
+                let linear = gaps[a] - forces[a] / (self.layer * self.face_weights[node.hat]);
+                out.error = out.error.max((exact - linear).abs());
+            } else if exact < 0.0 {
+                // An unloaded node the new pose has pushed into overlap.
+                out.error = out.error.max(-exact);
             }
         }
         out

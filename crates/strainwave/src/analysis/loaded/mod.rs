@@ -43,6 +43,13 @@
 //! last round — only then do the forces derive from the strain energy (tests: the
 //! stored energy's conjugates and the fixed-point property).
 //!
+//! **Threads.** A round's per-node work — the linearisations, the exact gap checks
+//! after a solve, the scan for flanks that close — runs in parallel on rayon's pool;
+//! the screens' records, the gap error and the flanks found are then taken in the
+//! order of the nodes. The field is shared between the threads (its memos are
+//! locks and once-cells, each value a function of its key), so a state is the same
+//! bits whatever the number of threads.
+//!
 //! **Flexspline response to a tooth force.** Harmonic n of a point generalised force
 //! (F_r, F_t, M) at φ₀ has the generalised loads
 //! Q_c = F_r cos nφ₀ − (F_t/n) sin nφ₀ + M (n²−1)/(nR) sin nφ₀ and
@@ -88,7 +95,7 @@ use crate::mesh::gap::{Flank, FlankSamples, MeshSetup};
 use compliance::CompliancePad;
 use field::Cached;
 pub use field::LoadedField;
-use gaps::{face_stations, hat_quadrature};
+use gaps::{face_stations, hat_quadrature, ExactCheck};
 use influence::ToothInfluence;
 use linear::direction_change;
 pub(crate) use linear::Linear;

@@ -300,82 +300,18 @@ impl LoadedModel {
             let field = Cached::new(field).warm(&stations);
             let setup = self.setup(psi, rim);
             screen.follow(&field, &setup);
-            let mut err: f64 = 0.0;
-            let mut skipped: Vec<Option<f64>> = vec![None; nodes.len()];
-            let loaded = |a: usize| forces[nb + nh + a] > 0.0;
-            let exact = |node| self.node_gap(&setup, &field, node).unwrap_or(f64::INFINITY);
-            // An unloaded node is searched unless the screen shows it still clear by
-            // FAR_GAP, in which case it cannot be in overlap and its linear gap stands
-            // in for the exact one; a node and its half-turn partner take the decision
-            // of their canonical slot, in the order the nodes first reach it.
-            let mut slots: Vec<(usize, ToothNode)> = Vec::new();
-            let mut slot_of: HashMap<usize, usize> = HashMap::default();
-            if self.screen_nodes {
-                for (a, &node) in nodes.iter().enumerate() {
-                    if !loaded(a) {
-                        let canon = self.canonical(&field, node);
-                        let slot = self.slot(canon);
-                        slot_of.entry(slot).or_insert_with(|| {
-                            slots.push((slot, canon));
-                            slots.len() - 1
-                        });
-                    }
-                }
-            }
-            // The exact gaps, each node's or slot's own, in parallel; the screen's
-            // records and the error then in order.
-            let (exacts, checks): (Vec<Option<f64>>, Vec<_>) = rayon::join(
-                || {
-                    nodes
-                        .par_iter()
-                        .enumerate()
-                        .map(|(a, &node)| (loaded(a) || !self.screen_nodes).then(|| exact(node)))
-                        .collect()
-                },
-                || {
-                    slots
-                        .par_iter()
-                        .map(|&(slot, canon)| {
-                            let poses = self.station_poses(&setup, &field, canon);
-                            let clear = node_screen.clear_of(slot, &poses, FAR_GAP);
-                            let gap = (!clear).then(|| exact(canon));
-                            (poses, gap)
-                        })
-                        .collect()
-                },
+            let ExactCheck {
+                error: err,
+                skipped,
+                screened,
+            } = self.check_exact(
+                &setup,
+                &field,
+                &nodes,
+                (&forces[nb + nh..], &sol_all.gaps[nb + nh..]),
+                &mut node_screen,
             );
-            let checked: Vec<Option<f64>> = slots
-                .iter()
-                .zip(checks)
-                .map(|(&(slot, _), (poses, gap))| {
-                    if let Some(g) = gap {
-                        node_screen.record(slot, &poses, g);
-                    }
-                    gap
-                })
-                .collect();
-            for (a, &node) in nodes.iter().enumerate() {
-                let check = match exacts[a] {
-                    Some(g) => Some(g),
-                    None => {
-                        let slot = self.slot(self.canonical(&field, node));
-                        slot_of.get(&slot).and_then(|&k| checked[k])
-                    }
-                };
-                let Some(exact) = check else {
-                    skipped[a] = Some(sol_all.gaps[nb + nh + a]);
-                    screened_checks += 1;
-                    continue;
-                };
-                if loaded(a) {
-                    let linear = sol_all.gaps[nb + nh + a]
-                        - forces[nb + nh + a] / (self.layer * self.face_weights[node.hat]);
-                    err = err.max((exact - linear).abs());
-                } else if exact < 0.0 {
-                    // An unloaded node the new pose has pushed into overlap.
-                    err = err.max(-exact);
-                }
-            }
+            screened_checks += screened;
             // Flanks that the new pose brings into overlap join.
             let fresh = self.flanks_below(&setup, &field, &nodes, 0.0, &mut screen);
             let joined = fresh.len();
