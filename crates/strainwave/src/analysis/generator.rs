@@ -44,6 +44,7 @@ use faer::Mat;
 
 use super::complementarity::{Law, Method, Options, Problem, Solution};
 use super::half_turn::solve_halved_from;
+use super::kernel;
 use crate::cam::CamProfile;
 use crate::contact::hertz::{BallContacts, Elastic};
 use crate::drive::{Drive, Solver};
@@ -309,36 +310,6 @@ impl GeneratorModel {
             .collect()
     }
 
-    /// Kernel Σ_n w_n cos nΔ for weights w_n (c_n times a power of σ_n), summed with
-    /// the recurrence cos(n+1)Δ = 2 cos Δ cos nΔ − cos(n−1)Δ.
-    fn kernel(weights: &[f64], delta: f64) -> f64 {
-        let c1 = delta.cos();
-        let (mut prev, mut cur) = (1.0, c1);
-        let mut sum = weights.first().copied().unwrap_or(0.0);
-        for w in weights.iter().skip(1) {
-            sum += w * cur;
-            let next = 2.0 * c1 * cur - prev;
-            prev = cur;
-            cur = next;
-        }
-        sum
-    }
-
-    /// The slope of [`Self::kernel`], dK/dΔ = −Σ_n n w_n sin nΔ, summed with
-    /// sin(n+1)Δ = 2 cos Δ sin nΔ − sin(n−1)Δ.
-    fn kernel_slope(weights: &[f64], delta: f64) -> f64 {
-        let c1 = delta.cos();
-        let (mut prev, mut cur) = (0.0, delta.sin());
-        let mut sum = 0.0;
-        for (n, w) in weights.iter().enumerate().skip(1) {
-            sum -= n as f64 * w * cur;
-            let next = 2.0 * c1 * cur - prev;
-            prev = cur;
-            cur = next;
-        }
-        sum
-    }
-
     /// The slope along the races of the balls' complementary energy at frozen forces,
     /// Y = Σ_j ∂Π*/∂θ_j with Π* = ½ fᵀ C f + fᵀ (g0 + B t) over the balls and hats of
     /// [`Self::problem_with_hats`] ([`Problem::placement_energy`]), N·m: the moment
@@ -363,10 +334,11 @@ impl GeneratorModel {
             .zip(ball_loads)
             .map(|(&th, &p)| {
                 let cam = -cam_amplitude * self.cam.derivative(th);
-                let ring: f64 = hats
+                let deltas: Vec<f64> = hats.iter().map(|&ph| th - ph).collect();
+                let ring: f64 = kernel::cosine_slopes(&cross, &deltas)
                     .iter()
                     .zip(hat_forces)
-                    .map(|(&ph, &f)| -f * Self::kernel_slope(&cross, th - ph))
+                    .map(|(&k, &f)| -f * k)
                     .sum();
                 let shift = -th.sin() * translation[0] + th.cos() * translation[1];
                 p * (cam + ring + shift)
@@ -429,11 +401,13 @@ impl GeneratorModel {
         // is even in the angle difference (cos is): one sum per ball and hat fills the
         // rows of both off-diagonal blocks.
         for (i, &t) in th.iter().enumerate() {
-            for (j, &b) in th.iter().enumerate() {
-                compliance[(i, j)] = Self::kernel(&w_ring, t - b);
+            let balls: Vec<f64> = th.iter().map(|&b| t - b).collect();
+            for (j, k) in kernel::cosines(&w_ring, &balls).into_iter().enumerate() {
+                compliance[(i, j)] = k;
             }
-            for (k, &p) in ph.iter().enumerate() {
-                let c = -Self::kernel(&w_cross, t - p);
+            let hats: Vec<f64> = ph.iter().map(|&p| t - p).collect();
+            for (k, cross) in kernel::cosines(&w_cross, &hats).into_iter().enumerate() {
+                let c = -cross;
                 for l in 0..rows {
                     let h = nb + k * rows + l;
                     compliance[(i, h)] = c;
@@ -487,9 +461,8 @@ impl GeneratorModel {
                         })
                         .collect();
                     let w = self.weighted(&both, 2);
-                    (0..nk)
-                        .map(|d| Self::kernel(&w, TAU * d as f64 / nk as f64))
-                        .collect()
+                    let spacings: Vec<f64> = (0..nk).map(|d| TAU * d as f64 / nk as f64).collect();
+                    kernel::cosines(&w, &spacings)
                 })
                 .collect();
             let n = nb + nk * rows;

@@ -3,6 +3,7 @@
 pub mod complementarity;
 pub mod generator;
 pub mod half_turn;
+mod kernel;
 pub mod loaded;
 pub mod summary;
 pub mod unloaded;
