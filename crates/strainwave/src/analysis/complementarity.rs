@@ -500,13 +500,18 @@ impl Problem {
     }
 
     /// Strain energy of a force state: ½ fᵀ C f plus each node's own contact energy
-    /// (Hertz: 2/5 f δ; layer: ½ f²/k; rigid: 0).
+    /// (Hertz: 2/5 f δ; layer: ½ f²/k; rigid: 0). The terms of the nodes without force
+    /// are exact zeros and are left out of the sum (most nodes carry none): for a
+    /// finite C the same bits as the full double sum.
     pub fn strain_energy(&self, forces: &[f64]) -> f64 {
         let n = self.len().min(forces.len());
+        let loaded: Vec<usize> = (0..n).filter(|&j| forces[j] != 0.0).collect();
         let mut e = 0.0;
         for i in 0..n {
-            for j in 0..n {
-                e += 0.5 * forces[i] * self.compliance[(i, j)] * forces[j];
+            if forces[i] != 0.0 {
+                for &j in &loaded {
+                    e += 0.5 * forces[i] * self.compliance[(i, j)] * forces[j];
+                }
             }
             e += match self.laws[i] {
                 Law::Rigid => 0.0,
