@@ -427,6 +427,36 @@ fn the_node_screen_keeps_the_states() {
     }
 }
 
+/// A round's per-node work runs on the pool and its results are taken in order, and
+/// the field's memos hold values that depend on their keys alone: a cold solve and a
+/// warm step give the same bits on one thread and on three (paper-1 at X_b = 4.34 and
+/// at the printed interference, reduced resolution).
+#[test]
+fn a_solve_is_the_same_bits_on_one_thread_and_on_three() {
+    for shift in ["gears.shift_circular=4.34", "gears.shift_circular=3.95"] {
+        let model = paper_1_with(&[shift, "numerics.harmonics=32", "numerics.bore_hats=32"]);
+        let on = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| cold_then_step(&model))
+        };
+        let (one, three) = (on(1), on(3));
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for (s, t) in one.iter().zip(&three) {
+            assert_eq!(s.nodes, t.nodes, "{shift}");
+            assert_eq!(s.rounds, t.rounds, "{shift}");
+            assert_eq!(bits(&s.node_forces), bits(&t.node_forces), "{shift}");
+            assert_eq!(bits(&s.ball_loads), bits(&t.ball_loads), "{shift}");
+            assert_eq!(bits(&s.hat_forces), bits(&t.hat_forces), "{shift}");
+            let scalars =
+                |x: &LoadedState| [x.windup, x.driving_torque, x.energy].map(f64::to_bits);
+            assert_eq!(scalars(s), scalars(t), "{shift}");
+        }
+    }
+}
+
 /// The force that the linearisation tolerance resolves at the softest node: LINEAR_TOL
 /// of gap at its stiffness, N.
 fn resolved_force(model: &LoadedModel) -> f64 {
