@@ -4,7 +4,6 @@
 //! frozen probe.
 
 use rayon::prelude::*;
-
 use rustc_hash::FxHashMap as HashMap;
 
 use super::{Cached, FlankScreen, Linear, LoadedModel, NodeScreen, ToothNode, FAR_GAP};
