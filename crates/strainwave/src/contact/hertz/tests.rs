@@ -1,4 +1,5 @@
-//! Tests of the ball contacts: elliptic integrals, Hertz's closed forms, potential theory, the grooves' curvatures and the load law.
+//! Tests of the ball contacts: elliptic integrals, Hertz's closed forms, potential
+//! theory, the grooves' curvatures and the load law.
 
 use super::*;
 
