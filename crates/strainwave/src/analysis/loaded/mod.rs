@@ -183,6 +183,11 @@ pub struct LoadedModel {
     wave_hat_trig: Vec<Vec<(f64, f64)>>,
     /// The flank search's sample radii and angles, built once ([`FlankSamples`]).
     flank_samples: FlankSamples,
+    /// The last solve's base problem (balls and bore hats), for a solve at the same
+    /// angles.
+    base_memo: reuse::BaseMemo,
+    /// Finished solves' compliance matrices, whose storage the next solves write over.
+    matrices: reuse::MatrixPool,
     /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default
     /// 100; a solve takes 5–25, a few at the papers' interference up to ≈ 60, where the
     /// force directions settle slowly).
@@ -372,6 +377,8 @@ impl LoadedModel {
                 &geometry,
                 drive.numerics.flank_samples.max(2) as usize,
             ),
+            base_memo: Default::default(),
+            matrices: Default::default(),
             geometry,
             generator,
         })
@@ -762,6 +769,7 @@ mod gaps;
 mod half_turn;
 mod influence;
 mod linear;
+mod reuse;
 mod screen;
 mod solve;
 mod state;

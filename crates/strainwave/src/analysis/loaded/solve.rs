@@ -38,7 +38,11 @@ impl LoadedModel {
         let g = &self.generator;
         let (ri, ro) = self.races;
         let hat_offset = self.hat_offset(psi);
-        let base = g.problem_with_hats(self.cam_amplitude, cage, hat_offset);
+        let base = self
+            .base_memo
+            .get([self.cam_amplitude, cage, hat_offset], || {
+                g.problem_with_hats(self.cam_amplitude, cage, hat_offset)
+            });
         let (nb, nh) = (g.balls, g.hat_nodes());
         let hat_angles = g.node_angles_from(hat_offset);
         let hat_trig = self.hat_trig_at(hat_offset);
@@ -80,7 +84,7 @@ impl LoadedModel {
         }
         let mut last_error = f64::INFINITY;
         let mut last_turn = f64::INFINITY;
-        let mut assembled: Option<Mat<f64>> = None;
+        let mut assembled: Option<Mat<f64>> = self.matrices.take();
         let mut pad = CompliancePad::default();
         // The field checked after a solve, when the next round starts from that state.
         let mut carried: Option<(Cached, f64)> = None;
@@ -352,6 +356,7 @@ impl LoadedModel {
                     .map(|nd| setup.tooth_angles(nd.tooth).1)
                     .collect();
                 let energy = problem.strain_energy(&sol.forces);
+                self.matrices.put(problem.compliance);
                 return Ok(LoadedState {
                     energy,
                     psi,
