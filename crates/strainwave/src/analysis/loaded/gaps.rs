@@ -33,20 +33,6 @@ pub(super) fn hat_quadrature(nodes: &[f64], m: usize) -> Vec<(f64, f64)> {
     out
 }
 
-/// The face stations at which the gaps are evaluated: each face node and the
-/// quadrature points of its hat ([`hat_quadrature`]), each once.
-pub(super) fn face_stations(nodes: &[f64]) -> Vec<f64> {
-    let mut out: Vec<f64> = nodes.to_vec();
-    for m in 0..nodes.len() {
-        for (z, _) in hat_quadrature(nodes, m) {
-            if !out.iter().any(|x| x.to_bits() == z.to_bits()) {
-                out.push(z);
-            }
-        }
-    }
-    out
-}
-
 /// What [`LoadedModel::check_exact`] found: the largest gap error (m), per node the
 /// linear gap that stood in for a search the screen spared, and how many it spared.
 pub(super) struct ExactCheck {

@@ -95,7 +95,7 @@ use crate::mesh::gap::{Flank, FlankSamples, MeshSetup};
 use compliance::CompliancePad;
 use field::Cached;
 pub use field::LoadedField;
-use gaps::{face_stations, hat_quadrature, ExactCheck};
+use gaps::{hat_quadrature, ExactCheck};
 use influence::ToothInfluence;
 use linear::direction_change;
 pub(crate) use linear::Linear;
@@ -140,6 +140,10 @@ pub struct LoadedModel {
     pub face_nodes: Vec<f64>,
     /// ∫N_m dz of each face hat, m.
     face_weights: Vec<f64>,
+    /// The face stations at which the gaps are evaluated: the face nodes, then the
+    /// hats' quadrature points not among them, each once (the stations whose harmonic
+    /// sums each new field computes up front, [`Cached::warm`]).
+    face_stations: Vec<f64>,
     /// Load channels of the flexspline: 1 if it folds the circumferential load into
     /// the normal one (semi-momentless, ring), 2 if they are independent (revolution).
     channels: usize,
@@ -201,6 +205,8 @@ pub struct LoadedModel {
 struct FaceResponses {
     nodes: Vec<f64>,
     weights: Vec<f64>,
+    /// The face nodes, then the hats' quadrature points not among them, each once.
+    stations: Vec<f64>,
     channels: usize,
     responses: Vec<Vec<Vec<Response>>>,
     influence: Vec<Vec<Vec<f64>>>,
@@ -358,6 +364,7 @@ impl LoadedModel {
             cam_amplitude,
             face_nodes: faces.nodes,
             face_weights: faces.weights,
+            face_stations: faces.stations,
             channels: faces.channels,
             face_responses: faces.responses,
             face_influence: faces.influence,
@@ -515,9 +522,16 @@ impl LoadedModel {
             band.push(on_face);
         }
         let teeth = ToothInfluence::new(geometry, face_nodes.len(), channels, &influence);
+        let mut stations = face_nodes.clone();
+        for &z in &zs {
+            if !stations.iter().any(|x| x.to_bits() == z.to_bits()) {
+                stations.push(z);
+            }
+        }
         Ok(FaceResponses {
             nodes: face_nodes,
             weights: face_weights,
+            stations,
             channels,
             responses,
             influence,

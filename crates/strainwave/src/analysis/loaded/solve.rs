@@ -46,7 +46,6 @@ impl LoadedModel {
         let (nb, nh) = (g.balls, g.hat_nodes());
         let hat_angles = g.node_angles_from(hat_offset);
         let hat_trig = self.hat_trig_at(hat_offset);
-        let stations = face_stations(&self.face_nodes);
 
         // Reference state: the previous solution, or the generator alone.
         let mut forces: Vec<f64>;
@@ -121,7 +120,7 @@ impl LoadedModel {
                         &nodes,
                         theta,
                     );
-                    (Cached::new(f).warm(&stations), rim)
+                    (Cached::new(f).warm(&self.face_stations), rim)
                 }
             };
             let setup = self.setup(psi, rim);
@@ -301,7 +300,7 @@ impl LoadedModel {
                 &nodes,
                 theta,
             );
-            let field = Cached::new(field).warm(&stations);
+            let field = Cached::new(field).warm(&self.face_stations);
             let setup = self.setup(psi, rim);
             screen.follow(&field, &setup);
             let ExactCheck {
