@@ -49,6 +49,8 @@ impl StationMemo {
 }
 
 impl Clone for StationMemo {
+    /// The same stations' cells, shared: a field's clone has the same loads, so a
+    /// station either computes is the other's too.
     fn clone(&self) -> Self {
         let memo = self.0.lock().unwrap_or_else(PoisonError::into_inner);
         StationMemo(Mutex::new(memo.clone()))
