@@ -26,7 +26,7 @@ fn main() -> Result<(), strainwave::Error> {
     for psi in angles {
         let lb = model.local_balance(psi.to_radians(), torque, h)?;
         let (mid, balance) = (&lb.mid, lb.balance);
-        let defect = model.jacobian_defect(mid, &lb.before, &lb.after, h);
+        let defect = model.jacobian_defect(mid, &lb.before, &lb.after, h)?;
         println!("        hat-mean Jacobian defect {defect:+.4} N·m");
         println!(
             "{psi:6.3}  {:9.4}  {balance:12.4}  {:+.2} %  {} ({}, {})",

@@ -87,7 +87,7 @@ fn main() -> Result<(), strainwave::Error> {
         // The cage's work (1 + β) Y less the cam's traction torque in M_d: what the
         // flexspline's share of the traction would add.
         let cage = (1.0 + beta) * y + mid.traction_torque;
-        let defect = model.jacobian_defect(&mid, &a, &b, h);
+        let defect = model.jacobian_defect(&mid, &a, &b, h)?;
         println!(
             "{psi:6.3}  {:7.4}  {:+.5} / {:+.5}  {miss:+.4}  {cage:+.4}  {defect:+.4}  {:+.4}",
             mid.driving_torque,

@@ -20,7 +20,7 @@ fn main() -> Result<(), strainwave::Error> {
     let model = strainwave::analysis::loaded::LoadedModel::new(&d)?;
     let psi = 1.5f64.to_radians();
     let state = model.solve(psi, 800.0, None)?;
-    let field = model.deformation(&state);
+    let field = model.deformation(&state)?;
     let setup = MeshSetup {
         geometry: &geometry,
         flexspline_turn: strainwave::kinematics::flexspline_turn(&d, psi),

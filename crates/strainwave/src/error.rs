@@ -166,6 +166,17 @@ pub enum Error {
         reason: String,
     },
 
+    /// A model of the even harmonics only ([`crate::flexspline::response::Parity`]),
+    /// exact for the loads of a drive with the half turn, was asked to solve a problem
+    /// that the half turn does not carry onto itself. Such a model is built only
+    /// inside [`crate::analysis::loaded::LoadedModel`], which answers those problems
+    /// with every harmonic instead; this is the refusal of the model on its own.
+    #[error("the {stage} is modelled on its even harmonics only, but met a problem without the half-turn symmetry")]
+    HalfTurnBroken {
+        /// Which solve: `unloaded drive` or `loaded drive`.
+        stage: String,
+    },
+
     /// The drive has no tooth engagement at all, so no interference is defined.
     #[error("`{key}`: no flexspline tooth engages the circular spline: {detail}")]
     NoEngagement {

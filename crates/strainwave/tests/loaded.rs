@@ -244,7 +244,9 @@ fn local_energy_balance_holds() {
 fn budget_rest(model: &LoadedModel, psi_deg: f64) -> f64 {
     let h = 0.002f64.to_radians();
     let lb = model.local_balance(psi_deg.to_radians(), 800.0, h).unwrap();
-    let defect = model.jacobian_defect(&lb.mid, &lb.before, &lb.after, h);
+    let defect = model
+        .jacobian_defect(&lb.mid, &lb.before, &lb.after, h)
+        .unwrap();
     (lb.mid.driving_torque - lb.balance - defect) / lb.mid.driving_torque
 }
 

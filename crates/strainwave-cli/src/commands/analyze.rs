@@ -362,7 +362,7 @@ fn plot(
     .heat_svg(&cells, "q, N/mm")
     .map_err(draw)?;
 
-    let field = model.deformation(st);
+    let field = model.deformation(st).map_err(|e| miette::miette!("{e}"))?;
     let r = model.geometry.mid_radius;
     let wmax = model.drive.w0_m().max(1e-9);
     let k = 0.1 * r / wmax;

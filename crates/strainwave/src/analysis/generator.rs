@@ -43,13 +43,13 @@ use rayon::prelude::*;
 use faer::Mat;
 
 use super::complementarity::{Law, Method, Options, Problem, Solution};
-use super::half_turn::solve_halved_from;
+use super::half_turn::{solve_halved_from, solve_halved_only};
 use super::kernel;
 use crate::cam::CamProfile;
 use crate::contact::hertz::{BallContacts, Elastic};
 use crate::drive::{Drive, Solver};
 use crate::error::{Error, Result};
-use crate::flexspline::response::FlexsplineResponse;
+use crate::flexspline::response::{FlexsplineResponse, Parity};
 use crate::flexspline::series::FlexsplineField;
 use crate::geometry::DriveGeometry;
 
@@ -72,12 +72,13 @@ pub struct GeneratorModel {
     /// Ball diameter, m.
     pub ball_diameter: f64,
     /// Outer ring compliance coefficients c_n (n = 0..=N; c_1 = 0: rigid translation
-    /// is an unknown).
+    /// is an unknown; the odd ones 0 in a model of [`Parity::Even`]).
     pub ring_compliance: Vec<f64>,
     /// Outer ring twist compliance coefficients c^β_n (c^β_1 = 0: the rigid tilt is an
-    /// unknown).
+    /// unknown; the odd ones 0 in a model of [`Parity::Even`]).
     pub twist_compliance: Vec<f64>,
-    /// Flexspline bore compliance between the rows, `[n][l][l′]`.
+    /// Flexspline bore compliance between the rows, `[n][l][l′]` (the odd harmonics
+    /// zero in a model of [`Parity::Even`]).
     pub bore_compliance: Vec<Vec<Vec<f64>>>,
     /// Number of bore hats around the circumference.
     pub hats: usize,
@@ -165,8 +166,17 @@ pub(crate) fn hat_factor(n: usize, half_width: f64) -> f64 {
 }
 
 impl GeneratorModel {
-    /// Builds the load-independent parts for a validated drive.
+    /// Builds the load-independent parts for a validated drive, every harmonic
+    /// resolved.
     pub fn new(drive: &Drive, geometry: &DriveGeometry) -> Result<Self> {
+        Self::with_parity(drive, geometry, Parity::All)
+    }
+
+    /// [`Self::new`] resolving the flexspline's and the outer ring's harmonics of
+    /// `parity` only (the others zero): [`Parity::Even`] is exact for a drive with the
+    /// half turn ([`crate::analysis::half_turn`]), whose problems it solves on half
+    /// their nodes; [`Self::solve`] refuses a problem without that symmetry.
+    pub fn with_parity(drive: &Drive, geometry: &DriveGeometry, parity: Parity) -> Result<Self> {
         let harmonics = drive.numerics.harmonics.max(2) as usize;
         let b = &drive.bearing;
         let mm = 1e-3;
@@ -199,7 +209,7 @@ impl GeneratorModel {
         // The ring's twist: E I about the radial axis and the section's torsion.
         let ei_r = e * t_o * width.powi(3) / 12.0;
         let gj = e / (2.0 * (1.0 + b.poisson_ratio)) * rectangle_torsion_constant(width, t_o);
-        let twist: Vec<f64> = (0..=harmonics)
+        let mut twist: Vec<f64> = (0..=harmonics)
             .map(|n| match n {
                 1 => 0.0,
                 0 => 1.0 / (TAU * r_ring * ring_twist_stiffness(0, r_ring, ei_r, gj)),
@@ -210,7 +220,8 @@ impl GeneratorModel {
         // compliance harmonic by harmonic in parallel.
         let (shell, cam) = rayon::join(
             || -> Result<_> {
-                let flexspline = FlexsplineResponse::new(drive, geometry, harmonics)?;
+                let flexspline =
+                    FlexsplineResponse::with_parity(drive, geometry, harmonics, parity)?;
                 let bore: Vec<Vec<Vec<f64>>> = (0..=harmonics)
                     .into_par_iter()
                     .map(|n| flexspline.bore_compliance(n))
@@ -220,6 +231,11 @@ impl GeneratorModel {
             || CamProfile::new(&drive.cam, geometry.mid_radius, drive.w0_m(), harmonics),
         );
         let ((flexspline, bore), cam) = (shell?, cam?);
+        for (n, (c, t)) in ring.iter_mut().zip(&mut twist).enumerate() {
+            if !parity.keeps(n) {
+                (*c, *t) = (0.0, 0.0);
+            }
+        }
         let rows = flexspline.rows.len();
         let options = Options {
             method: match drive.numerics.solver {
@@ -625,12 +641,39 @@ impl GeneratorModel {
 
     /// Solves the assembled drive at a cage angle, sizing the cam to w_0. A solver
     /// failure is an [`Error::SolveFailed`] at generator angle 0 and this cage angle.
+    /// A model of [`Parity::Even`] refuses a problem that it cannot halve
+    /// ([`Error::HalfTurnBroken`]).
     pub fn solve(&self, cage: f64) -> Result<GeneratorState> {
+        self.solve_if_halved(cage)?
+            .ok_or_else(|| Error::HalfTurnBroken {
+                stage: "unloaded drive".into(),
+            })
+    }
+
+    /// [`Self::solve`], `None` where a model of [`Parity::Even`] meets a problem that
+    /// it cannot halve (which only a model of every harmonic answers).
+    pub(crate) fn solve_if_halved(&self, cage: f64) -> Result<Option<GeneratorState>> {
         self.size_cam(cage)
             .map_err(|e| e.at_state("unloaded drive", 0.0, cage, 0.0))
     }
 
-    fn size_cam(&self, cage: f64) -> Result<GeneratorState> {
+    /// A contact problem of this model solved from `start` (on its half where
+    /// `partners` are given and it has the half turn), with whether it was halved;
+    /// `None` for a model of [`Parity::Even`] where it cannot be halved: without its
+    /// odd harmonics the full problem is not the drive's.
+    pub(crate) fn solve_problem(
+        &self,
+        problem: &Problem,
+        partners: Option<&[usize]>,
+        start: Option<&Solution>,
+    ) -> Result<Option<(Solution, bool)>> {
+        if self.flexspline.parity == Parity::All {
+            return solve_halved_from(problem, partners, &self.options, start).map(Some);
+        }
+        Ok(solve_halved_only(problem, partners, &self.options, start)?.map(|s| (s, true)))
+    }
+
+    fn size_cam(&self, cage: f64) -> Result<Option<GeneratorState>> {
         let nb = self.balls;
         let mut amplitude = self.w0;
         let mut previous: Option<Solution> = None;
@@ -640,12 +683,11 @@ impl GeneratorModel {
         let partners = self.half_turn_partners();
         for it in 1..=40 {
             self.set_cam(&mut problem.gap0, amplitude, &th);
-            let (solution, _) = solve_halved_from(
-                &problem,
-                partners.as_deref(),
-                &self.options,
-                previous.as_ref(),
-            )?;
+            let Some((solution, _)) =
+                self.solve_problem(&problem, partners.as_deref(), previous.as_ref())?
+            else {
+                return Ok(None);
+            };
             let hats = &solution.forces[nb..];
             let max = self.plane_max(hats);
             if !(max.is_finite() && max > 0.0) {
@@ -669,7 +711,7 @@ impl GeneratorModel {
                     .iter()
                     .map(|p| (p / self.ball_stiffness).powf(2.0 / 3.0))
                     .collect();
-                return Ok(GeneratorState {
+                return Ok(Some(GeneratorState {
                     cam_amplitude: amplitude,
                     cage_angle: cage,
                     ball_angles: th.clone(),
@@ -680,7 +722,7 @@ impl GeneratorModel {
                     ring_translation: [solution.free[0], solution.free[1]],
                     sizing_iterations: it,
                     solution,
-                });
+                }));
             }
             amplitude *= ratio;
             previous = Some(solution);

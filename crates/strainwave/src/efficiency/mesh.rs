@@ -11,6 +11,7 @@
 
 use super::super::analysis::loaded::{LoadedModel, LoadedState};
 use crate::analysis::summary::Summary;
+use crate::error::Result;
 use crate::mesh::field::DisplacementField;
 
 /// Profile angle of the flexspline flank at the middle of the working depth, rad.
@@ -80,7 +81,7 @@ pub fn sliding_work(
 
 /// Friction work ΔA of the mesh between two solved states (eq. 7), J: every flank
 /// loaded in either position, through [`sliding_work`].
-pub fn friction_work(model: &LoadedModel, s0: &LoadedState, s1: &LoadedState) -> f64 {
+pub fn friction_work(model: &LoadedModel, s0: &LoadedState, s1: &LoadedState) -> Result<f64> {
     let f = model.drive.mesh.friction_coefficient;
     let cos_a = profile_angle(model).cos();
     let (a0, a1) = (Summary::new(model, s0), Summary::new(model, s1));
@@ -106,8 +107,8 @@ pub fn friction_work(model: &LoadedModel, s0: &LoadedState, s1: &LoadedState) ->
             load1: line(&a1, k, fl),
         })
         .collect();
-    let (f0, f1) = (model.deformation(s0), model.deformation(s1));
-    f * sliding_work(&model.face_nodes, cos_a, &paths, &f0, &f1)
+    let (f0, f1) = (model.deformation(s0)?, model.deformation(s1)?);
+    Ok(f * sliding_work(&model.face_nodes, cos_a, &paths, &f0, &f1))
 }
 
 /// Mesh efficiency of one turn: useful/(useful + ΔA).

@@ -189,7 +189,7 @@ pub fn evaluate_from(
     // Each position's friction work once its two states are solved.
     let friction_at = |s0: &LoadedState| -> Result<f64> {
         let s1 = solve_warm_or_cold(model, s0.psi + dpsi, torque, Some(s0))?;
-        Ok(mesh::friction_work(model, s0, &s1))
+        mesh::friction_work(model, s0, &s1)
     };
     let mut states: Vec<LoadedState> = Vec::with_capacity(n);
     let mut frictions: Vec<Option<Result<f64>>> = (0..n).map(|_| None).collect();

@@ -50,6 +50,28 @@ use crate::drive::{Diaphragm, Drive, FlexsplineKind, FlexsplineModel, TeethRule}
 use crate::error::Result;
 use crate::geometry::DriveGeometry;
 
+/// Which Fourier harmonics of the flexspline a model resolves.
+///
+/// Loads that a turn of π carries onto themselves have no odd harmonics: their terms at
+/// φ and φ + π cancel. A drive with the half turn ([`crate::analysis::half_turn`])
+/// meets only such loads, so its model may leave the odd harmonics out; their systems
+/// then answer every load with zero.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Parity {
+    /// Every harmonic n = 0..=N.
+    #[default]
+    All,
+    /// The even harmonics only; the odd ones are not built.
+    Even,
+}
+
+impl Parity {
+    /// Whether harmonic n is resolved.
+    pub fn keeps(self, n: usize) -> bool {
+        self == Parity::All || n % 2 == 0
+    }
+}
+
 /// The solver of one harmonic along the axis.
 #[derive(Debug, Clone)]
 enum System {
@@ -313,6 +335,8 @@ const GAUSS5_UNIT: [(f64, f64); 5] = super::revolution::element::GAUSS5;
 #[derive(Debug, Clone)]
 pub struct FlexsplineResponse {
     systems: Vec<System>,
+    /// The harmonics resolved; the others are [`System::Local`] of zero.
+    pub parity: Parity,
     /// [n][l]: the response of harmonic n to bore row l.
     responses: Vec<Vec<Response>>,
     /// The bore rows across the bearing width.
@@ -446,8 +470,19 @@ fn revolution_holds(drive: &Drive, m: &Meridian, n: usize) -> Vec<(usize, Dof)> 
 }
 
 impl FlexsplineResponse {
-    /// Builds the responses of a drive (`harmonics` = N).
+    /// Builds the responses of a drive (`harmonics` = N), every harmonic resolved.
     pub fn new(drive: &Drive, geometry: &DriveGeometry, harmonics: usize) -> Result<Self> {
+        Self::with_parity(drive, geometry, harmonics, Parity::All)
+    }
+
+    /// [`Self::new`] resolving the harmonics of `parity`; the others are felt nowhere
+    /// (a zero response, as n = 1 of a pipe).
+    pub fn with_parity(
+        drive: &Drive,
+        geometry: &DriveGeometry,
+        harmonics: usize,
+        parity: Parity,
+    ) -> Result<Self> {
         let f = &drive.flexspline;
         let r = geometry.mid_radius;
         let b = f.face_width_mm * 1e-3;
@@ -476,6 +511,9 @@ impl FlexsplineResponse {
                 systems = (0..=harmonics)
                     .into_par_iter()
                     .map(|n| {
+                        if !parity.keeps(n) {
+                            return Ok(System::Local(0.0));
+                        }
                         if n == 1 && f.kind == FlexsplineKind::Pipe {
                             // A pipe has no support against n = 1: it is held by the teeth.
                             return Ok(System::Local(0.0));
@@ -532,7 +570,7 @@ impl FlexsplineResponse {
                 });
                 let shell_max = (drive.numerics.shell_harmonics.max(2) as usize).min(harmonics);
                 for n in 2..=harmonics {
-                    if n <= shell_max {
+                    if n <= shell_max && parity.keeps(n) {
                         systems.push(System::Shell(Box::new(ShellHarmonic::new(n, &geometry_n)?)));
                     } else {
                         systems.push(System::Local(1.0 / k_ring(n)));
@@ -540,8 +578,16 @@ impl FlexsplineResponse {
                 }
             }
         }
+        if parity != Parity::All {
+            for (n, system) in systems.iter_mut().enumerate() {
+                if !parity.keeps(n) {
+                    *system = System::Local(0.0);
+                }
+            }
+        }
         let mut out = FlexsplineResponse {
             systems,
+            parity,
             responses: Vec::new(),
             rows: bore_rows(band, row_count(drive), zb),
             radius: r,

@@ -1,13 +1,84 @@
 //! The loaded drive's half turn (see [`crate::analysis::half_turn`]): with even tooth
 //! numbers on both gears, tooth k + z/2 is tooth k turned by π, and a state whose
 //! loads are carried onto themselves by that turn has a field of period π.
+//!
+//! Such a drive is modelled on its even harmonics ([`Parity::Even`]): the odd ones of
+//! its loads are zero. Every problem it solves is then halved, and the states it
+//! produces are carried onto themselves. A problem that cannot be halved, or a field of
+//! loads without the symmetry, is answered by the model of every harmonic instead
+//! ([`LoadedModel::full`]), built at first need; on the papers' drives that never
+//! happens (`reproduce` at the study resolution, counted).
+
+use std::sync::OnceLock;
 
 use rustc_hash::FxHashMap;
 
 use super::{Cached, Linear, LoadedModel, ToothNode};
 use crate::analysis::half_turn::{largest, partners_agree};
+use crate::drive::Drive;
+use crate::error::{Error, Result};
+use crate::flexspline::response::Parity;
+use crate::geometry::DriveGeometry;
+
+/// The model of every harmonic beside one of the even harmonics, built at first need.
+/// A clone starts without it.
+#[derive(Debug, Default)]
+pub(super) struct FullModel(OnceLock<Box<LoadedModel>>);
+
+impl Clone for FullModel {
+    fn clone(&self) -> Self {
+        FullModel::default()
+    }
+}
 
 impl LoadedModel {
+    /// Whether the drive's counts let a turn of π carry it onto itself: even tooth
+    /// numbers on both gears, an even number of balls and of bore hats. (The cam's
+    /// period π is checked on the numbers of its problems.)
+    pub(super) fn half_turn_counts(drive: &Drive, geometry: &DriveGeometry) -> bool {
+        let even = |n: i64| n % 2 == 0;
+        even(geometry.flexspline.z as i64)
+            && even(geometry.circular.z as i64)
+            && even(drive.bearing.ball_count.max(1))
+            && even(drive.numerics.bore_hats.max(8))
+    }
+
+    /// The harmonics this model resolves.
+    pub fn parity(&self) -> Parity {
+        self.generator.flexspline.parity
+    }
+
+    /// The model of every harmonic: this one, or for a model of the even harmonics its
+    /// twin, built at the first call with this model's settings (the screens, the
+    /// halving, the rounds, the cam amplitude, the layer and the torsion as they are
+    /// then).
+    pub fn full(&self) -> Result<&LoadedModel> {
+        if self.parity() == Parity::All {
+            return Ok(self);
+        }
+        if let Some(m) = self.full.0.get() {
+            return Ok(m);
+        }
+        let mut m =
+            Self::with_parity(&self.drive, self.geometry, Parity::All)?.ok_or_else(|| {
+                Error::HalfTurnBroken {
+                    stage: "unloaded drive".into(),
+                }
+            })?;
+        m.cam_amplitude = self.cam_amplitude;
+        m.torsion = self.torsion;
+        m.layer = self.layer;
+        m.material_hats = self.material_hats;
+        m.screen_flanks = self.screen_flanks;
+        m.screen_nodes = self.screen_nodes;
+        m.far_nodes_wait = self.far_nodes_wait;
+        m.max_rounds = self.max_rounds;
+        m.contact_smoothing = self.contact_smoothing;
+        m.generator.half_turn = self.generator.half_turn;
+        m.generator.options = self.generator.options;
+        Ok(self.full.0.get_or_init(|| Box::new(m)))
+    }
+
     /// z/2 of the flexspline where both gears have even tooth numbers (the half turn
     /// carries tooth k onto tooth k + z/2 and the circular spline onto itself), and the
     /// half turn is on ([`crate::analysis::generator::GeneratorModel::half_turn`]).

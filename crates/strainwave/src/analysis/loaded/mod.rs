@@ -85,7 +85,7 @@ use super::generator::{hat_factor, GeneratorModel};
 use crate::drive::Drive;
 use crate::error::{Error, Result};
 use crate::flexspline::hermite::AxialLoad;
-use crate::flexspline::response::Response;
+use crate::flexspline::response::{Parity, Response};
 use crate::flexspline::revolution::{Amplitudes, Channel};
 use crate::flexspline::series::HarmonicTrig;
 use crate::geometry::DriveGeometry;
@@ -192,6 +192,9 @@ pub struct LoadedModel {
     base_memo: reuse::BaseMemo,
     /// Finished solves' compliance matrices, whose storage the next solves write over.
     matrices: reuse::MatrixPool,
+    /// For a model of the even harmonics, the one of every harmonic that answers the
+    /// states without the half turn, built at first need ([`Self::full`]).
+    full: half_turn::FullModel,
     /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default
     /// 100; a solve takes 5–25, a few at the papers' interference up to ≈ 60, where the
     /// force directions settle slowly).
@@ -323,17 +326,40 @@ fn kappa(n: usize, radius: f64) -> f64 {
 
 impl LoadedModel {
     /// Builds the load-independent parts of a validated drive.
+    ///
+    /// A drive whose counts allow the half turn ([`Self::half_turn_counts`]) is
+    /// modelled on its even harmonics ([`Parity::Even`]): its loads have no odd ones,
+    /// and the model costs half. Where its cam breaks the symmetry (the sizing's
+    /// problem is not halved) it is built again with every harmonic, and so is, at
+    /// first need, the model that answers a state without the symmetry
+    /// ([`Self::full`]).
     pub fn new(drive: &Drive) -> Result<Self> {
         let geometry = DriveGeometry::new(drive);
-        let generator = GeneratorModel::new(drive, &geometry)?;
+        if Self::half_turn_counts(drive, &geometry) {
+            if let Some(model) = Self::with_parity(drive, geometry, Parity::Even)? {
+                return Ok(model);
+            }
+        }
+        Self::with_parity(drive, geometry, Parity::All)?.ok_or_else(|| Error::HalfTurnBroken {
+            stage: "unloaded drive".into(),
+        })
+    }
+
+    /// [`Self::new`] resolving the harmonics of `parity`; `None` where a model of
+    /// [`Parity::Even`] meets a cam sizing that it cannot halve.
+    fn with_parity(drive: &Drive, geometry: DriveGeometry, parity: Parity) -> Result<Option<Self>> {
+        let generator = GeneratorModel::with_parity(drive, &geometry, parity)?;
         // The cam sizing (one thread's bore solves) beside the face responses and the
         // tooth influence (parallel over the harmonics, then one product): neither
         // reads the other, and each computes what it would alone.
         let (sizing, faces) = rayon::join(
-            || generator.solve(0.0),
+            || generator.solve_if_halved(0.0),
             || Self::face_responses(drive, &geometry, &generator),
         );
-        let cam_amplitude = sizing?.cam_amplitude;
+        let Some(sizing) = sizing? else {
+            return Ok(None);
+        };
+        let cam_amplitude = sizing.cam_amplitude;
         let faces = faces?;
         let rows = generator.rows;
         let mut band_weights =
@@ -359,7 +385,7 @@ impl LoadedModel {
         );
         let torsion = ((b / 2.0) / h0 + (l - b).max(0.0) / h1) / (TAU * r.powi(3) * gmod);
         let outer = generator.outer_race_radius;
-        Ok(LoadedModel {
+        Ok(Some(LoadedModel {
             drive: drive.clone(),
             cam_amplitude,
             face_nodes: faces.nodes,
@@ -386,9 +412,10 @@ impl LoadedModel {
             ),
             base_memo: Default::default(),
             matrices: Default::default(),
+            full: Default::default(),
             geometry,
             generator,
-        })
+        }))
     }
 
     /// The face hats and, per harmonic, the responses to their loads, their influences
@@ -468,6 +495,12 @@ impl LoadedModel {
             let resp: Vec<Vec<Response>> = (0..channels)
                 .map(|_| solved.by_ref().take(nz).collect())
                 .collect();
+            if !fs.parity.keeps(n) {
+                // A harmonic left out answers nothing.
+                let g = vec![vec![0.0; nz * nz]; channels * channels];
+                let band = vec![vec![vec![0.0; nz]; fs.rows.len()]; channels];
+                return Ok((resp, g, band));
+            }
             // The influence as one matrix over (channel, hat), symmetrised
             // (Maxwell–Betti holds to the quadrature's rounding).
             let size = channels * nz;
@@ -521,7 +554,8 @@ impl LoadedModel {
             influence.push(g);
             band.push(on_face);
         }
-        let teeth = ToothInfluence::new(geometry, face_nodes.len(), channels, &influence);
+        let teeth =
+            ToothInfluence::new(geometry, face_nodes.len(), channels, &influence, fs.parity);
         let mut stations = face_nodes.clone();
         for &z in &zs {
             if !stations.iter().any(|x| x.to_bits() == z.to_bits()) {
@@ -619,7 +653,8 @@ impl LoadedModel {
 
     /// The displacement field and the rim windup for given bore-hat forces, tooth
     /// nodes with their linearisation (force directions) and forces, and output
-    /// windup θ.
+    /// windup θ. A model of the even harmonics hands loads without the half turn to
+    /// the model of every harmonic ([`Self::full`]).
     pub(crate) fn field<'a>(
         &'a self,
         (hat_forces, hat_offset): (&[f64], f64),
@@ -627,11 +662,15 @@ impl LoadedModel {
         node_forces: &[f64],
         nodes: &[ToothNode],
         theta: f64,
-    ) -> (LoadedField<'a>, f64) {
+    ) -> Result<(LoadedField<'a>, f64)> {
         let g = &self.generator;
         // Loads that the half turn carries onto themselves have no odd harmonics
         // (their terms at φ and φ + π cancel; computed, they are rounding).
         let half = self.paired_loads(hat_forces, lin, node_forces, nodes);
+        if half.is_none() && self.parity() != Parity::All {
+            let full = self.full()?;
+            return full.field((hat_forces, hat_offset), lin, node_forces, nodes, theta);
+        }
         let bore_loads = g.load_coefficients_with(hat_forces, hat_offset, half.is_some());
         let bore = g.flexspline.field(bore_loads);
         let harmonics = g.harmonics();
@@ -660,7 +699,7 @@ impl LoadedModel {
             }
         }
         let rim = theta + self.torsion * torque_teeth;
-        (LoadedField::new(self, bore, teeth, half), rim)
+        Ok((LoadedField::new(self, bore, teeth, half), rim))
     }
 
     /// The two starts of a solve at ψ (rad) under `torque` (N·m): cold, and warm from
@@ -710,11 +749,11 @@ impl LoadedModel {
         a: &LoadedState,
         b: &LoadedState,
         h: f64,
-    ) -> f64 {
-        let (fm, rm) = self.state_field(mid);
+    ) -> Result<f64> {
+        let (fm, rm) = self.state_field(mid)?;
         let fm = Cached::new(fm);
-        let (fa, ra) = self.state_field(a);
-        let (fb, rb) = self.state_field(b);
+        let (fa, ra) = self.state_field(a)?;
+        let (fb, rb) = self.state_field(b)?;
         let (sm, sa, sb) = (
             self.setup(mid.psi, rm),
             self.setup(a.psi, ra),
@@ -746,7 +785,7 @@ impl LoadedModel {
             let mean_dot: f64 = (0..3).map(|i| gbar[i] * ubar[i]).sum::<f64>() / (wsum * wsum);
             total += f * (gu / wsum - mean_dot);
         }
-        total
+        Ok(total)
     }
 
     /// Line load of a node, N/m.
@@ -760,12 +799,12 @@ impl LoadedModel {
     }
 
     /// The flexspline's displacement field in a solved state.
-    pub fn deformation<'a>(&'a self, state: &LoadedState) -> LoadedField<'a> {
-        self.state_field(state).0
+    pub fn deformation<'a>(&'a self, state: &LoadedState) -> Result<LoadedField<'a>> {
+        Ok(self.state_field(state)?.0)
     }
 
     /// The displacement field and the rim windup of a solved state.
-    fn state_field<'a>(&'a self, state: &LoadedState) -> (LoadedField<'a>, f64) {
+    fn state_field<'a>(&'a self, state: &LoadedState) -> Result<(LoadedField<'a>, f64)> {
         let lin: Vec<Option<Linear>> = state.linear.iter().map(|l| Some(*l)).collect();
         self.field(
             (&state.hat_forces, state.hat_offset()),

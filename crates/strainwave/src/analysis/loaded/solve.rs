@@ -4,7 +4,6 @@
 //! the gradients of the state they act in.
 
 use super::*;
-use crate::analysis::half_turn::solve_halved_from;
 use rustc_hash::FxHashMap as HashMap;
 
 impl LoadedModel {
@@ -27,7 +26,9 @@ impl LoadedModel {
     }
 
     /// [`Self::solve`] with the cage angle (ball 0 from the major axis, rad) given
-    /// instead of following the generator by rolling; for energy checks.
+    /// instead of following the generator by rolling; for energy checks. A model of
+    /// the even harmonics hands a solve that meets a problem it cannot halve to the
+    /// model of every harmonic ([`Self::full`]), from the same start.
     pub fn solve_with_cage(
         &self,
         psi: f64,
@@ -35,6 +36,21 @@ impl LoadedModel {
         torque: f64,
         start: Option<&LoadedState>,
     ) -> Result<LoadedState> {
+        match self.solve_if_halved(psi, cage, torque, start)? {
+            Some(state) => Ok(state),
+            None => self.full()?.solve_with_cage(psi, cage, torque, start),
+        }
+    }
+
+    /// [`Self::solve_with_cage`] on this model, `None` where a model of the even
+    /// harmonics meets a problem that it cannot halve.
+    fn solve_if_halved(
+        &self,
+        psi: f64,
+        cage: f64,
+        torque: f64,
+        start: Option<&LoadedState>,
+    ) -> Result<Option<LoadedState>> {
         let g = &self.generator;
         let (ri, ro) = self.races;
         let hat_offset = self.hat_offset(psi);
@@ -74,7 +90,9 @@ impl LoadedModel {
             }
             None => {
                 let partners = g.half_turn_partners();
-                let (sol, _) = solve_halved_from(&base, partners.as_deref(), &g.options, None)?;
+                let Some((sol, _)) = g.solve_problem(&base, partners.as_deref(), None)? else {
+                    return Ok(None);
+                };
                 forces = sol.forces.clone();
                 nodes = Vec::new();
                 lin_prev = Vec::new();
@@ -119,7 +137,7 @@ impl LoadedModel {
                         &forces[nb + nh..],
                         &nodes,
                         theta,
-                    );
+                    )?;
                     (Cached::new(f).warm(&self.face_stations), rim)
                 }
             };
@@ -271,8 +289,11 @@ impl LoadedModel {
                 .filter(|p| p.forces.len() == nb + nh + nt)
                 .map(|p| pick_solution(p, nb + nh, &inside));
             let partners = self.problem_partners(&nodes_in);
-            let (sol, halved) =
-                solve_halved_from(&problem, partners.as_deref(), &g.options, warm.as_ref())?;
+            let Some((sol, halved)) =
+                g.solve_problem(&problem, partners.as_deref(), warm.as_ref())?
+            else {
+                return Ok(None);
+            };
             halved_rounds += usize::from(halved);
             contact_set_iterations += sol.iterations;
             // The solution for all nodes: those outside carry nothing and keep their
@@ -299,7 +320,7 @@ impl LoadedModel {
                 &forces[nb + nh..],
                 &nodes,
                 theta,
-            );
+            )?;
             let field = Cached::new(field).warm(&self.face_stations);
             let setup = self.setup(psi, rim);
             screen.follow(&field, &setup);
@@ -356,7 +377,7 @@ impl LoadedModel {
                     .collect();
                 let energy = problem.strain_energy(&sol.forces);
                 self.matrices.put(problem.compliance);
-                return Ok(LoadedState {
+                return Ok(Some(LoadedState {
                     energy,
                     psi,
                     torque,
@@ -381,7 +402,7 @@ impl LoadedModel {
                     screened_checks,
                     waited,
                     linearisation_error: err,
-                });
+                }));
             }
             // The problem's compliance, whose storage the next round reuses, the state
             // just checked, which is the next round's reference, and its solution, the

@@ -71,7 +71,7 @@ fn closed_form_slope_of_the_loaded_field_matches_finite_differences() {
         .drive;
     let model = LoadedModel::new(&d).unwrap();
     let st = model.solve(0.3f64.to_radians(), 800.0, None).unwrap();
-    let field = model.deformation(&st);
+    let field = model.deformation(&st).unwrap();
     // Central differences err by h²/6 f‴: at h = 10⁻⁵ that was 2·10⁻⁶ relative for the
     // load of 8 face hats (it falls 25-fold at this h, so it is the difference's error).
     let h = 2e-6;
@@ -275,7 +275,7 @@ fn frozen_gap_probe_gives_the_searched_gradient() {
     let model = LoadedModel::new(&d).unwrap();
     let psi = 1.5f64.to_radians();
     let st = model.solve(psi, 800.0, None).unwrap();
-    let field = model.deformation(&st);
+    let field = model.deformation(&st).unwrap();
     let setup = model.setup(psi, st.rim_windup);
     let (in_mesh, jumps) = probe_matches_search(&setup, &field, b);
     assert!(in_mesh > 20, "loaded: {in_mesh} sections in mesh");

@@ -47,7 +47,7 @@ fn the_flank_screens_drift_bounds_the_teeths_movement() {
     let fields: Vec<(Cached, f64)> = states
         .iter()
         .map(|s| {
-            let (f, rim) = model.state_field(s);
+            let (f, rim) = model.state_field(s).unwrap();
             (Cached::new(f), rim)
         })
         .collect();
@@ -466,7 +466,7 @@ fn the_contact_gap_moves_with_the_tooth_or_is_the_radial_clearance() {
     use crate::mesh::gap::CONTACT_SMOOTHING;
     let model = paper_1_with(&["gears.shift_circular=4.2", "numerics.harmonics=64"]);
     let [_, b] = cold_then_step(&model);
-    let field = model.deformation(&b);
+    let field = model.deformation(&b).unwrap();
     let setup = model.setup(b.psi, b.rim_windup);
     let (center, from_major) = setup.tooth_angles(31);
     let d0 = field.at(from_major, model.face_nodes[6]);
@@ -544,8 +544,86 @@ fn a_drive_without_the_half_turn_is_solved_in_full() {
             sets.push("cam.shape=fourier");
         }
         let model = paper_1_with(&sets);
+        // Modelled on every harmonic: for 23 balls by the counts, for the cam because
+        // its sizing could not be halved on the even harmonics.
+        assert_eq!(model.parity(), Parity::All, "{odd}");
         let st = model.solve(0.0, 800.0, None).unwrap();
         assert_eq!(st.halved_rounds, 0, "{odd}");
         assert!(st.node_forces.iter().any(|&f| f > 0.0), "{odd}");
     }
+}
+
+/// The model of the even harmonics ([`Parity::Even`], paper-1's counts) against the
+/// one of every harmonic, built on its own: the cam sizing agrees to rounding
+/// (10⁻¹²), and a cold solve and a warm step reach the same node sets in as many
+/// rounds, their states within the solve's tolerances (as in
+/// `the_half_turn_keeps_the_states`), at the wedge and at 4.34.
+#[test]
+fn the_even_harmonics_answer_as_all_of_them() {
+    for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
+        let even = paper_1_with(&[shift, "numerics.harmonics=32", "numerics.bore_hats=32"]);
+        assert_eq!(even.parity(), Parity::Even, "{shift}");
+        let all = LoadedModel::with_parity(&even.drive, even.geometry, Parity::All)
+            .unwrap()
+            .unwrap();
+        assert_eq!(all.parity(), Parity::All);
+        let rel = (even.cam_amplitude - all.cam_amplitude).abs() / all.cam_amplitude;
+        assert!(rel < 1e-12, "{shift}: cam amplitude {rel:e} apart");
+        for (e, a) in cold_then_step(&even).iter().zip(&cold_then_step(&all)) {
+            assert_eq!(e.halved_rounds, e.rounds, "{shift}");
+            assert_eq!(e.rounds, a.rounds, "{shift}");
+            let mut nodes = [e.nodes.clone(), a.nodes.clone()];
+            for n in &mut nodes {
+                n.sort_by_key(|n| (n.tooth, n.flank != Flank::BOTH[0], n.hat));
+            }
+            assert_eq!(nodes[0], nodes[1], "{shift}");
+            assert_same_state(e, a, 0.1 * resolved_force(&even), 1e-6, shift);
+        }
+    }
+}
+
+/// A state without the half turn is answered by the model of every harmonic: the
+/// even model's field of a state with one tooth force changed is, bit for bit, that
+/// of its twin ([`LoadedModel::full`]), which differs from the even harmonics' answer
+/// for the same loads; and a solve from that state matches the twin's.
+#[test]
+fn a_state_without_the_half_turn_goes_to_every_harmonic() {
+    let model = paper_1_with(&[
+        "gears.shift_circular=4.34",
+        "numerics.harmonics=32",
+        "numerics.bore_hats=32",
+    ]);
+    let st = model.solve(0.0, 800.0, None).unwrap();
+    let mut broken = st.clone();
+    let i = broken
+        .node_forces
+        .iter()
+        .position(|&f| f > 0.0)
+        .expect("a loaded tooth node");
+    broken.node_forces[i] *= 1.5;
+    let twin = model.full().unwrap();
+    assert_eq!(twin.parity(), Parity::All);
+    let (f, t) = (
+        model.deformation(&broken).unwrap(),
+        twin.deformation(&broken).unwrap(),
+    );
+    let z = model.face_nodes[3];
+    let mut odd = 0.0f64;
+    for k in 0..36 {
+        let phi = k as f64 * 10f64.to_radians();
+        let (a, b) = (f.at(phi, z), t.at(phi, z));
+        assert_eq!(
+            (a.w.to_bits(), a.v.to_bits()),
+            (b.w.to_bits(), b.v.to_bits())
+        );
+        // The odd harmonics' share: half the difference across the half turn.
+        odd = odd.max((b.w - t.at(phi + PI, z).w).abs() / 2.0);
+    }
+    assert!(odd > 1e-9, "the broken state has odd harmonics ({odd} m)");
+    let (from_even, from_twin) = (
+        model.solve(0.0, 900.0, Some(&broken)).unwrap(),
+        twin.solve(0.0, 900.0, Some(&broken)).unwrap(),
+    );
+    assert_eq!(from_even.driving_torque, from_twin.driving_torque);
+    assert_eq!(from_even.node_forces, from_twin.node_forces);
 }
