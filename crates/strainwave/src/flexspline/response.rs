@@ -335,7 +335,7 @@ const GAUSS5_UNIT: [(f64, f64); 5] = super::revolution::element::GAUSS5;
 #[derive(Debug, Clone)]
 pub struct FlexsplineResponse {
     systems: Vec<System>,
-    /// The harmonics resolved; the others are [`System::Local`] of zero.
+    /// The harmonics resolved; the others answer every load with zero.
     pub parity: Parity,
     /// [n][l]: the response of harmonic n to bore row l.
     responses: Vec<Vec<Response>>,

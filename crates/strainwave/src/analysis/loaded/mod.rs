@@ -327,8 +327,8 @@ fn kappa(n: usize, radius: f64) -> f64 {
 impl LoadedModel {
     /// Builds the load-independent parts of a validated drive.
     ///
-    /// A drive whose counts allow the half turn ([`Self::half_turn_counts`]) is
-    /// modelled on its even harmonics ([`Parity::Even`]): its loads have no odd ones,
+    /// A drive whose counts allow the half turn (even tooth numbers on both gears, an
+    /// even number of balls and of bore hats) is modelled on its even harmonics ([`Parity::Even`]): its loads have no odd ones,
     /// and the model costs half. Where its cam breaks the symmetry (the sizing's
     /// problem is not halved) it is built again with every harmonic, and so is, at
     /// first need, the model that answers a state without the symmetry
