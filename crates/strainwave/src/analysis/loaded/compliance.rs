@@ -39,14 +39,22 @@ impl Default for CompliancePad {
 impl LoadedModel {
     /// The harmonic loads q^c_{a,k} (cosine, sine; per channel c) of a unit force along
     /// each tooth node's gap gradient ∇g_a, for k = 0 … the generator's harmonics (the
-    /// nodes in parallel).
+    /// nodes in parallel); zero at the harmonics the model leaves out.
     pub(super) fn node_harmonic_loads(&self, lin: &[Linear]) -> Vec<Vec<[(f64, f64); 2]>> {
         let r = self.geometry.mid_radius;
+        let parity = self.parity();
         lin.par_iter()
             .map(|l| {
                 let mut trig = HarmonicTrig::new(l.angle);
                 (0..=self.generator.harmonics())
-                    .map(|k| harmonic_loads_with(k, r, trig.at(k), l.grad, self.channels))
+                    .map(|k| {
+                        let t = trig.at(k);
+                        if parity.keeps(k) {
+                            harmonic_loads_with(k, r, t, l.grad, self.channels)
+                        } else {
+                            [(0.0, 0.0); 2]
+                        }
+                    })
                     .collect()
             })
             .collect()
@@ -94,11 +102,14 @@ impl LoadedModel {
         // w_{a,l,n} = κ_n Σ_c q^c_{a,n} B_n[c](l, m_a) the node's harmonic loads
         // weighted by the band responses of row l on its hat, and (cos, sin)_{k,n} the
         // bore hat's harmonic factors: one matrix product over the stacked index
-        // (n, cos/sin), (nk × 2(N+1)) · (2(N+1) × nt·rows).
+        // (n, cos/sin), (nk × 2(N+1)) · (2(N+1) × nt·rows), n over the harmonics the
+        // model resolves (a model of the even harmonics has no band response at odd n).
+        let parity = g.flexspline.parity;
+        let kept: Vec<usize> = (0..=harmonics).filter(|&n| parity.keeps(n)).collect();
         let nk = hat_trig.len();
-        let width = 2 * (harmonics + 1);
+        let width = 2 * kept.len();
         let factors = Mat::<f64>::from_fn(nk, width, |k, col| {
-            let t = hat_trig[k][col / 2];
+            let t = hat_trig[k][kept[col / 2]];
             if col % 2 == 0 {
                 t.0
             } else {
@@ -122,12 +133,16 @@ impl LoadedModel {
             .for_each(|(col, mut column)| {
                 let (a, l) = (col / rows, col % rows);
                 let band = self.band_weights(nodes[a].hat, l);
-                for (k, (qa, b)) in q[a].iter().zip(band.chunks_exact(ch)).enumerate() {
-                    let w = qa[..ch].iter().zip(b).fold((0.0, 0.0), |acc, (q, &w)| {
-                        (acc.0 + q.0 * w, acc.1 + q.1 * w)
-                    });
-                    column[2 * k] = w.0;
-                    column[2 * k + 1] = w.1;
+                for (j, &k) in kept.iter().enumerate() {
+                    let b = &band[k * ch..(k + 1) * ch];
+                    let w = q[a][k][..ch]
+                        .iter()
+                        .zip(b)
+                        .fold((0.0, 0.0), |acc, (q, &w)| {
+                            (acc.0 + q.0 * w, acc.1 + q.1 * w)
+                        });
+                    column[2 * j] = w.0;
+                    column[2 * j + 1] = w.1;
                 }
             });
         // In blocks of PRODUCT_COLUMNS columns, whatever the thread count, in parallel.
