@@ -166,7 +166,7 @@ pub enum Error {
         reason: String,
     },
 
-    /// A model of the even harmonics only ([`crate::flexspline::response::Parity`]),
+    /// A model of the even harmonics only ([`crate::flexspline::parity::Parity`]),
     /// exact for the loads of a drive with the half turn, was asked to solve a problem
     /// that the half turn does not carry onto itself. Such a model is built only
     /// inside [`crate::analysis::loaded::LoadedModel`], which answers those problems

@@ -50,7 +50,8 @@ use crate::cam::CamProfile;
 use crate::contact::hertz::{BallContacts, Elastic};
 use crate::drive::{Drive, Solver};
 use crate::error::{Error, Result};
-use crate::flexspline::response::{FlexsplineResponse, Parity};
+use crate::flexspline::parity::Parity;
+use crate::flexspline::response::FlexsplineResponse;
 use crate::flexspline::series::FlexsplineField;
 use crate::geometry::DriveGeometry;
 

@@ -89,6 +89,7 @@ pub mod axisymmetric;
 pub mod band;
 pub mod harmonic;
 pub mod hermite;
+pub mod parity;
 pub mod patch;
 pub mod response;
 pub mod revolution;

@@ -41,6 +41,7 @@ use std::sync::Arc;
 use super::axisymmetric::{AxisymmetricShell, TubeBending};
 use super::harmonic::{ShellEnds, ShellGeometry, ShellHarmonic, ShellSegment};
 use super::hermite::{AxialLoad, BeamDeflection};
+use super::parity::Parity;
 use super::revolution::element::Section;
 use super::revolution::{
     Amplitudes, Channel, Dof, Meridian, RevolutionDeflection, RevolutionHarmonic, Segment,
@@ -49,28 +50,6 @@ use super::series::FlexsplineField;
 use crate::drive::{Diaphragm, Drive, FlexsplineKind, FlexsplineModel, TeethRule};
 use crate::error::Result;
 use crate::geometry::DriveGeometry;
-
-/// Which Fourier harmonics of the flexspline a model resolves.
-///
-/// Loads that a turn of π carries onto themselves have no odd harmonics: their terms at
-/// φ and φ + π cancel. A drive with the half turn ([`crate::analysis::half_turn`])
-/// meets only such loads, so its model may leave the odd harmonics out; their systems
-/// then answer every load with zero.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Parity {
-    /// Every harmonic n = 0..=N.
-    #[default]
-    All,
-    /// The even harmonics only; the odd ones are not built.
-    Even,
-}
-
-impl Parity {
-    /// Whether harmonic n is resolved.
-    pub fn keeps(self, n: usize) -> bool {
-        self == Parity::All || n % 2 == 0
-    }
-}
 
 /// The solver of one harmonic along the axis.
 #[derive(Debug, Clone)]

@@ -17,7 +17,7 @@ use super::{Cached, Linear, LoadedModel, ToothNode};
 use crate::analysis::half_turn::{largest, partners_agree};
 use crate::drive::Drive;
 use crate::error::{Error, Result};
-use crate::flexspline::response::Parity;
+use crate::flexspline::parity::Parity;
 use crate::geometry::DriveGeometry;
 
 /// The model of every harmonic beside one of the even harmonics, built at first need.

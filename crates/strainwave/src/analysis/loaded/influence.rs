@@ -14,7 +14,7 @@ use faer::Mat;
 use rayon::prelude::*;
 
 use super::{harmonic_loads, kappa};
-use crate::flexspline::response::Parity;
+use crate::flexspline::parity::Parity;
 use crate::geometry::DriveGeometry;
 
 /// The node–node influence matrices K_d(m_a, m_b), for d = 0 … z − 1 pitches between
