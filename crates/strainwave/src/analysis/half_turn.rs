@@ -93,20 +93,31 @@ impl HalfTurn {
         }
         let c = &problem.compliance;
         let c_scale = largest((0..n).map(|i| c[(i, i)]));
-        // Every pair (i, j) against (P i, P j): the canonical rows against all columns
-        // cover them, as (P i, j) is (i, P j) mirrored. Column by column (the storage),
-        // without a branch per entry.
-        let turned_rows: Vec<usize> = canonical.iter().map(|&i| partner[i]).collect();
-        // The columns in parallel.
         let c_tol = SYMMETRY_TOL * c_scale;
-        let symmetric = partner.par_iter().enumerate().all(|(j, &pj)| {
-            let (col, turned) = (c.col_as_slice(j), c.col_as_slice(pj));
-            let mut same = true;
-            for (&i, &pi) in canonical.iter().zip(&turned_rows) {
-                same &= (col[i] - turned[pi]).abs() <= c_tol;
-            }
-            same
-        });
+        let turned_rows: Vec<usize> = canonical.iter().map(|&i| partner[i]).collect();
+        // One pass over the columns, the canonical columns j in parallel, each read
+        // with its partner P j once: every pair (i, j) against (P i, P j) — the
+        // canonical rows against all columns cover them, as (P i, j) is (i, P j)
+        // mirrored — for column j (C_ij against C_Pi,Pj) and column P j (C_i,Pj
+        // against C_Pi,j), and the reduced column C_ij + C_i,Pj. Without a branch per
+        // entry.
+        let h = canonical.len();
+        let mut reduced_c = Mat::<f64>::zeros(h, h);
+        let symmetric = reduced_c
+            .col_iter_mut()
+            .zip(&canonical)
+            .par_bridge()
+            .map(|(mut out, &j)| {
+                let (col, turned) = (c.col_as_slice(j), c.col_as_slice(partner[j]));
+                let mut same = true;
+                for (a, (&i, &pi)) in canonical.iter().zip(&turned_rows).enumerate() {
+                    same &= (col[i] - turned[pi]).abs() <= c_tol;
+                    same &= (turned[i] - col[pi]).abs() <= c_tol;
+                    out[a] = col[i] + turned[i];
+                }
+                same
+            })
+            .reduce(|| true, |a, b| a && b);
         if !symmetric {
             return None;
         }
@@ -128,23 +139,9 @@ impl HalfTurn {
                 return None;
             }
         }
-        let h = canonical.len();
         let reduced = Problem {
             gap0: canonical.iter().map(|&i| problem.gap0[i]).collect(),
-            compliance: {
-                // C_ab + C_a,P(b), the columns in parallel.
-                let mut m = Mat::<f64>::zeros(h, h);
-                m.col_iter_mut()
-                    .zip(&canonical)
-                    .par_bridge()
-                    .for_each(|(mut out, &j)| {
-                        let (col, turned) = (c.col_as_slice(j), c.col_as_slice(partner[j]));
-                        for (a, &i) in canonical.iter().enumerate() {
-                            out[a] = col[i] + turned[i];
-                        }
-                    });
-                m
-            },
+            compliance: reduced_c,
             coupling: Mat::from_fn(h, even.len(), |a, k| b[(canonical[a], even[k])]),
             load: even.iter().map(|&k| 0.5 * problem.load[k]).collect(),
             laws: canonical.iter().map(|&i| problem.laws[i]).collect(),
