@@ -43,7 +43,7 @@ use rayon::prelude::*;
 use faer::Mat;
 
 use super::complementarity::{Law, Method, Options, Problem, Solution};
-use super::half_turn::{solve_halved_from, solve_halved_only};
+use super::half_turn::{solve_halved_from, solve_halved_only, HalfTurn};
 use super::kernel;
 use crate::bearing::outer_ring::{rectangle_torsion_constant, ring_twist_stiffness};
 use crate::cam::CamProfile;
@@ -656,12 +656,20 @@ impl GeneratorModel {
         // The compliance does not depend on the cam amplitude: build it once.
         let mut problem = self.problem(amplitude, cage);
         let partners = self.half_turn_partners();
+        // The half turn's reduction is built once: only the gaps change with the
+        // amplitude (`HalfTurn::set_gaps`, what `HalfTurn::of` would give).
+        let mut half: Option<HalfTurn> = None;
         for it in 1..=40 {
             self.set_cam(&mut problem.gap0, amplitude, &th);
-            let Some((solution, _)) =
-                self.solve_problem(&problem, partners.as_deref(), previous.as_ref())?
-            else {
-                return Ok(None);
+            if !half.as_mut().is_some_and(|h| h.set_gaps(&problem.gap0)) {
+                half = partners.as_deref().and_then(|p| HalfTurn::of(&problem, p));
+            }
+            let solution = match &half {
+                Some(h) => h.solve_from(&self.options, previous.as_ref())?,
+                None if self.flexspline.parity == Parity::All => {
+                    problem.solve_from(&self.options, previous.as_ref())?
+                }
+                None => return Ok(None),
             };
             let hats = &solution.forces[nb..];
             let max = self.plane_max(hats);

@@ -159,6 +159,25 @@ impl HalfTurn {
         &self.reduced
     }
 
+    /// The reduction of the same problem with new gaps g₀ (its compliance, coupling,
+    /// load and laws unchanged), what [`HalfTurn::of`] would give for it: `false`, and
+    /// the reduction unchanged, if the new gaps are not carried onto themselves (to
+    /// [`SYMMETRY_TOL`]) or do not fit.
+    pub fn set_gaps(&mut self, gap0: &[f64]) -> bool {
+        let n = self.partner.len();
+        if gap0.len() != n {
+            return false;
+        }
+        let scale = largest(gap0.iter().copied());
+        if !(0..n).all(|i| partners_agree(gap0[i], gap0[self.partner[i]], scale)) {
+            return false;
+        }
+        for (g, &i) in self.reduced.gap0.iter_mut().zip(&self.canonical) {
+            *g = gap0[i];
+        }
+        true
+    }
+
     /// A full problem's solution (a warm start) on the canonical nodes and the even
     /// free unknowns; `None` if it does not fit the full problem.
     pub fn restrict(&self, s: &Solution) -> Option<Solution> {
@@ -278,6 +297,29 @@ mod tests {
 
     fn half_turn(n: usize) -> Vec<usize> {
         (0..n).map(|i| (i + n / 2) % n).collect()
+    }
+
+    /// New gaps on the same problem: the reduction updated in place is the one built
+    /// for them, bit for bit; gaps without the symmetry are refused, the reduction
+    /// kept.
+    #[test]
+    fn new_gaps_reduce_as_a_new_problem() {
+        let n = 24;
+        let mut p = ring(n, 50.0, 0.0);
+        let mut h = HalfTurn::of(&p, &half_turn(n)).unwrap();
+        for g in p.gap0.iter_mut() {
+            *g = 1.7 * *g - 3e-6;
+        }
+        assert!(h.set_gaps(&p.gap0));
+        let built = HalfTurn::of(&p, &half_turn(n)).unwrap();
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&h.reduced().gap0), bits(&built.reduced().gap0));
+        let solved = |h: &HalfTurn| h.solve_from(&Options::default(), None).unwrap().forces;
+        assert_eq!(bits(&solved(&h)), bits(&solved(&built)));
+        let odd = ring(n, 50.0, 1e-6);
+        assert!(!h.set_gaps(&odd.gap0));
+        assert!(!h.set_gaps(&p.gap0[1..]));
+        assert_eq!(bits(&h.reduced().gap0), bits(&built.reduced().gap0));
     }
 
     #[test]
