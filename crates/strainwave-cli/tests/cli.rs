@@ -298,6 +298,9 @@ fn analyze_json_has_the_issue_keys_and_writes_the_plots() {
     for k in ["method", "iterations", "residual"] {
         assert!(!v["solver"][k].is_null(), "solver.{k} missing");
     }
+    // Paper-1 (156 and 158 teeth, 24 balls) has the half turn: its model resolves the
+    // even harmonics.
+    assert_eq!(v["solver"]["harmonics_resolved"], "even");
     let overrides = v["drive"]["overrides"].as_array().unwrap();
     assert!(
         overrides.iter().any(|o| o == "load.output_torque_nm=400.0"),

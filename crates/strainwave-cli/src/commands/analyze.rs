@@ -188,6 +188,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
                 "linearisation_rounds": st.rounds,
                 "contact_set_iterations": st.contact_set_iterations,
                 "halved_rounds": st.halved_rounds,
+                "harmonics_resolved": model.parity().name(),
                 "linearisation_error_um": st.linearisation_error * 1e6,
             },
             "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
@@ -246,10 +247,11 @@ pub fn run(a: &Args) -> miette::Result<String> {
     );
     outln!(
         out,
-        "solver: {}, {} linearisation rounds ({} on half the nodes by the half turn), {} contact-set iterations (gap error {:.2e} µm), residual {:.1e}",
+        "solver: {}, {} linearisation rounds ({} on half the nodes by the half turn; harmonics resolved: {}), {} contact-set iterations (gap error {:.2e} µm), residual {:.1e}",
         sol.method.name(),
         st.rounds,
         st.halved_rounds,
+        model.parity().name(),
         st.contact_set_iterations,
         st.linearisation_error * 1e6,
         sol.residual

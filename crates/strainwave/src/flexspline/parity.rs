@@ -21,4 +21,12 @@ impl Parity {
     pub fn keeps(self, n: usize) -> bool {
         self == Parity::All || n % 2 == 0
     }
+
+    /// Lower-case name for output: `all` or `even`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Parity::All => "all",
+            Parity::Even => "even",
+        }
+    }
 }
