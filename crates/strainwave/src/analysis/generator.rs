@@ -642,7 +642,7 @@ impl GeneratorModel {
         partners: Option<&[usize]>,
         start: Option<&Solution>,
     ) -> Result<Option<(Solution, bool)>> {
-        if self.flexspline.parity == Parity::All {
+        if self.flexspline.parity() == Parity::All {
             return solve_halved_from(problem, partners, &self.options, start).map(Some);
         }
         Ok(solve_halved_only(problem, partners, &self.options, start)?.map(|s| (s, true)))
@@ -666,7 +666,7 @@ impl GeneratorModel {
             }
             let solution = match &half {
                 Some(h) => h.solve_from(&self.options, previous.as_ref())?,
-                None if self.flexspline.parity == Parity::All => {
+                None if self.flexspline.parity() == Parity::All => {
                     problem.solve_from(&self.options, previous.as_ref())?
                 }
                 None => return Ok(None),

@@ -315,7 +315,7 @@ const GAUSS5_UNIT: [(f64, f64); 5] = super::revolution::element::GAUSS5;
 pub struct FlexsplineResponse {
     systems: Vec<System>,
     /// The harmonics resolved; the others answer every load with zero.
-    pub parity: Parity,
+    parity: Parity,
     /// [n][l]: the response of harmonic n to bore row l.
     responses: Vec<Vec<Response>>,
     /// The bore rows across the bearing width.
@@ -664,6 +664,11 @@ impl FlexsplineResponse {
                 _ => self.solve_channels(n, loads),
             })
             .collect()
+    }
+
+    /// The harmonics this model resolves; the others answer every load with zero.
+    pub fn parity(&self) -> Parity {
+        self.parity
     }
 
     /// True if the model answers a circumferential load as the generalised normal load

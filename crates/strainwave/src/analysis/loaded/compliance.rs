@@ -104,7 +104,7 @@ impl LoadedModel {
         // bore hat's harmonic factors: one matrix product over the stacked index
         // (n, cos/sin), (nk × 2(N+1)) · (2(N+1) × nt·rows), n over the harmonics the
         // model resolves (a model of the even harmonics has no band response at odd n).
-        let parity = g.flexspline.parity;
+        let parity = g.flexspline.parity();
         let kept: Vec<usize> = (0..=harmonics).filter(|&n| parity.keeps(n)).collect();
         let nk = hat_trig.len();
         let width = 2 * kept.len();

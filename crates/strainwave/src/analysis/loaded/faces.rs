@@ -119,7 +119,7 @@ impl LoadedModel {
             let resp: Vec<Vec<Response>> = (0..channels)
                 .map(|_| solved.by_ref().take(nz).collect())
                 .collect();
-            if !fs.parity.keeps(n) {
+            if !fs.parity().keeps(n) {
                 // A harmonic left out answers nothing.
                 let g = vec![vec![0.0; nz * nz]; channels * channels];
                 let band = vec![vec![vec![0.0; nz]; fs.rows.len()]; channels];
@@ -178,8 +178,13 @@ impl LoadedModel {
             influence.push(g);
             band.push(on_face);
         }
-        let teeth =
-            ToothInfluence::new(geometry, face_nodes.len(), channels, &influence, fs.parity);
+        let teeth = ToothInfluence::new(
+            geometry,
+            face_nodes.len(),
+            channels,
+            &influence,
+            fs.parity(),
+        );
         let mut stations = face_nodes.clone();
         for &z in &zs {
             if !stations.iter().any(|x| x.to_bits() == z.to_bits()) {

@@ -45,7 +45,7 @@ impl LoadedModel {
 
     /// The harmonics this model resolves.
     pub fn parity(&self) -> Parity {
-        self.generator.flexspline.parity
+        self.generator.flexspline.parity()
     }
 
     /// The model of every harmonic: this one, or for a model of the even harmonics its
