@@ -71,26 +71,10 @@ impl HalfTurn {
     pub fn of(problem: &Problem, partner: &[usize]) -> Option<Self> {
         let n = problem.len();
         // Sizes that do not fit are the full solve's error to report.
-        let sized = problem.compliance.nrows() == n
-            && problem.compliance.ncols() == n
-            && problem.coupling.nrows() == n
-            && problem.load.len() == problem.coupling.ncols()
-            && problem.laws.len() == n
-            && partner.len() == n;
-        let fits = sized
-            && (0..n).all(|i| {
-                let j = partner[i];
-                j < n && j != i && partner[j] == i && problem.laws[i] == problem.laws[j]
-            });
-        if !fits {
+        if problem.compliance.nrows() != n || problem.compliance.ncols() != n {
             return None;
         }
-        let canonical: Vec<usize> = (0..n).filter(|&i| i < partner[i]).collect();
-        let close = partners_agree;
-        let g_scale = largest(problem.gap0.iter().copied());
-        if !(0..n).all(|i| close(problem.gap0[i], problem.gap0[partner[i]], g_scale)) {
-            return None;
-        }
+        let canonical = Self::layout(problem, partner)?;
         let c = &problem.compliance;
         let c_scale = largest((0..n).map(|i| c[(i, i)]));
         let c_tol = SYMMETRY_TOL * c_scale;
@@ -121,6 +105,61 @@ impl HalfTurn {
         if !symmetric {
             return None;
         }
+        Self::assemble(problem, partner, canonical, reduced_c)
+    }
+
+    /// The reduction of a problem whose reduced compliance C_ab + C_a,P(b) over the
+    /// canonical nodes (in order) was built directly, by a model that commutes with
+    /// the half turn by construction: `problem`'s compliance is not read (it may be
+    /// empty), its gaps, laws and coupling are checked as in [`HalfTurn::of`].
+    pub fn with_reduced_compliance(
+        problem: &Problem,
+        partner: &[usize],
+        reduced: Mat<f64>,
+    ) -> Option<Self> {
+        let canonical = Self::layout(problem, partner)?;
+        let h = canonical.len();
+        if reduced.nrows() != h || reduced.ncols() != h {
+            return None;
+        }
+        Self::assemble(problem, partner, canonical, reduced)
+    }
+
+    /// The canonical nodes (i < P(i), in order) where the sizes fit, `partner` is an
+    /// involution without fixed points, partners have the same law, and the gaps are
+    /// carried onto themselves.
+    fn layout(problem: &Problem, partner: &[usize]) -> Option<Vec<usize>> {
+        let n = problem.len();
+        let sized = problem.coupling.nrows() == n
+            && problem.load.len() == problem.coupling.ncols()
+            && problem.laws.len() == n
+            && partner.len() == n;
+        let fits = sized
+            && (0..n).all(|i| {
+                let j = partner[i];
+                j < n && j != i && partner[j] == i && problem.laws[i] == problem.laws[j]
+            });
+        if !fits {
+            return None;
+        }
+        let g_scale = largest(problem.gap0.iter().copied());
+        if !(0..n).all(|i| partners_agree(problem.gap0[i], problem.gap0[partner[i]], g_scale)) {
+            return None;
+        }
+        Some((0..n).filter(|&i| i < partner[i]).collect())
+    }
+
+    /// The reduced problem from the canonical nodes and their compliance: each free
+    /// unknown's coupling even (kept, its load halved) or odd (zero at the solution,
+    /// without load), `None` if one is neither.
+    fn assemble(
+        problem: &Problem,
+        partner: &[usize],
+        canonical: Vec<usize>,
+        compliance: Mat<f64>,
+    ) -> Option<Self> {
+        let n = problem.len();
+        let close = partners_agree;
         let b = &problem.coupling;
         let l_scale = largest(problem.load.iter().copied());
         let mut free = Vec::with_capacity(b.ncols());
@@ -139,9 +178,10 @@ impl HalfTurn {
                 return None;
             }
         }
+        let h = canonical.len();
         let reduced = Problem {
             gap0: canonical.iter().map(|&i| problem.gap0[i]).collect(),
-            compliance: reduced_c,
+            compliance,
             coupling: Mat::from_fn(h, even.len(), |a, k| b[(canonical[a], even[k])]),
             load: even.iter().map(|&k| 0.5 * problem.load[k]).collect(),
             laws: canonical.iter().map(|&i| problem.laws[i]).collect(),
@@ -152,6 +192,20 @@ impl HalfTurn {
             free,
             reduced,
         })
+    }
+
+    /// The full problem's strain energy ([`Problem::strain_energy`]) of a force state
+    /// that the half turn carries onto itself: twice the reduced problem's at the
+    /// canonical nodes (½ fᵀ C f = f_cᵀ (C_ab + C_a,P(b)) f_c, and each node's own
+    /// energy twice).
+    pub fn strain_energy(&self, forces: &[f64]) -> f64 {
+        let fc: Vec<f64> = self.canonical.iter().map(|&i| forces[i]).collect();
+        2.0 * self.reduced.strain_energy(&fc)
+    }
+
+    /// The reduced problem's compliance, for its storage.
+    pub fn into_compliance(self) -> Mat<f64> {
+        self.reduced.compliance
     }
 
     /// The reduced problem.

@@ -77,7 +77,65 @@ impl LoadedModel {
         pad: &mut CompliancePad,
     ) -> Mat<f64> {
         let g = &self.generator;
-        let (nb, nh, rows) = (g.balls, g.hat_nodes(), g.rows);
+        let bore = (g.balls, g.hat_nodes());
+        self.bordered_compliance(base, bore, nodes, lin, hat_trig, reuse, pad)
+    }
+
+    /// The half turn's reduced compliance C_ab + C_a,P(b) of a round whose tooth nodes
+    /// are paired (each partner's linearisation the node's turned by π), built directly
+    /// for a model of the even harmonics: every term of such a model has period π in
+    /// the angle, so C_a,P(b) = C_ab and the reduced compliance is twice that of the
+    /// canonical nodes — the first half of the balls and of the bore hats, and the
+    /// canonical tooth `nodes` with their `lin` — a quarter of the full matrix's
+    /// entries and none of its checks ([`crate::analysis::half_turn::HalfTurn::with_reduced_compliance`]).
+    pub(super) fn reduced_compliance(
+        &self,
+        base: &Mat<f64>,
+        nodes: &[ToothNode],
+        lin: &[Linear],
+        hat_trig: &[Vec<(f64, f64)>],
+        reuse: Option<Mat<f64>>,
+        pad: &mut CompliancePad,
+    ) -> Mat<f64> {
+        let g = &self.generator;
+        let (nb, nh) = (g.balls / 2, g.hat_nodes() / 2);
+        let (full_nb, head) = (g.balls, nb + nh);
+        // The canonical balls (0 … N/2 − 1) and bore nodes (the first H/2 hats, every
+        // row), in the base problem's order.
+        let index = |i: usize| if i < nb { i } else { full_nb + i - nb };
+        let canonical_base = Mat::<f64>::from_fn(head, head, |i, j| base[(index(i), index(j))]);
+        let mut c = self.bordered_compliance(
+            &canonical_base,
+            (nb, nh),
+            nodes,
+            lin,
+            &hat_trig[..hat_trig.len() / 2],
+            reuse,
+            pad,
+        );
+        c.col_iter_mut().for_each(|col| {
+            for x in col.iter_mut() {
+                *x *= 2.0;
+            }
+        });
+        c
+    }
+
+    /// [`Self::contact_compliance`] of the first `bore` = (balls, bore nodes) of the
+    /// base problem, whose block is `base`, and the hats of `hat_trig`.
+    #[allow(clippy::too_many_arguments)]
+    fn bordered_compliance(
+        &self,
+        base: &Mat<f64>,
+        (nb, nh): (usize, usize),
+        nodes: &[ToothNode],
+        lin: &[Linear],
+        hat_trig: &[Vec<(f64, f64)>],
+        reuse: Option<Mat<f64>>,
+        pad: &mut CompliancePad,
+    ) -> Mat<f64> {
+        let g = &self.generator;
+        let rows = g.rows;
         let nt = nodes.len();
         let n = nb + nh + nt;
         let harmonics = g.harmonics();

@@ -9,6 +9,7 @@
 //! ([`LoadedModel::full`]), built at first need; on the papers' drives that never
 //! happens (`reproduce` at the study resolution, counted).
 
+use std::f64::consts::PI;
 use std::sync::OnceLock;
 
 use rustc_hash::FxHashMap;
@@ -19,6 +20,11 @@ use crate::drive::Drive;
 use crate::error::{Error, Result};
 use crate::flexspline::parity::Parity;
 use crate::geometry::DriveGeometry;
+use crate::mesh::pose::wrap;
+
+/// Largest difference from π of the angles of partner tooth nodes, rad: the two come
+/// from one pose of the teeth, and differ from π by rounding (≈ 10⁻¹⁵).
+const PARTNER_ANGLE_TOL: f64 = 1e-10;
 
 /// The model of every harmonic beside one of the even harmonics, built at first need.
 /// A clone starts without it.
@@ -77,6 +83,32 @@ impl LoadedModel {
         m.generator.half_turn = self.generator.half_turn;
         m.generator.options = self.generator.options;
         Ok(self.full.0.get_or_init(|| Box::new(m)))
+    }
+
+    /// Whether each tooth node of a round's problem and its half-turn partner
+    /// (`partners`, over the balls, the bore nodes and then the tooth nodes of `lin`)
+    /// have the same linearisation turned by π: equal gradients and windups (to
+    /// [`crate::analysis::half_turn::SYMMETRY_TOL`] of the largest) and angles π apart
+    /// (to [`PARTNER_ANGLE_TOL`]). With the partners' faces and flanks the same, that
+    /// is what makes the compliance of a model of the even harmonics commute with the
+    /// turn ([`LoadedModel::reduced_compliance`]).
+    pub(super) fn paired_linearisations(&self, partners: &[usize], lin: &[Linear]) -> bool {
+        let Some(head) = partners.len().checked_sub(lin.len()) else {
+            return false;
+        };
+        let grad = largest(lin.iter().flat_map(|l| l.grad));
+        let windup = largest(lin.iter().map(|l| l.windup));
+        lin.iter().enumerate().all(|(i, l)| {
+            let Some(m) = partners[head + i]
+                .checked_sub(head)
+                .and_then(|j| lin.get(j))
+            else {
+                return false;
+            };
+            (0..3).all(|c| partners_agree(l.grad[c], m.grad[c], grad))
+                && partners_agree(l.windup, m.windup, windup)
+                && wrap(m.angle - l.angle - PI).abs() <= PARTNER_ANGLE_TOL
+        })
     }
 
     /// z/2 of the flexspline where both gears have even tooth numbers (the half turn

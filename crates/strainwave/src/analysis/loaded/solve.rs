@@ -4,7 +4,33 @@
 //! the gradients of the state they act in.
 
 use super::*;
+use crate::analysis::half_turn::HalfTurn;
 use rustc_hash::FxHashMap as HashMap;
+
+/// A round's contact problem as solved: in full (the full compliance matrix), or as
+/// its half turn's reduction built directly.
+enum Solved {
+    Full(Problem),
+    Half(HalfTurn),
+}
+
+impl Solved {
+    /// The full problem's strain energy of its solution's forces.
+    fn strain_energy(&self, forces: &[f64]) -> f64 {
+        match self {
+            Solved::Full(p) => p.strain_energy(forces),
+            Solved::Half(h) => h.strain_energy(forces),
+        }
+    }
+
+    /// The compliance's storage, for the next round.
+    fn into_compliance(self) -> Mat<f64> {
+        match self {
+            Solved::Full(p) => p.compliance,
+            Solved::Half(h) => h.into_compliance(),
+        }
+    }
+}
 
 impl LoadedModel {
     /// Solves the loaded drive at generator angle `psi` (rad) under output torque
@@ -237,16 +263,6 @@ impl LoadedModel {
             let lin_in: Vec<Linear> = inside.iter().map(|&i| lin[i]).collect();
             let n = nb + nh + inside.len();
 
-            // The compliance of the contact nodes (written over the last round's
-            // storage).
-            let c = self.contact_compliance(
-                &base.compliance,
-                &nodes_in,
-                &lin_in,
-                &hat_trig,
-                assembled.take(),
-                &mut pad,
-            );
             // The ring's free unknowns (translation, tilt), then the windup.
             let ring = base.coupling.ncols();
             let mut coupling = Mat::<f64>::zeros(n, ring + 1);
@@ -272,9 +288,9 @@ impl LoadedModel {
             }
             // Hat gaps already include the teeth through c; the reference forces of the
             // teeth enter the hat rows through c as well.
-            let problem = Problem {
+            let mut problem = Problem {
                 gap0,
-                compliance: c,
+                compliance: Mat::zeros(0, 0),
                 coupling,
                 load: {
                     let mut load = vec![0.0; ring];
@@ -289,10 +305,50 @@ impl LoadedModel {
                 .filter(|p| p.forces.len() == nb + nh + nt)
                 .map(|p| pick_solution(p, nb + nh, &inside));
             let partners = self.problem_partners(&nodes_in);
-            let Some((sol, halved)) =
-                g.solve_problem(&problem, partners.as_deref(), warm.as_ref())?
-            else {
-                return Ok(None);
+            // The compliance of the contact nodes (written over the last round's
+            // storage): for a model of the even harmonics with paired nodes the half
+            // turn's reduced one directly, else the full matrix.
+            let reduced = match partners.as_deref() {
+                Some(p)
+                    if self.parity() == Parity::Even && self.paired_linearisations(p, &lin_in) =>
+                {
+                    let canonical: Vec<usize> = (0..nodes_in.len())
+                        .filter(|&a| nb + nh + a < p[nb + nh + a])
+                        .collect();
+                    let c = self.reduced_compliance(
+                        &base.compliance,
+                        &canonical.iter().map(|&a| nodes_in[a]).collect::<Vec<_>>(),
+                        &canonical.iter().map(|&a| lin_in[a]).collect::<Vec<_>>(),
+                        &hat_trig,
+                        assembled.take(),
+                        &mut pad,
+                    );
+                    HalfTurn::with_reduced_compliance(&problem, p, c)
+                }
+                _ => None,
+            };
+            let (sol, halved, solved) = match reduced {
+                Some(h) => (
+                    h.solve_from(&g.options, warm.as_ref())?,
+                    true,
+                    Solved::Half(h),
+                ),
+                None => {
+                    problem.compliance = self.contact_compliance(
+                        &base.compliance,
+                        &nodes_in,
+                        &lin_in,
+                        &hat_trig,
+                        assembled.take(),
+                        &mut pad,
+                    );
+                    let Some((sol, halved)) =
+                        g.solve_problem(&problem, partners.as_deref(), warm.as_ref())?
+                    else {
+                        return Ok(None);
+                    };
+                    (sol, halved, Solved::Full(problem))
+                }
             };
             halved_rounds += usize::from(halved);
             contact_set_iterations += sol.iterations;
@@ -375,8 +431,8 @@ impl LoadedModel {
                     .iter()
                     .map(|nd| setup.tooth_angles(nd.tooth).1)
                     .collect();
-                let energy = problem.strain_energy(&sol.forces);
-                self.matrices.put(problem.compliance);
+                let energy = solved.strain_energy(&sol.forces);
+                self.matrices.put(solved.into_compliance());
                 return Ok(Some(LoadedState {
                     energy,
                     psi,
@@ -407,7 +463,7 @@ impl LoadedModel {
             // The problem's compliance, whose storage the next round reuses, the state
             // just checked, which is the next round's reference, and its solution, the
             // next contact solve's start (with the joining flanks unloaded).
-            assembled = Some(problem.compliance);
+            assembled = Some(solved.into_compliance());
             carried = Some((field, rim));
             previous = Some(sol_all);
             join_unloaded(&mut previous, nb + nh + nt, joined);

@@ -627,3 +627,55 @@ fn a_state_without_the_half_turn_goes_to_every_harmonic() {
     assert_eq!(from_even.driving_torque, from_twin.driving_torque);
     assert_eq!(from_even.node_forces, from_twin.node_forces);
 }
+
+/// The half turn's reduced compliance built directly from the canonical nodes (a
+/// model of the even harmonics, [`LoadedModel::reduced_compliance`]) is the full
+/// matrix reduced, C_ab + C_a,P(b), to rounding (10⁻¹² of its largest entry): the
+/// nodes of a solved state of paper-1 at X_b = 4.34, every ball, bore hat and tooth.
+#[test]
+fn the_reduced_compliance_is_the_full_one_reduced() {
+    let model = paper_1_with(&[
+        "gears.shift_circular=4.34",
+        "numerics.harmonics=32",
+        "numerics.bore_hats=32",
+    ]);
+    let st = model.solve(0.0, 800.0, None).unwrap();
+    let g = &model.generator;
+    let offset = st.hat_offset();
+    let base = g.problem_with_hats(model.cam_amplitude, st.cage_angle, offset);
+    let trig = model.hat_trig_at(offset);
+    let partners = model.problem_partners(&st.nodes).expect("paired nodes");
+    assert!(model.paired_linearisations(&partners, &st.linear));
+    let pad = &mut CompliancePad::default();
+    let full = model.contact_compliance(&base.compliance, &st.nodes, &st.linear, &trig, None, pad);
+    let head = g.balls + g.hat_nodes();
+    let teeth: Vec<usize> = (0..st.nodes.len())
+        .filter(|&a| head + a < partners[head + a])
+        .collect();
+    let direct = model.reduced_compliance(
+        &base.compliance,
+        &teeth.iter().map(|&a| st.nodes[a]).collect::<Vec<_>>(),
+        &teeth.iter().map(|&a| st.linear[a]).collect::<Vec<_>>(),
+        &trig,
+        None,
+        pad,
+    );
+    let canonical: Vec<usize> = (0..partners.len()).filter(|&i| i < partners[i]).collect();
+    assert_eq!(
+        (direct.nrows(), direct.ncols()),
+        (canonical.len(), canonical.len())
+    );
+    let scale = (0..full.ncols())
+        .flat_map(|j| full.col_as_slice(j).to_vec())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    for (a, &i) in canonical.iter().enumerate() {
+        for (b, &j) in canonical.iter().enumerate() {
+            let reduced = full[(i, j)] + full[(i, partners[j])];
+            assert!(
+                (direct[(a, b)] - reduced).abs() <= 1e-12 * scale,
+                "({i}, {j}): {} against {reduced}",
+                direct[(a, b)]
+            );
+        }
+    }
+}
