@@ -88,9 +88,10 @@ impl LoadedModel {
     /// canonical nodes — the first half of the balls and of the bore hats, and the
     /// canonical tooth `nodes` with their `lin` — a quarter of the full matrix's
     /// entries and none of its checks ([`crate::analysis::half_turn::HalfTurn::with_reduced_compliance`]).
+    /// `canonical_base` is [`Self::canonical_base`] of the round's base problem.
     pub(super) fn reduced_compliance(
         &self,
-        base: &Mat<f64>,
+        canonical_base: &Mat<f64>,
         nodes: &[ToothNode],
         lin: &[Linear],
         hat_trig: &[Vec<(f64, f64)>],
@@ -99,13 +100,8 @@ impl LoadedModel {
     ) -> Mat<f64> {
         let g = &self.generator;
         let (nb, nh) = (g.balls / 2, g.hat_nodes() / 2);
-        let (full_nb, head) = (g.balls, nb + nh);
-        // The canonical balls (0 … N/2 − 1) and bore nodes (the first H/2 hats, every
-        // row), in the base problem's order.
-        let index = |i: usize| if i < nb { i } else { full_nb + i - nb };
-        let canonical_base = Mat::<f64>::from_fn(head, head, |i, j| base[(index(i), index(j))]);
         let mut c = self.bordered_compliance(
-            &canonical_base,
+            canonical_base,
             (nb, nh),
             nodes,
             lin,
@@ -119,6 +115,15 @@ impl LoadedModel {
             }
         });
         c
+    }
+
+    /// The base compliance's block of the half turn's canonical balls (0 … N/2 − 1) and
+    /// bore nodes (the first H/2 hats, every row), in the base problem's order.
+    pub(super) fn canonical_base(&self, base: &Mat<f64>) -> Mat<f64> {
+        let g = &self.generator;
+        let (nb, head) = (g.balls / 2, g.balls / 2 + g.hat_nodes() / 2);
+        let index = |i: usize| if i < nb { i } else { g.balls + i - nb };
+        Mat::<f64>::from_fn(head, head, |i, j| base[(index(i), index(j))])
     }
 
     /// [`Self::contact_compliance`] of the first `bore` = (balls, bore nodes) of the

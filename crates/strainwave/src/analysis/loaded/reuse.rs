@@ -2,21 +2,33 @@
 //! and bore hats at the last generator and cage angles (a load step at the same angle
 //! takes it as it is), and finished solves' compliance matrices (whose every entry the
 //! next solve writes, so their storage saves the allocation and its zeroing).
-//! Threads share both: each is a lock held only to take or to put.
+//! Threads share both: each is a lock held only to take or to put. A clone of the model
+//! starts with both empty.
 
-use std::sync::{Arc, Mutex, PoisonError};
+use std::sync::{Arc, Mutex, OnceLock, PoisonError};
 
 use faer::Mat;
 
 use crate::analysis::complementarity::Problem;
 
+/// A base problem of the balls and bore hats, with its block of the half turn's
+/// canonical nodes built at first need
+/// ([`super::LoadedModel::reduced_compliance`]): neither depends on the load or the round.
+#[derive(Debug)]
+pub(super) struct Base {
+    /// The base problem.
+    pub(super) problem: Problem,
+    /// The compliance of its canonical balls and bore nodes.
+    pub(super) canonical: OnceLock<Mat<f64>>,
+}
+
 /// The last base problem, keyed by the bits of (cam amplitude, cage angle, hat offset).
 #[derive(Debug, Default)]
-pub(super) struct BaseMemo(Mutex<Option<([u64; 3], Arc<Problem>)>>);
+pub(super) struct BaseMemo(Mutex<Option<([u64; 3], Arc<Base>)>>);
 
 impl BaseMemo {
     /// The base problem at `key`, from the memo or `build`, which then replaces it.
-    pub(super) fn get(&self, key: [f64; 3], build: impl FnOnce() -> Problem) -> Arc<Problem> {
+    pub(super) fn get(&self, key: [f64; 3], build: impl FnOnce() -> Problem) -> Arc<Base> {
         let bits = key.map(f64::to_bits);
         let lock = || self.0.lock().unwrap_or_else(PoisonError::into_inner);
         if let Some((k, p)) = lock().as_ref() {
@@ -24,20 +36,18 @@ impl BaseMemo {
                 return Arc::clone(p);
             }
         }
-        let problem = Arc::new(build());
-        *lock() = Some((bits, Arc::clone(&problem)));
-        problem
+        let base = Arc::new(Base {
+            problem: build(),
+            canonical: OnceLock::new(),
+        });
+        *lock() = Some((bits, Arc::clone(&base)));
+        base
     }
 }
 
 impl Clone for BaseMemo {
     fn clone(&self) -> Self {
-        BaseMemo(Mutex::new(
-            self.0
-                .lock()
-                .unwrap_or_else(PoisonError::into_inner)
-                .clone(),
-        ))
+        BaseMemo::default()
     }
 }
 

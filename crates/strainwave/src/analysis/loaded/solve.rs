@@ -80,11 +80,12 @@ impl LoadedModel {
         let g = &self.generator;
         let (ri, ro) = self.races;
         let hat_offset = self.hat_offset(psi);
-        let base = self
+        let memo = self
             .base_memo
             .get([self.cam_amplitude, cage, hat_offset], || {
                 g.problem_with_hats(self.cam_amplitude, cage, hat_offset)
             });
+        let base = &memo.problem;
         let (nb, nh) = (g.balls, g.hat_nodes());
         let hat_angles = g.node_angles_from(hat_offset);
         let hat_trig = self.hat_trig_at(hat_offset);
@@ -116,7 +117,7 @@ impl LoadedModel {
             }
             None => {
                 let partners = g.half_turn_partners();
-                let Some((sol, _)) = g.solve_problem(&base, partners.as_deref(), None)? else {
+                let Some((sol, _)) = g.solve_problem(base, partners.as_deref(), None)? else {
                     return Ok(None);
                 };
                 forces = sol.forces.clone();
@@ -315,8 +316,11 @@ impl LoadedModel {
                     let canonical: Vec<usize> = (0..nodes_in.len())
                         .filter(|&a| nb + nh + a < p[nb + nh + a])
                         .collect();
+                    let canonical_base = memo
+                        .canonical
+                        .get_or_init(|| self.canonical_base(&base.compliance));
                     let c = self.reduced_compliance(
-                        &base.compliance,
+                        canonical_base,
                         &canonical.iter().map(|&a| nodes_in[a]).collect::<Vec<_>>(),
                         &canonical.iter().map(|&a| lin_in[a]).collect::<Vec<_>>(),
                         &hat_trig,

@@ -653,7 +653,7 @@ fn the_reduced_compliance_is_the_full_one_reduced() {
         .filter(|&a| head + a < partners[head + a])
         .collect();
     let direct = model.reduced_compliance(
-        &base.compliance,
+        &model.canonical_base(&base.compliance),
         &teeth.iter().map(|&a| st.nodes[a]).collect::<Vec<_>>(),
         &teeth.iter().map(|&a| st.linear[a]).collect::<Vec<_>>(),
         &trig,
