@@ -43,7 +43,7 @@ use rayon::prelude::*;
 use faer::Mat;
 
 use super::complementarity::{Law, Method, Options, Problem, Solution};
-use super::half_turn::{solve_halved_from, solve_halved_only, HalfTurn};
+use super::half_turn::HalfTurn;
 use super::kernel;
 use crate::bearing::outer_ring::{rectangle_torsion_constant, ring_twist_stiffness};
 use crate::cam::CamProfile;
@@ -642,10 +642,26 @@ impl GeneratorModel {
         partners: Option<&[usize]>,
         start: Option<&Solution>,
     ) -> Result<Option<(Solution, bool)>> {
-        if self.flexspline.parity() == Parity::All {
-            return solve_halved_from(problem, partners, &self.options, start).map(Some);
+        let half = partners.and_then(|p| HalfTurn::of(problem, p));
+        self.solve_reduced(problem, half.as_ref(), start)
+    }
+
+    /// `problem` solved from `start` by its half turn's reduction `half` where there is
+    /// one, else in full, with whether it was halved; `None` without a reduction for a
+    /// model of [`Parity::Even`] (its full problem is not the drive's).
+    fn solve_reduced(
+        &self,
+        problem: &Problem,
+        half: Option<&HalfTurn>,
+        start: Option<&Solution>,
+    ) -> Result<Option<(Solution, bool)>> {
+        match half {
+            Some(h) => Ok(Some((h.solve_from(&self.options, start)?, true))),
+            None if self.flexspline.parity() == Parity::All => {
+                Ok(Some((problem.solve_from(&self.options, start)?, false)))
+            }
+            None => Ok(None),
         }
-        Ok(solve_halved_only(problem, partners, &self.options, start)?.map(|s| (s, true)))
     }
 
     fn size_cam(&self, cage: f64) -> Result<Option<GeneratorState>> {
@@ -664,12 +680,10 @@ impl GeneratorModel {
             if !half.as_mut().is_some_and(|h| h.set_gaps(&problem.gap0)) {
                 half = partners.as_deref().and_then(|p| HalfTurn::of(&problem, p));
             }
-            let solution = match &half {
-                Some(h) => h.solve_from(&self.options, previous.as_ref())?,
-                None if self.flexspline.parity() == Parity::All => {
-                    problem.solve_from(&self.options, previous.as_ref())?
-                }
-                None => return Ok(None),
+            let Some((solution, _)) =
+                self.solve_reduced(&problem, half.as_ref(), previous.as_ref())?
+            else {
+                return Ok(None);
             };
             let hats = &solution.forces[nb..];
             let max = self.plane_max(hats);

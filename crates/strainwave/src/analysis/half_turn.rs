@@ -283,21 +283,6 @@ impl HalfTurn {
     }
 }
 
-/// `problem` solved from `start` on its half, `None` where `partner` is not given or
-/// the problem does not have the half turn ([`HalfTurn::of`]); for a model that leaves
-/// the odd harmonics out, whose full problem is not the drive's.
-pub fn solve_halved_only(
-    problem: &Problem,
-    partner: Option<&[usize]>,
-    options: &Options,
-    start: Option<&Solution>,
-) -> Result<Option<Solution>> {
-    match partner.and_then(|p| HalfTurn::of(problem, p)) {
-        Some(h) => Ok(Some(h.solve_from(options, start)?)),
-        None => Ok(None),
-    }
-}
-
 /// `problem` solved from `start`: on its half where `partner` is given and the problem
 /// has the half turn ([`HalfTurn::of`]), else in full. Returns whether it was halved.
 pub fn solve_halved_from(
