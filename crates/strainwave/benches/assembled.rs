@@ -8,7 +8,7 @@ use divan::Bencher;
 use strainwave::analysis::generator::GeneratorModel;
 use strainwave::analysis::unloaded::Unloaded;
 use strainwave::cam::CamProfile;
-use strainwave::drive::Drive;
+use strainwave::drive::DriveSpec;
 use strainwave::flexspline::response::FlexsplineResponse;
 use strainwave::geometry::DriveGeometry;
 use strainwave::mesh::DisplacementField;
@@ -18,7 +18,7 @@ fn main() {
 }
 
 /// Paper drive 1 with overrides.
-fn drive(sets: &[String]) -> Drive {
+fn drive(sets: &[String]) -> DriveSpec {
     strainwave::presets::find("paper-1")
         .and_then(|p| p.load(sets))
         .expect("paper-1 loads")

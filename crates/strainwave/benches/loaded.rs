@@ -8,13 +8,13 @@
 
 use divan::Bencher;
 use strainwave::analysis::loaded::{LoadedModel, LoadedState};
-use strainwave::drive::Drive;
+use strainwave::drive::DriveSpec;
 
 fn main() {
     divan::main();
 }
 
-fn drive(extra: &[&str]) -> Drive {
+fn drive(extra: &[&str]) -> DriveSpec {
     let sets: Vec<String> = ["gears.shift_circular=4.34"]
         .iter()
         .chain(extra)

@@ -56,7 +56,7 @@ struct Row {
     t_interference: Duration,
 }
 
-fn load(sets: &[String]) -> Result<strainwave::drive::Drive, strainwave::Error> {
+fn load(sets: &[String]) -> Result<strainwave::drive::DriveSpec, strainwave::Error> {
     Ok(strainwave::presets::find("paper-1")?.load(sets)?.drive)
 }
 

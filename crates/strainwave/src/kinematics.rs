@@ -8,10 +8,10 @@
 //! ψ (measured from the circular spline), the flexspline has turned by
 //! −ψ (Z_b − Z_g)/Z_g relative to it, whichever member is fixed.
 
-use crate::drive::{Drive, FixedMember};
+use crate::drive::{DriveSpec, FixedMember};
 
 /// Gear ratio U = ω_h / ω_out (signed).
-pub fn gear_ratio(drive: &Drive) -> f64 {
+pub fn gear_ratio(drive: &DriveSpec) -> f64 {
     let zg = drive.gears.teeth_flexspline as f64;
     let zb = drive.gears.teeth_circular as f64;
     match drive.kinematics.fixed {
@@ -22,7 +22,7 @@ pub fn gear_ratio(drive: &Drive) -> f64 {
 
 /// Rotation of the flexspline relative to the circular spline when the generator has
 /// turned by `psi` relative to the circular spline: −ψ (Z_b − Z_g)/Z_g.
-pub fn flexspline_turn(drive: &Drive, psi: f64) -> f64 {
+pub fn flexspline_turn(drive: &DriveSpec, psi: f64) -> f64 {
     let zg = drive.gears.teeth_flexspline as f64;
     let zb = drive.gears.teeth_circular as f64;
     -psi * (zb - zg) / zg
@@ -30,7 +30,7 @@ pub fn flexspline_turn(drive: &Drive, psi: f64) -> f64 {
 
 /// Angular speed of the flexspline over that of the cam, in the fixed frame:
 /// 1/U with the circular spline fixed, 0 with the flexspline fixed.
-pub fn flexspline_speed_ratio(drive: &Drive) -> f64 {
+pub fn flexspline_speed_ratio(drive: &DriveSpec) -> f64 {
     match drive.kinematics.fixed {
         FixedMember::Circular => 1.0 / gear_ratio(drive),
         FixedMember::Flexspline => 0.0,
@@ -41,7 +41,12 @@ pub fn flexspline_speed_ratio(drive: &Drive) -> f64 {
 /// without slip): the cage runs at the mean of the races' speeds weighted by their
 /// radii, ω_c = (ω_h R_i + ω_g R_o)/(R_i + R_o), so relative to the cam it turns by
 /// ψ (ω_g/ω_h − 1) R_o/(R_i + R_o).
-pub fn cage_turn(drive: &Drive, psi: f64, inner_race_radius: f64, outer_race_radius: f64) -> f64 {
+pub fn cage_turn(
+    drive: &DriveSpec,
+    psi: f64,
+    inner_race_radius: f64,
+    outer_race_radius: f64,
+) -> f64 {
     psi * (flexspline_speed_ratio(drive) - 1.0) * outer_race_radius
         / (inner_race_radius + outer_race_radius)
 }
@@ -52,7 +57,7 @@ mod tests {
 
     #[test]
     fn paper_drive_1_ratios() {
-        let mut d = Drive::default();
+        let mut d = DriveSpec::default();
         assert_eq!(gear_ratio(&d), -98.0);
         d.kinematics.fixed = FixedMember::Flexspline;
         assert_eq!(gear_ratio(&d), 99.0);
@@ -63,7 +68,7 @@ mod tests {
         // Flexspline fixed: the outer race stands still, so relative to the cam the
         // cage goes back by R_o/(R_i + R_o) of the cam's turn (the classical
         // epicyclic result for rolling without slip).
-        let mut d = Drive::default();
+        let mut d = DriveSpec::default();
         d.kinematics.fixed = FixedMember::Flexspline;
         let (ri, ro) = (63e-3, 75e-3);
         assert!((cage_turn(&d, 1.0, ri, ro) + ro / (ri + ro)).abs() < 1e-15);
@@ -77,7 +82,7 @@ mod tests {
 
     #[test]
     fn one_cam_turn_moves_the_flexspline_two_teeth() {
-        let d = Drive::default();
+        let d = DriveSpec::default();
         let pitch = std::f64::consts::TAU / 196.0;
         let turn = flexspline_turn(&d, std::f64::consts::TAU);
         assert!((turn + 2.0 * pitch).abs() < 1e-14);

@@ -4,7 +4,7 @@
 //! a spatial force analysis (S.E. and I.E. Lyuminarsky, 2013; see `MODEL.md`).
 //!
 //! This crate is the model only: no terminal, no files, no threads. Inputs are plain
-//! structs ([`drive::Drive`]) read from TOML text; lengths are SI inside, with unit
+//! structs ([`drive::DriveSpec`]) read from TOML text; lengths are SI inside, with unit
 //! suffixes at the edges (`module_mm`, `output_torque_nm`).
 //!
 //! Modules, in the order of the physics:

@@ -2,11 +2,11 @@
 //! equilibrium, the cam sizing and the semi-momentless kinematics in the output.
 
 use strainwave::analysis::unloaded::Unloaded;
-use strainwave::drive::Drive;
+use strainwave::drive::DriveSpec;
 use strainwave::mesh::DisplacementField;
 use strainwave::presets;
 
-fn preset(name: &str, sets: &[&str]) -> Drive {
+fn preset(name: &str, sets: &[&str]) -> DriveSpec {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     presets::find(name).unwrap().load(&sets).unwrap().drive
 }

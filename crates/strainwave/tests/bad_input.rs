@@ -545,7 +545,7 @@ enum Outcome {
 
 /// Resolution above which a valid drive is only validated, not solved (a fuzz case
 /// must take milliseconds; the solver's cost grows with these counts).
-fn cheap(d: &drive::Drive) -> bool {
+fn cheap(d: &drive::DriveSpec) -> bool {
     let n = &d.numerics;
     n.harmonics <= 64
         && n.shell_harmonics <= 32

@@ -5,7 +5,7 @@
 use std::time::Instant;
 
 use strainwave::analysis::loaded::LoadedModel;
-use strainwave::drive::Drive;
+use strainwave::drive::DriveSpec;
 use strainwave::efficiency;
 use strainwave::fit::{self, FreeKey, Options};
 use strainwave::presets;
@@ -20,7 +20,7 @@ const RESOLUTION: &[&str] = &[
     "gears.shift_circular=4.34",
 ];
 
-fn drive(extra: &[String]) -> Drive {
+fn drive(extra: &[String]) -> DriveSpec {
     let sets: Vec<String> = RESOLUTION
         .iter()
         .map(|s| s.to_string())
@@ -31,7 +31,7 @@ fn drive(extra: &[String]) -> Drive {
 
 /// A points file of the model's own η_H and η_mesh at `torques` (ascending, each
 /// warm-started from the last, as a load curve), written at full precision.
-fn model_points(d: &Drive, torques: &[f64]) -> String {
+fn model_points(d: &DriveSpec, torques: &[f64]) -> String {
     let model = LoadedModel::new(d).unwrap();
     let mut text = String::from("# made by the model\noutput_torque_nm,eta_generator,eta_mesh\n");
     let mut start = None;

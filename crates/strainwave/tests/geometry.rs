@@ -1,11 +1,11 @@
 //! Geometry and interference checks of issue 2 on the paper's drives.
 
-use strainwave::drive::{self, Drive};
+use strainwave::drive::{self, DriveSpec};
 use strainwave::geometry::DriveGeometry;
 use strainwave::mesh::{calibrate_circular_shift, interference};
 use strainwave::presets;
 
-fn preset(name: &str, sets: &[&str]) -> Drive {
+fn preset(name: &str, sets: &[&str]) -> DriveSpec {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     presets::find(name).unwrap().load(&sets).unwrap().drive
 }
@@ -163,7 +163,7 @@ fn shell_interference_reproduces_the_paper() {
             .sum();
         (r, cost)
     };
-    let default_length = strainwave::drive::Drive::default().flexspline.length_mm;
+    let default_length = strainwave::drive::DriveSpec::default().flexspline.length_mm;
     let (r, cost) = at(default_length);
     assert!((r[0] - 0.213).abs() < 0.002, "{r:?}");
     assert!((r[1] - 0.191).abs() < 0.002, "{r:?}");

@@ -9,7 +9,7 @@
 
 use strainwave::analysis::loaded::{LoadedModel, LoadedState};
 use strainwave::analysis::summary::Summary;
-use strainwave::drive::Drive;
+use strainwave::drive::DriveSpec;
 use strainwave::efficiency;
 use strainwave::presets;
 use strainwave::Error;
@@ -20,7 +20,7 @@ const REDUCED: [&str; 3] = [
     "gears.shift_circular=4.34",
 ];
 
-fn drive(extra: &[&str]) -> Drive {
+fn drive(extra: &[&str]) -> DriveSpec {
     let sets: Vec<String> = REDUCED.iter().chain(extra).map(|s| s.to_string()).collect();
     presets::find("paper-1").unwrap().load(&sets).unwrap().drive
 }
@@ -30,7 +30,7 @@ fn solve(model: &LoadedModel, psi_deg: f64, torque: f64) -> LoadedState {
 }
 
 /// paper-1 at the default resolution (X_b = 4.34).
-fn default_resolution() -> Drive {
+fn default_resolution() -> DriveSpec {
     let sets = vec!["gears.shift_circular=4.34".to_string()];
     presets::find("paper-1").unwrap().load(&sets).unwrap().drive
 }
@@ -83,7 +83,7 @@ fn effective_shift() -> String {
 
 /// paper-1 at the tested drive's effective X_b = 4.306 (the calibration of
 /// `study::figures::EFFECTIVE_SHIFT_CIRCULAR`), study resolution.
-fn tested_drive() -> Drive {
+fn tested_drive() -> DriveSpec {
     let sets = [
         "numerics.harmonics=64".to_string(),
         "numerics.bore_hats=64".to_string(),
@@ -206,7 +206,7 @@ fn the_work_balance_closes_with_the_energy_released_at_the_snap() {
 
 /// The local energy balance at ψ = 1.5° (central differences over ±0.01°): the
 /// relative error of M_d.
-fn local_energy_error(d: &Drive) -> f64 {
+fn local_energy_error(d: &DriveSpec) -> f64 {
     let model = LoadedModel::new(d).unwrap();
     let lb = model
         .local_balance(1.5f64.to_radians(), 800.0, 0.01f64.to_radians())
@@ -699,7 +699,7 @@ fn a_bistable_contact_is_reported_with_the_lower_potential() {
 }
 
 /// paper-1 at the default resolution (X_b = 4.34) with more overrides.
-fn default_resolution_with(extra: &[&str]) -> Drive {
+fn default_resolution_with(extra: &[&str]) -> DriveSpec {
     let sets: Vec<String> = ["gears.shift_circular=4.34"]
         .iter()
         .chain(extra)

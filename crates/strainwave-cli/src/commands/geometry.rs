@@ -67,7 +67,7 @@ fn table_json(t: &GapTable, all: bool) -> Vec<Value> {
 }
 
 /// Name of the flexspline model for output.
-pub fn model_name(drive: &strainwave::drive::Drive) -> &'static str {
+pub fn model_name(drive: &strainwave::drive::DriveSpec) -> &'static str {
     drive.flexspline.model.name()
 }
 

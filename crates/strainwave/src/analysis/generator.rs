@@ -48,7 +48,7 @@ use super::kernel;
 use crate::bearing::outer_ring::{rectangle_torsion_constant, ring_twist_stiffness};
 use crate::cam::CamProfile;
 use crate::contact::hertz::{BallContacts, Elastic};
-use crate::drive::{Drive, Solver};
+use crate::drive::{DriveSpec, Solver};
 use crate::error::{Error, Result};
 use crate::flexspline::parity::Parity;
 use crate::flexspline::response::FlexsplineResponse;
@@ -143,7 +143,7 @@ pub(crate) fn hat_factor(n: usize, half_width: f64) -> f64 {
 impl GeneratorModel {
     /// Builds the load-independent parts for a validated drive, every harmonic
     /// resolved.
-    pub fn new(drive: &Drive, geometry: &DriveGeometry) -> Result<Self> {
+    pub fn new(drive: &DriveSpec, geometry: &DriveGeometry) -> Result<Self> {
         Self::with_parity(drive, geometry, Parity::All)
     }
 
@@ -151,7 +151,11 @@ impl GeneratorModel {
     /// `parity` only (the others zero): [`Parity::Even`] is exact for a drive with the
     /// half turn ([`crate::analysis::half_turn`]), whose problems it solves on half
     /// their nodes; [`Self::solve`] refuses a problem without that symmetry.
-    pub fn with_parity(drive: &Drive, geometry: &DriveGeometry, parity: Parity) -> Result<Self> {
+    pub fn with_parity(
+        drive: &DriveSpec,
+        geometry: &DriveGeometry,
+        parity: Parity,
+    ) -> Result<Self> {
         let harmonics = drive.numerics.harmonics.max(2) as usize;
         let b = &drive.bearing;
         let mm = 1e-3;

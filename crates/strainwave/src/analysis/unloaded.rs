@@ -3,7 +3,7 @@
 //! shape (MODEL.md §3 "Interference", §4).
 
 use super::generator::{GeneratorModel, GeneratorState};
-use crate::drive::Drive;
+use crate::drive::DriveSpec;
 use crate::error::Result;
 use crate::geometry::DriveGeometry;
 use crate::mesh::interference::{calibrate_circular_shift_in, interference_in, Interference};
@@ -22,7 +22,7 @@ pub struct Unloaded {
 impl Unloaded {
     /// Solves the assembled drive of a validated drive at a cage angle (rad, ball 0
     /// from the major axis).
-    pub fn solve(drive: &Drive, cage_angle: f64) -> Result<Self> {
+    pub fn solve(drive: &DriveSpec, cage_angle: f64) -> Result<Self> {
         let geometry = DriveGeometry::new(drive);
         let model = GeneratorModel::new(drive, &geometry)?;
         let state = model.solve(cage_angle)?;
@@ -34,7 +34,7 @@ impl Unloaded {
     }
 
     /// The interference of the rigid teeth in the solved shape.
-    pub fn interference(&self, drive: &Drive) -> Result<Interference> {
+    pub fn interference(&self, drive: &DriveSpec) -> Result<Interference> {
         interference_in(drive, &self.geometry, &self.model.field(&self.state))
     }
 
@@ -42,7 +42,7 @@ impl Unloaded {
     /// shape.
     pub fn calibrate_circular_shift(
         &self,
-        drive: &Drive,
+        drive: &DriveSpec,
         target: f64,
         lo: f64,
         hi: f64,
@@ -52,6 +52,6 @@ impl Unloaded {
 }
 
 /// Interference of a drive with its own flexspline model (shell or ring), cage angle 0.
-pub fn interference(drive: &Drive) -> Result<Interference> {
+pub fn interference(drive: &DriveSpec) -> Result<Interference> {
     Unloaded::solve(drive, 0.0)?.interference(drive)
 }

@@ -1,8 +1,8 @@
 //! The drive description: every input of MODEL.md section 2, as plain serde structs
 //! with unit-suffixed keys (mm, N·m, degrees, MPa at this edge; SI inside the model).
 //!
-//! A drive is read from TOML ([`Drive::from_toml_str`]), optionally changed by dotted
-//! overrides ([`overrides`]), and checked ([`Drive::validate`]). Every key has a
+//! A drive is read from TOML ([`DriveSpec::from_toml_str`]), optionally changed by dotted
+//! overrides ([`overrides`]), and checked ([`DriveSpec::validate`]). Every key has a
 //! documented default ([`schema::KEYS`]); [`LoadedDrive::defaults_used`] names the keys
 //! that the input did not give.
 
@@ -18,7 +18,7 @@ use crate::error::{Error, Result};
 /// A complete drive description.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
-pub struct Drive {
+pub struct DriveSpec {
     /// Tooth data of both gears.
     pub gears: Gears,
     /// The flexspline (FS) shell.
@@ -470,12 +470,12 @@ impl Default for Numerics {
 #[derive(Debug, Clone, PartialEq)]
 pub struct LoadedDrive {
     /// The drive, validated.
-    pub drive: Drive,
+    pub drive: DriveSpec,
     /// Dotted keys that took their documented default.
     pub defaults_used: Vec<String>,
 }
 
-impl Drive {
+impl DriveSpec {
     /// Reads a drive from TOML text. Unknown keys and wrong types are
     /// [`Error::Parse`] with the byte span of the offending item and its dotted key.
     pub fn from_toml_str(text: &str) -> Result<Self> {
@@ -492,7 +492,7 @@ impl Drive {
             span: None,
             key: None,
         })?;
-        Drive::from_toml_str(&text).map_err(|e| match e {
+        DriveSpec::from_toml_str(&text).map_err(|e| match e {
             Error::Parse { message, key, .. } => Error::Parse {
                 message,
                 span: None,
@@ -506,7 +506,7 @@ impl Drive {
     pub fn to_table(&self) -> toml::Table {
         match toml::Value::try_from(self) {
             Ok(toml::Value::Table(t)) => t,
-            // A Drive always serialises to a table: its fields are plain data.
+            // A DriveSpec always serialises to a table: its fields are plain data.
             _ => toml::Table::new(),
         }
     }
@@ -539,13 +539,13 @@ pub(crate) fn parse_error(text: &str, e: &toml::de::Error) -> Error {
 /// in order. Returns the drive and the list of keys left at their defaults.
 pub fn load(text: &str, assignments: &[String]) -> Result<LoadedDrive> {
     // Parse the source alone first, so that its own errors carry a span.
-    Drive::from_toml_str(text)?;
+    DriveSpec::from_toml_str(text)?;
     let mut table: toml::Table = toml::from_str(text).map_err(|e| parse_error(text, &e))?;
     for a in assignments {
         overrides::apply(&mut table, a)?;
     }
     let defaults_used = schema::absent_keys(&table);
-    let drive = Drive::from_table(table)?;
+    let drive = DriveSpec::from_table(table)?;
     drive.validate()?;
     Ok(LoadedDrive {
         drive,

@@ -213,7 +213,7 @@ fn inline_table(v: &toml::Value) -> String {
 
 /// The reference page of the drive file (`docs/drive-file.md`), rendered from [`KEYS`].
 pub fn reference_markdown() -> String {
-    let defaults = crate::drive::Drive::default().to_table();
+    let defaults = crate::drive::DriveSpec::default().to_table();
     let mut out = String::from(
         "# Drive file reference\n\n\
          <!-- Generated from crates/strainwave/src/drive/schema.rs by the test \
@@ -255,7 +255,7 @@ mod tests {
     #[test]
     fn schema_lists_exactly_the_drive_keys() {
         // Every leaf of a fully populated drive is documented, and nothing else.
-        let mut drive = crate::drive::Drive::default();
+        let mut drive = crate::drive::DriveSpec::default();
         drive.gears.tip_diameter_flexspline_mm = Some(1.0);
         drive.gears.tip_diameter_circular_mm = Some(1.0);
         drive.bearing.outer_diameter_mm = Some(1.0);

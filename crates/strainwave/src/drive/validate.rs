@@ -1,7 +1,7 @@
 //! Checks of a drive description (MODEL.md §2 "Bad input"): every refusal names the
 //! key, the value and the reason. Nothing is clamped silently.
 
-use super::{CamShape, Diaphragm, Drive, FlexsplineKind, FlexsplineModel};
+use super::{CamShape, Diaphragm, DriveSpec, FlexsplineKind, FlexsplineModel};
 use crate::checks::{finite, non_negative, positive};
 use crate::error::{Error, Result};
 use crate::geometry::DriveGeometry;
@@ -43,7 +43,7 @@ fn count(key: &str, v: i64, lo: i64, hi: i64) -> Result<i64> {
     }
 }
 
-impl Drive {
+impl DriveSpec {
     /// Checks every value, then the geometry: the teeth difference, pointed and
     /// undercut teeth, the bearing against the bore, and whether w_0 brings the teeth
     /// into mesh at all.

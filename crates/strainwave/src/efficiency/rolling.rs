@@ -19,7 +19,7 @@
 //! driving torque (M_d0, the lossless cam torque of the force analysis), i.e.
 //! η_H = M_d0/(M_d0 + L).
 
-use crate::drive::{Drive, ReducedRadius};
+use crate::drive::{DriveSpec, ReducedRadius};
 use crate::kinematics;
 
 /// The bearing's rolling-loss constants.
@@ -46,7 +46,7 @@ pub fn reduced_radius(rg: f64, rb: f64, form: ReducedRadius) -> f64 {
 
 impl Rolling {
     /// The constants of a validated drive; `outer_race_radius` is r of eq. (6), m.
-    pub fn new(drive: &Drive, outer_race_radius: f64) -> Rolling {
+    pub fn new(drive: &DriveSpec, outer_race_radius: f64) -> Rolling {
         let b = &drive.bearing;
         let dw = b.ball_diameter_mm * 1e-3;
         let rb = dw / 2.0;
@@ -104,7 +104,7 @@ mod tests {
 
     #[test]
     fn printed_reduced_radius_gives_absurd_moments_and_the_signed_one_does_not() {
-        let d = Drive::default();
+        let d = DriveSpec::default();
         let mut printed = d.clone();
         printed.bearing.reduced_radius = ReducedRadius::Printed;
         let (a, b) = (Rolling::new(&d, 74.5e-3), Rolling::new(&printed, 74.5e-3));
@@ -120,7 +120,7 @@ mod tests {
     #[test]
     fn ball_speed_ratio_is_equation_6() {
         // r (1 + 1/|U|) − 2 r_ш over 2 r_ш, |U| = 98.
-        let d = Drive::default();
+        let d = DriveSpec::default();
         let r = 74.5e-3;
         let dw = d.bearing.ball_diameter_mm * 1e-3;
         let want = (r * (1.0 + 1.0 / 98.0) - dw) / dw;
@@ -129,7 +129,7 @@ mod tests {
 
     #[test]
     fn losses_scale_as_load_to_the_power_2_1() {
-        let r = Rolling::new(&Drive::default(), 74.5e-3);
+        let r = Rolling::new(&DriveSpec::default(), 74.5e-3);
         let ratio = r.loss_moment(&[2000.0]) / r.loss_moment(&[1000.0]);
         assert!((ratio - 2f64.powf(2.1)).abs() < 1e-12);
         assert_eq!(r.loss_moment(&[0.0, -5.0]), 0.0);

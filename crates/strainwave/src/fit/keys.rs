@@ -7,7 +7,7 @@
 //! (the other keys at the drive's values): the bounds go through the same override
 //! and validation path as `--set`, and a refusal carries the validation message.
 
-use crate::drive::{overrides, schema, Drive};
+use crate::drive::{overrides, schema, DriveSpec};
 use crate::error::{Error, Result};
 
 /// One fitted key and its bounds.
@@ -66,7 +66,7 @@ impl FreeKey {
 
     /// Checks the key against `drive`: it exists, is a real number there, may be
     /// fitted, and the drive is valid at both bounds. Returns the drive's value.
-    pub fn check(&self, drive: &Drive) -> Result<f64> {
+    pub fn check(&self, drive: &DriveSpec) -> Result<f64> {
         let fail = |reason: String| Error::FreeKey {
             key: self.key.clone(),
             reason,
@@ -112,13 +112,13 @@ impl FreeKey {
 
 /// The drive with the free keys set to `values`, through the override path of
 /// `--set`, validated.
-pub fn drive_at(base: &Drive, keys: &[FreeKey], values: &[f64]) -> Result<Drive> {
+pub fn drive_at(base: &DriveSpec, keys: &[FreeKey], values: &[f64]) -> Result<DriveSpec> {
     let mut table = base.to_table();
     for (k, v) in keys.iter().zip(values) {
         // `{:?}` writes a float TOML reads back exactly (`0.07`, `8.3e-10`, `1.0`).
         overrides::apply(&mut table, &format!("{}={v:?}", k.key))?;
     }
-    let d = Drive::from_table(table)?;
+    let d = DriveSpec::from_table(table)?;
     d.validate()?;
     Ok(d)
 }
@@ -127,7 +127,7 @@ pub fn drive_at(base: &Drive, keys: &[FreeKey], values: &[f64]) -> Result<Drive>
 mod tests {
     use super::*;
 
-    fn paper1() -> Drive {
+    fn paper1() -> DriveSpec {
         crate::presets::find("paper-1")
             .unwrap()
             .load(&[])

@@ -26,7 +26,7 @@ pub use points::{Points, Quantity};
 pub use problem::{Options, Progress};
 pub use report::{FitReport, FittedKey, PointResult};
 
-use crate::drive::Drive;
+use crate::drive::DriveSpec;
 use crate::error::Result;
 
 /// Fits the free `keys` of `drive` to `points`, starting from the drive's values.
@@ -36,7 +36,7 @@ use crate::error::Result;
 /// transform has no slope), is replaced by the middle of the range and reported as
 /// the start. `progress` is called after every model evaluation.
 pub fn fit(
-    drive: &Drive,
+    drive: &DriveSpec,
     keys: &[FreeKey],
     points: &Points,
     options: Options,

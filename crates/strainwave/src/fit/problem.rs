@@ -51,7 +51,7 @@ use nalgebra::{DMatrix, DVector, Dyn};
 use super::keys::{drive_at, FreeKey};
 use super::points::Points;
 use crate::analysis::loaded::LoadedModel;
-use crate::drive::Drive;
+use crate::drive::DriveSpec;
 use crate::efficiency;
 use crate::error::{Error, Result};
 
@@ -89,7 +89,7 @@ pub struct Progress {
 type Values = Vec<(f64, f64)>;
 
 /// Evaluates the model at the distinct `torques` (ascending) for the drive `d`.
-pub fn model_values(d: &Drive, torques: &[f64]) -> Result<Values> {
+pub fn model_values(d: &DriveSpec, torques: &[f64]) -> Result<Values> {
     let model = LoadedModel::new(d)?;
     let mut start = None;
     let mut out = Vec::with_capacity(torques.len());
@@ -118,7 +118,7 @@ struct State<'a, P> {
 
 /// The least-squares problem on u.
 pub(super) struct Problem<'a, P> {
-    drive: &'a Drive,
+    drive: &'a DriveSpec,
     keys: &'a [FreeKey],
     points: &'a Points,
     torques: Vec<f64>,
@@ -167,7 +167,7 @@ pub(super) fn to_u(keys: &[FreeKey], x: &[f64]) -> Vec<f64> {
 
 impl<'a, P: FnMut(Progress)> Problem<'a, P> {
     pub(super) fn new(
-        drive: &'a Drive,
+        drive: &'a DriveSpec,
         keys: &'a [FreeKey],
         points: &'a Points,
         x0: &[f64],

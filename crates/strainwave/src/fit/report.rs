@@ -6,7 +6,7 @@ use nalgebra::DMatrix;
 
 use super::keys::FreeKey;
 use super::points::{Points, Quantity};
-use crate::drive::{schema, Drive};
+use crate::drive::{schema, DriveSpec};
 
 /// A bound within this fraction of the range from the fitted value is *active*.
 pub const ACTIVE_BOUND: f64 = 1e-6;
@@ -98,7 +98,7 @@ pub struct FitReport {
     pub termination: String,
     /// The drive with the fitted values.
     #[serde(skip)]
-    pub drive: Drive,
+    pub drive: DriveSpec,
 }
 
 /// σ_k = √(s² [(JᵀJ)⁻¹]_kk), s² = 2C/(N − K), J_ik = √w_i S_ik; `None` with no more

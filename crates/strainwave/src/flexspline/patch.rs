@@ -18,7 +18,7 @@ use std::f64::consts::PI;
 
 use super::hermite::AxialLoad;
 use super::response::FlexsplineResponse;
-use crate::drive::Drive;
+use crate::drive::DriveSpec;
 use crate::error::{Error, Result};
 use crate::geometry::DriveGeometry;
 
@@ -57,7 +57,7 @@ pub struct PatchResponse {
 
 /// Solves the flexspline of a validated drive under the patch load, summing the
 /// harmonics 0..=`numerics.harmonics` (module docs).
-pub fn patch_response(drive: &Drive, load: &PatchLoad) -> Result<PatchResponse> {
+pub fn patch_response(drive: &DriveSpec, load: &PatchLoad) -> Result<PatchResponse> {
     if !(load.force.is_finite() && load.force > 0.0) {
         return Err(Error::invalid(
             "load_n",

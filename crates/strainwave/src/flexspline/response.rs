@@ -47,7 +47,7 @@ use super::revolution::{
     Amplitudes, Channel, Dof, Meridian, RevolutionDeflection, RevolutionHarmonic, Segment,
 };
 use super::series::FlexsplineField;
-use crate::drive::{Diaphragm, Drive, FlexsplineKind, FlexsplineModel, TeethRule};
+use crate::drive::{Diaphragm, DriveSpec, FlexsplineKind, FlexsplineModel, TeethRule};
 use crate::error::Result;
 use crate::geometry::DriveGeometry;
 
@@ -230,7 +230,7 @@ pub struct BoreRow {
 /// across the width is the outer ring's twist, linear in z, and two edge rows carry
 /// every pressure it can tell apart; with more, the rows' compliance is singular
 /// (paper-1 on the ring with five rows: the Newton step diverged).
-pub fn row_count(drive: &Drive) -> usize {
+pub fn row_count(drive: &DriveSpec) -> usize {
     let rows = drive.numerics.bore_width_hats.max(1) as usize;
     if drive.flexspline.model == FlexsplineModel::Ring {
         rows.min(2)
@@ -334,7 +334,7 @@ pub struct FlexsplineResponse {
 
 /// The teeth's addition to the rim's axial membrane stiffness, E h_t s_m/p_m (N/m), or
 /// 0 for a bare rim (`flexspline.teeth_rule = "none"`).
-fn teeth_stiffness(drive: &Drive, geometry: &DriveGeometry) -> f64 {
+fn teeth_stiffness(drive: &DriveSpec, geometry: &DriveGeometry) -> f64 {
     if drive.flexspline.teeth_rule == TeethRule::None {
         return 0.0;
     }
@@ -346,7 +346,7 @@ fn teeth_stiffness(drive: &Drive, geometry: &DriveGeometry) -> f64 {
 }
 
 /// Stiffnesses of the rim and the wall: (A_rim, D_rim, A_wall, D_wall).
-fn stiffnesses(drive: &Drive, geometry: &DriveGeometry) -> (f64, f64, f64, f64) {
+fn stiffnesses(drive: &DriveSpec, geometry: &DriveGeometry) -> (f64, f64, f64, f64) {
     let f = &drive.flexspline;
     let e = f.young_modulus_mpa * 1e6;
     let nu = f.poisson_ratio;
@@ -365,7 +365,7 @@ fn stiffnesses(drive: &Drive, geometry: &DriveGeometry) -> (f64, f64, f64, f64) 
 /// plane, so that a node sits there), the wall to the diaphragm and, for a `plate`
 /// diaphragm, the annular plate down to the hub; `numerics.axial_elements` elements
 /// on each of the rim, the wall and the plate.
-fn meridian(drive: &Drive, geometry: &DriveGeometry) -> Result<Meridian> {
+fn meridian(drive: &DriveSpec, geometry: &DriveGeometry) -> Result<Meridian> {
     let f = &drive.flexspline;
     let (e, nu) = (f.young_modulus_mpa * 1e6, f.poisson_ratio);
     let r = geometry.mid_radius;
@@ -425,7 +425,7 @@ fn meridian(drive: &Drive, geometry: &DriveGeometry) -> Result<Meridian> {
 /// holds u_r and v (all of u_r, u_z, v, χ for n ≤ 1, as the other models clamp n = 0, 1
 /// there); a plate is clamped at the hub; a pipe is free (n = 0 keeps u_z = 0 at the
 /// open end, which only removes the axial rigid motion).
-fn revolution_holds(drive: &Drive, m: &Meridian, n: usize) -> Vec<(usize, Dof)> {
+fn revolution_holds(drive: &DriveSpec, m: &Meridian, n: usize) -> Vec<(usize, Dof)> {
     let f = &drive.flexspline;
     let last = m.nodes().len() - 1;
     let all = [Dof::Radial, Dof::Axial, Dof::Circumferential, Dof::Rotation];
@@ -450,14 +450,14 @@ fn revolution_holds(drive: &Drive, m: &Meridian, n: usize) -> Vec<(usize, Dof)> 
 
 impl FlexsplineResponse {
     /// Builds the responses of a drive (`harmonics` = N), every harmonic resolved.
-    pub fn new(drive: &Drive, geometry: &DriveGeometry, harmonics: usize) -> Result<Self> {
+    pub fn new(drive: &DriveSpec, geometry: &DriveGeometry, harmonics: usize) -> Result<Self> {
         Self::with_parity(drive, geometry, harmonics, Parity::All)
     }
 
     /// [`Self::new`] resolving the harmonics of `parity`; the others are felt nowhere
     /// (a zero response, as n = 1 of a pipe).
     pub fn with_parity(
-        drive: &Drive,
+        drive: &DriveSpec,
         geometry: &DriveGeometry,
         harmonics: usize,
         parity: Parity,

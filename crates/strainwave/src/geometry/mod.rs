@@ -6,7 +6,7 @@ pub mod involute;
 
 pub use gear::{BasicRack, Gear, Teeth};
 
-use crate::drive::Drive;
+use crate::drive::DriveSpec;
 
 /// The two gears and the rim radii of a drive. Metres.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,8 +23,8 @@ pub struct DriveGeometry {
 }
 
 impl DriveGeometry {
-    /// Geometry of a drive. Unchecked: call [`Drive::validate`] first for user input.
-    pub fn new(drive: &Drive) -> Self {
+    /// Geometry of a drive. Unchecked: call [`DriveSpec::validate`] first for user input.
+    pub fn new(drive: &DriveSpec) -> Self {
         let g = &drive.gears;
         let rack = BasicRack {
             alpha: g.pressure_angle_deg.to_radians(),
@@ -62,7 +62,7 @@ impl DriveGeometry {
     }
 
     /// The bearing's outer diameter: given, or the flexspline bore. Metres.
-    pub fn bearing_outer_diameter(&self, drive: &Drive) -> f64 {
+    pub fn bearing_outer_diameter(&self, drive: &DriveSpec) -> f64 {
         drive
             .bearing
             .outer_diameter_mm

@@ -16,7 +16,7 @@
 use super::field::{DisplacementField, RingField};
 use super::gap::{GapTable, MeshSetup};
 use crate::cam::CamProfile;
-use crate::drive::Drive;
+use crate::drive::DriveSpec;
 use crate::error::{Error, Result};
 use crate::geometry::DriveGeometry;
 
@@ -39,7 +39,7 @@ pub struct Interference {
 
 /// The plane-ring displacement field of a drive (cam shape scaled to w_0 on the
 /// rim's mid-surface).
-pub fn ring_field(drive: &Drive, geometry: &DriveGeometry) -> Result<RingField> {
+pub fn ring_field(drive: &DriveSpec, geometry: &DriveGeometry) -> Result<RingField> {
     let profile = CamProfile::new(
         &drive.cam,
         geometry.mid_radius,
@@ -56,7 +56,7 @@ pub fn ring_field(drive: &Drive, geometry: &DriveGeometry) -> Result<RingField> 
 /// Axial stations over the face width, metres from the open end:
 /// `numerics.axial_stations` equally spaced points from the front face (z = 0) to the
 /// back face (z = b); a single station is the middle of the face.
-pub fn axial_stations(drive: &Drive) -> Vec<f64> {
+pub fn axial_stations(drive: &DriveSpec) -> Vec<f64> {
     let n = drive.numerics.axial_stations.max(1) as usize;
     let b = drive.flexspline.face_width_mm * 1e-3;
     if n == 1 {
@@ -67,7 +67,7 @@ pub fn axial_stations(drive: &Drive) -> Vec<f64> {
 
 /// The gap table of the unloaded drive at generator angle `psi` in `field`.
 pub fn unloaded_gaps(
-    drive: &Drive,
+    drive: &DriveSpec,
     geometry: &DriveGeometry,
     field: &dyn DisplacementField,
     psi: f64,
@@ -85,7 +85,7 @@ pub fn unloaded_gaps(
 
 /// Interference of a drive in a displacement field.
 pub fn interference_in(
-    drive: &Drive,
+    drive: &DriveSpec,
     geometry: &DriveGeometry,
     field: &dyn DisplacementField,
 ) -> Result<Interference> {
@@ -151,7 +151,7 @@ pub fn interference_in(
 /// Interference of a drive in the cam-imposed ring mode (the flexspline takes the cam
 /// shape scaled to w_0 everywhere; no bearing). The drive's own flexspline model is
 /// used by [`crate::analysis::unloaded::interference`].
-pub fn interference(drive: &Drive) -> Result<Interference> {
+pub fn interference(drive: &DriveSpec) -> Result<Interference> {
     let geometry = DriveGeometry::new(drive);
     let field = ring_field(drive, &geometry)?;
     interference_in(drive, &geometry, &field)
@@ -159,7 +159,7 @@ pub fn interference(drive: &Drive) -> Result<Interference> {
 
 /// Finds the circular-spline shift X_b in [`lo`, `hi`] that gives an interference of
 /// `target` metres in the cam-imposed ring mode (see [`calibrate_circular_shift_in`]).
-pub fn calibrate_circular_shift(drive: &Drive, target: f64, lo: f64, hi: f64) -> Result<f64> {
+pub fn calibrate_circular_shift(drive: &DriveSpec, target: f64, lo: f64, hi: f64) -> Result<f64> {
     let geometry = DriveGeometry::new(drive);
     let field = ring_field(drive, &geometry)?;
     calibrate_circular_shift_in(drive, &field, target, lo, hi)
@@ -171,7 +171,7 @@ pub fn calibrate_circular_shift(drive: &Drive, target: f64, lo: f64, hi: f64) ->
 /// shift. Errors name the range and the interference at its ends when no shift in it
 /// reaches the target.
 pub fn calibrate_circular_shift_in(
-    drive: &Drive,
+    drive: &DriveSpec,
     field: &dyn DisplacementField,
     target: f64,
     lo: f64,

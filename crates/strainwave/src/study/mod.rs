@@ -16,7 +16,7 @@ pub mod figures;
 
 use crate::analysis::loaded::LoadedModel;
 use crate::analysis::unloaded::Unloaded;
-use crate::drive::{self, Drive};
+use crate::drive::{self, DriveSpec};
 use crate::efficiency::{self, Efficiency};
 use crate::error::{Error, Result};
 
@@ -144,7 +144,7 @@ pub struct Row {
 /// The inputs of a load curve ([`Study::curve_inputs`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CurveInputs {
-    drives: Vec<Drive>,
+    drives: Vec<DriveSpec>,
     hold_interference: Option<f64>,
 }
 
@@ -201,7 +201,7 @@ impl Study {
     }
 
     /// The validated drive of a point (with the interference held if asked).
-    pub fn drive(&self, point: &Point) -> Result<(Drive, f64)> {
+    pub fn drive(&self, point: &Point) -> Result<(DriveSpec, f64)> {
         let (base, sets) = self.overrides(point)?;
         let mut d = drive::load(base, &sets)?.drive;
         let mut unloaded = Unloaded::solve(&d, 0.0)?;
@@ -250,7 +250,7 @@ impl Study {
                 let (base, sets) = self.overrides(p).ok()?;
                 drive::load(base, &sets).ok().map(|d| d.drive)
             })
-            .collect::<Option<Vec<Drive>>>()?;
+            .collect::<Option<Vec<DriveSpec>>>()?;
         Some(CurveInputs {
             drives,
             hold_interference: self.hold_interference,

@@ -8,7 +8,7 @@ use super::gaps::hat_quadrature;
 use super::influence::ToothInfluence;
 use super::LoadedModel;
 use crate::analysis::generator::GeneratorModel;
-use crate::drive::Drive;
+use crate::drive::DriveSpec;
 use crate::error::Result;
 use crate::flexspline::hermite::AxialLoad;
 use crate::flexspline::response::Response;
@@ -46,7 +46,7 @@ impl LoadedModel {
     /// on one another and the bore rows' on them, and the tooth influence built from
     /// those ([`LoadedModel`]'s fields of the same names).
     pub(super) fn face_responses(
-        drive: &Drive,
+        drive: &DriveSpec,
         geometry: &DriveGeometry,
         generator: &GeneratorModel,
     ) -> Result<FaceResponses> {

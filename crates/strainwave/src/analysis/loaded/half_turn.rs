@@ -16,7 +16,7 @@ use rustc_hash::FxHashMap;
 
 use super::{Cached, Linear, LoadedModel, ToothNode};
 use crate::analysis::half_turn::{largest, partners_agree};
-use crate::drive::Drive;
+use crate::drive::DriveSpec;
 use crate::error::{Error, Result};
 use crate::flexspline::parity::Parity;
 use crate::geometry::DriveGeometry;
@@ -41,7 +41,7 @@ impl LoadedModel {
     /// Whether the drive's counts let a turn of π carry it onto itself: even tooth
     /// numbers on both gears, an even number of balls and of bore hats. (The cam's
     /// period π is checked on the numbers of its problems.)
-    pub(super) fn half_turn_counts(drive: &Drive, geometry: &DriveGeometry) -> bool {
+    pub(super) fn half_turn_counts(drive: &DriveSpec, geometry: &DriveGeometry) -> bool {
         let even = |n: i64| n % 2 == 0;
         even(geometry.flexspline.z as i64)
             && even(geometry.circular.z as i64)

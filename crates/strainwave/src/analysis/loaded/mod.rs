@@ -82,7 +82,7 @@ use rayon::prelude::*;
 
 use super::complementarity::{Law, Problem, Solution};
 use super::generator::{hat_factor, GeneratorModel};
-use crate::drive::Drive;
+use crate::drive::DriveSpec;
 use crate::error::{Error, Result};
 use crate::flexspline::parity::Parity;
 use crate::flexspline::response::Response;
@@ -128,7 +128,7 @@ const FRESH_ROUNDS: usize = 2;
 #[derive(Debug, Clone)]
 pub struct LoadedModel {
     /// The validated drive.
-    pub drive: Drive,
+    pub drive: DriveSpec,
     /// Gear geometry.
     pub geometry: DriveGeometry,
     /// The wave generator and the flexspline responses.
@@ -306,7 +306,7 @@ impl LoadedModel {
     /// problem is not halved) it is built again with every harmonic, and so is, at
     /// first need, the model that answers a state without the symmetry
     /// ([`Self::full`]).
-    pub fn new(drive: &Drive) -> Result<Self> {
+    pub fn new(drive: &DriveSpec) -> Result<Self> {
         let geometry = DriveGeometry::new(drive);
         if Self::half_turn_counts(drive, &geometry) {
             if let Some(model) = Self::with_parity(drive, geometry, Parity::Even)? {
@@ -320,7 +320,11 @@ impl LoadedModel {
 
     /// [`Self::new`] resolving the harmonics of `parity`; `None` where a model of
     /// [`Parity::Even`] meets a cam sizing that it cannot halve.
-    fn with_parity(drive: &Drive, geometry: DriveGeometry, parity: Parity) -> Result<Option<Self>> {
+    fn with_parity(
+        drive: &DriveSpec,
+        geometry: DriveGeometry,
+        parity: Parity,
+    ) -> Result<Option<Self>> {
         let generator = GeneratorModel::with_parity(drive, &geometry, parity)?;
         // The cam sizing (one thread's bore solves) beside the face responses and the
         // tooth influence (parallel over the harmonics, then one product): neither

@@ -94,7 +94,7 @@ fn closed_form_slope_of_the_loaded_field_matches_finite_differences() {
 }
 
 /// Paper drive 1 with 64 harmonics: the drive of the no-load gap tests.
-fn paper_1_at_64_harmonics() -> Drive {
+fn paper_1_at_64_harmonics() -> DriveSpec {
     crate::presets::find("paper-1")
         .unwrap()
         .load(&["numerics.harmonics=64".into()])
