@@ -5,10 +5,7 @@ use std::ops::Range;
 
 use clap::Args;
 use miette::{Diagnostic, NamedSource, SourceSpan};
-use strainwave::drive::spans::{key_root, key_span};
-use strainwave::drive::{self, LoadedDrive};
-use strainwave::presets;
-use strainwave::Error;
+use strainwave::{Drive, Error};
 
 /// How a command is given its drive.
 #[derive(Debug, Clone, Args)]
@@ -31,16 +28,16 @@ pub struct DriveSource {
     pub name: String,
     /// The TOML text.
     pub text: String,
-    /// Keys the preset chose beyond the paper.
-    pub choices: Vec<(String, String)>,
-    /// Keys the preset holds at calibrated values, with what they reproduce.
-    pub calibrations: Vec<(String, String)>,
+    /// The preset's name, if the drive is a built-in one.
+    pub preset: Option<String>,
 }
 
 /// A drive that loaded, with where it came from.
 pub struct Input {
     pub source: DriveSource,
-    pub loaded: LoadedDrive,
+    /// The drive, validated.
+    pub drive: Drive,
+    /// The `--set` overrides, in order.
     pub overrides: Vec<String>,
 }
 
@@ -99,17 +96,15 @@ impl DriveArgs {
                 Ok(DriveSource {
                     name: path.display().to_string(),
                     text,
-                    choices: Vec::new(),
-                    calibrations: Vec::new(),
+                    preset: None,
                 })
             }
             (None, Some(name)) => {
-                let p = presets::find(name).map_err(|e| InputReport::plain(e.to_string(), Some("`strainwave presets` lists them".into())))?;
+                let drive = Drive::preset(name).map_err(|e| InputReport::plain(e.to_string(), Some("`strainwave presets` lists them".into())))?;
                 Ok(DriveSource {
-                    name: format!("preset {}", p.name),
-                    text: p.text.to_string(),
-                    choices: p.choices.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
-                    calibrations: p.calibrations.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
+                    name: drive.source().to_string(),
+                    text: drive.preset_text().unwrap_or_default().to_string(),
+                    preset: Some(name.to_string()),
                 })
             }
             (None, None) => Err(InputReport::plain(
@@ -123,11 +118,17 @@ impl DriveArgs {
     /// Reads, overrides and validates the drive.
     pub fn load(&self) -> miette::Result<Input> {
         let source = self.source()?;
-        let loaded =
-            drive::load(&source.text, &self.set).map_err(|e| report(&source, &self.set, &e))?;
+        let fail = |e: Error| report(&source, &self.set, &e);
+        let drive = match &source.preset {
+            Some(name) => Drive::preset(name).and_then(|d| d.with_assignments(&self.set)),
+            None => {
+                Drive::from_toml_with(&source.text, &self.set).map(|d| d.named(source.name.clone()))
+            }
+        }
+        .map_err(fail)?;
         Ok(Input {
             source,
-            loaded,
+            drive,
             overrides: self.set.clone(),
         })
     }
@@ -156,8 +157,8 @@ pub fn report(source: &DriveSource, overrides: &[String], e: &Error) -> miette::
             None,
         ),
         Error::Invalid { key, .. } => {
-            let from_override = overrides.iter().rev().find(|a| a.split_once('=').map(|(k, _)| k.trim()) == Some(key_root(key)));
-            match (from_override, key_span(&source.text, key)) {
+            let from_override = overrides.iter().rev().find(|a| a.split_once('=').map(|(k, _)| k.trim()) == Some(Drive::key_root(key)));
+            match (from_override, Drive::key_span(&source.text, key)) {
                 (Some(a), _) => InputReport::plain(format!("{e}"), Some(format!("set by --set {a}"))),
                 (None, Some(span)) => InputReport {
                     message: format!("{e}"),

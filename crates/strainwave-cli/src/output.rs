@@ -26,54 +26,34 @@ pub fn to_json(v: &Value) -> miette::Result<String> {
 /// The `drive` block every JSON output carries: where the drive came from, the
 /// overrides, the keys left at their defaults and the preset's choices.
 pub fn provenance(input: &Input) -> Value {
+    let d = &input.drive;
     json!({
         "source": input.source.name,
         "overrides": input.overrides,
-        "defaults_used": input.loaded.defaults_used,
-        "preset_choices": input.source.choices.iter().map(|(k, why)| json!({"key": k, "why": why})).collect::<Vec<_>>(),
-        "calibrations": calibrations(input).iter().map(|(k, what)| json!({"key": k, "calibration": what})).collect::<Vec<_>>(),
+        "defaults_used": d.defaults_used(),
+        "preset_choices": d.preset_choices().iter().map(|(k, why)| json!({"key": k, "why": why})).collect::<Vec<_>>(),
+        "calibrations": d.calibrations().iter().map(|(k, what)| json!({"key": k, "calibration": what})).collect::<Vec<_>>(),
     })
-}
-
-/// The calibrations this input uses: calibrated defaults its own file did not set, and
-/// the preset's calibrated keys that no `--set` overrode.
-pub fn calibrations(input: &Input) -> Vec<(String, String)> {
-    let overridden = |k: &str| {
-        input
-            .overrides
-            .iter()
-            .any(|o| strainwave::drive::overrides::key(o) == Some(k))
-    };
-    let defaults = strainwave::drive::schema::CALIBRATIONS
-        .iter()
-        .filter(|(k, _)| input.loaded.defaults_used.iter().any(|d| d == k))
-        .map(|(k, what)| (k.to_string(), what.to_string()));
-    let preset = input
-        .source
-        .calibrations
-        .iter()
-        .filter(|(k, _)| !overridden(k))
-        .cloned();
-    defaults.chain(preset).collect()
 }
 
 /// The same as text, for the end of a human-readable report.
 pub fn provenance_text(input: &Input) -> String {
+    let d = &input.drive;
     let mut s = format!("drive: {}", input.source.name);
     if !input.overrides.is_empty() {
         s.push_str(&format!("\noverrides: {}", input.overrides.join(" ")));
     }
-    for (k, why) in &input.source.choices {
+    for (k, why) in d.preset_choices() {
         s.push_str(&format!("\npreset choice (not in the paper): {k}: {why}"));
     }
-    for (k, what) in calibrations(input) {
+    for (k, what) in d.calibrations() {
         s.push_str(&format!("\ncalibration: {k} = {what}"));
     }
-    if !input.loaded.defaults_used.is_empty() {
+    if !d.defaults_used().is_empty() {
         s.push_str(&format!(
             "\ndefaults used ({}; see docs/drive-file.md): {}",
-            input.loaded.defaults_used.len(),
-            input.loaded.defaults_used.join(", ")
+            d.defaults_used().len(),
+            d.defaults_used().join(", ")
         ));
     }
     s

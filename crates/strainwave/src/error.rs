@@ -41,6 +41,15 @@ pub enum Error {
         reason: String,
     },
 
+    /// A drive file could not be read.
+    #[error("cannot read drive file {path}: {message}")]
+    Io {
+        /// The path as given.
+        path: String,
+        /// What the system said.
+        message: String,
+    },
+
     /// No preset of that name exists.
     #[error("unknown preset `{name}`; the presets are: {known}")]
     UnknownPreset {

@@ -5,9 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use serde_json::{json, Value};
-use strainwave::analysis::loaded::{LoadedModel, LoadedState};
-use strainwave::analysis::summary::Summary;
-use strainwave::mesh::DisplacementField;
+use strainwave::{Analysis, Model};
 use strainwave_report::{HeatCell, Plot, Series};
 
 use crate::files::{ensure_dir, write_atomic};
@@ -92,104 +90,93 @@ pub fn run(a: &Args) -> miette::Result<String> {
         ));
     }
     let input = a.load.input(&a.drive, a.torque)?;
-    let drive = &input.loaded.drive;
     let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
-    let model = LoadedModel::new(drive).map_err(fail)?;
-    let torque = drive.load.output_torque_nm;
-    let st = model
-        .solve(a.angle_deg.to_radians(), torque, None)
-        .map_err(fail)?;
+    let model = Model::new(&input.drive).map_err(fail)?;
+    let torque = input.drive.spec().load.output_torque_nm;
+    let st = model.analyze(torque, a.angle_deg).map_err(fail)?;
     let branches = if a.branches {
         Some(
             model
-                .branches(
-                    a.angle_deg.to_radians(),
-                    torque,
-                    BRANCH_STEP_DEG.to_radians(),
-                )
+                .branches(torque, a.angle_deg, BRANCH_STEP_DEG)
                 .map_err(fail)?,
         )
     } else {
         None
     };
     let branch_json = branches.as_ref().map(|b| {
-        let one = |s: &strainwave::analysis::loaded::LoadedState| {
-            json!({"driving_torque_nm": s.driving_torque, "potential_j": s.potential(), "windup_deg": s.windup.to_degrees(), "strain_energy_j": s.energy})
+        let one = |s: &Analysis| {
+            json!({"driving_torque_nm": s.driving_torque_nm, "potential_j": s.potential_j, "windup_deg": s.windup_rad.to_degrees(), "strain_energy_j": s.strain_energy_j})
         };
         json!({
             "step_deg": BRANCH_STEP_DEG,
-            "bistable": b.differ(),
+            "bistable": b.bistable,
             "cold": one(&b.cold),
             "warm": one(&b.warm),
-            "lower_potential": if std::ptr::eq(b.lower(), &b.warm) { "warm" } else { "cold" },
+            "lower_potential": if b.warm_is_lower { "warm" } else { "cold" },
         })
     });
-    let sm = Summary::new(&model, &st);
     let plots = match &a.plot {
-        Some(dir) => plot(dir, &model, &st, &sm)?,
+        Some(dir) => plot(dir, &model, &st)?,
         None => Vec::new(),
     };
-    let sol = &st.solution;
+    let sol = &st.solver;
     let deg = |x: f64| x.to_degrees();
     if a.json {
         let balls: Vec<Value> = st
-            .ball_angles
+            .balls
             .iter()
-            .zip(&st.ball_loads)
-            .zip(&sm.ball_deflections)
-            .map(|((t, p), d)| json!({"angle_deg": deg(*t).rem_euclid(360.0), "load_n": p, "deflection_um": d * 1e6}))
+            .map(|b| json!({"angle_deg": deg(b.angle_rad).rem_euclid(360.0), "load_n": b.load_n, "deflection_um": b.deflection_m * 1e6}))
             .collect();
-        let teeth: Vec<Value> = sm
+        let teeth: Vec<Value> = st
             .teeth
             .iter()
             .map(|t| {
                 json!({
-                    "index": t.tooth,
-                    "angle_deg": deg(t.angle),
-                    "flank": t.flank.name(),
-                    "force_n": t.force,
-                    "samples": t.samples.iter().map(|(z, q)| json!({"z_mm": mm(*z), "load_n_per_mm": q * 1e-3})).collect::<Vec<_>>(),
+                    "index": t.index,
+                    "angle_deg": deg(t.angle_rad),
+                    "flank": t.flank,
+                    "force_n": t.force_n,
+                    "samples": t.z_m.iter().zip(&t.load_n_per_m).map(|(z, q)| json!({"z_mm": mm(*z), "load_n_per_mm": q * 1e-3})).collect::<Vec<_>>(),
                 })
             })
             .collect();
-        let bore: Vec<Value> = sm
-            .bore_angles
+        let bore: Vec<Value> = st
+            .bore
             .iter()
-            .zip(&sm.bore_pressure)
-            .map(|(t, p)| json!({"angle_deg": deg(*t), "pressure_n_per_mm": p * 1e-3}))
+            .map(|b| json!({"angle_deg": deg(b.angle_rad), "pressure_n_per_mm": b.pressure_n_per_m * 1e-3}))
             .collect();
         return to_json(&json!({
             "torque_nm": torque,
             "angle_deg": a.angle_deg,
-            "cage_angle_deg": deg(st.cage_angle),
-            "driving_torque_nm": st.driving_torque,
-            "driving_torque_traction_nm": st.traction_torque,
-            "driving_torque_virtual_work_nm": sm.virtual_work_torque,
-            "driving_torque_error": (sm.virtual_work_torque > 0.0).then(|| sm.virtual_work_error(st.driving_torque)),
+            "cage_angle_deg": deg(st.cage_angle_rad),
+            "driving_torque_nm": st.driving_torque_nm,
+            "driving_torque_traction_nm": st.traction_torque_nm,
+            "driving_torque_virtual_work_nm": st.virtual_work_torque_nm,
+            "driving_torque_error": st.virtual_work_error(),
             "driving_torque_note": "virtual work holds for the mean over the generator angle; at one angle M_d ripples with the teeth and balls",
-            "windup_deg": deg(st.windup),
-            "rim_windup_deg": deg(st.rim_windup),
+            "windup_deg": deg(st.windup_rad),
+            "rim_windup_deg": deg(st.rim_windup_rad),
             "balls": balls,
             "teeth": teeth,
-            "total_tooth_force_n": sm.total_tooth_force,
-            "tooth_torque_nm": -sm.tooth_torque,
+            "total_tooth_force_n": st.total_tooth_force_n,
+            "tooth_torque_nm": -st.tooth_torque_nm,
             "bore_contact": bore,
-            "contact_zone_deg": sm.zones.iter().map(|(s, e)| json!([deg(*s), deg(*e)])).collect::<Vec<_>>(),
-            "flexspline_net_force_n": sm.flexspline_net_force,
-            "outer_ring_net_force_n": sm.outer_ring_net_force,
-            "strain_energy_j": st.energy,
-            "potential_j": st.potential(),
+            "contact_zone_deg": st.contact_zones_rad.iter().map(|(s, e)| json!([deg(*s), deg(*e)])).collect::<Vec<_>>(),
+            "flexspline_net_force_n": st.flexspline_net_force_n,
+            "outer_ring_net_force_n": st.outer_ring_net_force_n,
+            "strain_energy_j": st.strain_energy_j,
+            "potential_j": st.potential_j,
             "branches": branch_json,
             "solver": {
-                "method": sol.method.name(),
+                "method": sol.method,
                 "iterations": sol.iterations,
                 "newton_iterations": sol.newton_iterations,
                 "residual": sol.residual,
-                "linearisation_rounds": st.rounds,
-                "contact_set_iterations": st.contact_set_iterations,
-                "halved_rounds": st.halved_rounds,
-                "harmonics_resolved": model.parity().name(),
-                "linearisation_error_um": st.linearisation_error * 1e6,
+                "linearisation_rounds": sol.linearisation_rounds,
+                "contact_set_iterations": sol.contact_set_iterations,
+                "halved_rounds": sol.halved_rounds,
+                "harmonics_resolved": sol.harmonics_resolved,
+                "linearisation_error_um": sol.linearisation_error_m * 1e6,
             },
             "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
             "drive": provenance(&input),
@@ -204,39 +191,35 @@ pub fn run(a: &Args) -> miette::Result<String> {
         a.angle_deg
     );
     outln!(out);
-    let relative = if sm.virtual_work_torque > 0.0 {
-        format!(
-            "{:+.2} % at this angle; ",
-            100.0 * sm.virtual_work_error(st.driving_torque)
-        )
-    } else {
-        String::new()
+    let relative = match st.virtual_work_error() {
+        Some(e) => format!("{:+.2} % at this angle; ", 100.0 * e),
+        None => String::new(),
     };
     outln!(
         out,
         "driving torque M_d = {:.4} N·m (of which rolling traction {:+.4}); virtual work M_c/|U| = {:.4} N·m ({relative}the balance holds for the mean over ψ)",
-        st.driving_torque,
-        st.traction_torque,
-        sm.virtual_work_torque,
+        st.driving_torque_nm,
+        st.traction_torque_nm,
+        st.virtual_work_torque_nm,
     );
     outln!(
         out,
         "windup of the output against the circular spline = {:.5}° (rim {:.5}°)",
-        deg(st.windup),
-        deg(st.rim_windup)
+        deg(st.windup_rad),
+        deg(st.rim_windup_rad)
     );
-    let pmax = st.ball_loads.iter().fold(0.0f64, |m, &p| m.max(p));
+    let pmax = st.balls.iter().fold(0.0f64, |m, b| m.max(b.load_n));
     outln!(
         out,
         "balls: {} of {} loaded, largest {:.1} N; teeth: {} flanks loaded, total {:.0} N",
-        st.ball_loads.iter().filter(|&&p| p > 0.0).count(),
-        st.ball_loads.len(),
+        st.balls.iter().filter(|b| b.load_n > 0.0).count(),
+        st.balls.len(),
         pmax,
-        sm.teeth.len(),
-        sm.total_tooth_force
+        st.teeth.len(),
+        st.total_tooth_force_n
     );
-    let zones: Vec<String> = sm
-        .zones
+    let zones: Vec<String> = st
+        .contact_zones_rad
         .iter()
         .map(|(s, e)| format!("{:.1}° to {:.1}°", deg(*s), deg(*e)))
         .collect();
@@ -248,28 +231,23 @@ pub fn run(a: &Args) -> miette::Result<String> {
     outln!(
         out,
         "solver: {}, {} linearisation rounds ({} on half the nodes by the half turn; harmonics resolved: {}), {} contact-set iterations (gap error {:.2e} µm), residual {:.1e}",
-        sol.method.name(),
-        st.rounds,
-        st.halved_rounds,
-        model.parity().name(),
-        st.contact_set_iterations,
-        st.linearisation_error * 1e6,
+        sol.method,
+        sol.linearisation_rounds,
+        sol.halved_rounds,
+        sol.harmonics_resolved,
+        sol.contact_set_iterations,
+        sol.linearisation_error_m * 1e6,
         sol.residual
     );
     if let Some(b) = &branches {
-        let line = |s: &strainwave::analysis::loaded::LoadedState| {
+        let line = |s: &Analysis| {
             format!(
                 "M_d = {:.4} N·m, total potential Π = E − M_c θ = {:.6} J",
-                s.driving_torque,
-                s.potential()
+                s.driving_torque_nm, s.potential_j
             )
         };
-        if b.differ() {
-            let lower = if std::ptr::eq(b.lower(), &b.warm) {
-                "warm"
-            } else {
-                "cold"
-            };
+        if b.bistable {
+            let lower = if b.warm_is_lower { "warm" } else { "cold" };
             outln!(
                 out,
                 "BISTABLE at this angle: cold start {}; warm from ψ − {BRANCH_STEP_DEG}° {}; the {lower} branch has the lower potential",
@@ -285,32 +263,30 @@ pub fn run(a: &Args) -> miette::Result<String> {
         }
     }
     outln!(out);
-    crate::plots::ball_table(
-        &mut out,
-        &st.ball_angles,
-        &st.ball_loads,
-        &sm.ball_deflections,
-    );
+    let ball_angles: Vec<f64> = st.balls.iter().map(|b| b.angle_rad).collect();
+    let ball_loads: Vec<f64> = st.balls.iter().map(|b| b.load_n).collect();
+    let ball_deflections: Vec<f64> = st.balls.iter().map(|b| b.deflection_m).collect();
+    crate::plots::ball_table(&mut out, &ball_angles, &ball_loads, &ball_deflections);
     outln!(out);
     outln!(
         out,
         "most loaded flanks (line load q at the face nodes, N/mm):"
     );
-    let mut heavy: Vec<_> = sm.teeth.iter().collect();
-    heavy.sort_by(|a, b| b.force.total_cmp(&a.force));
+    let mut heavy: Vec<_> = st.teeth.iter().collect();
+    heavy.sort_by(|a, b| b.force_n.total_cmp(&a.force_n));
     for t in heavy.iter().take(8) {
         let q: Vec<String> = t
-            .samples
+            .load_n_per_m
             .iter()
-            .map(|(_, q)| format!("{:6.1}", q * 1e-3))
+            .map(|q| format!("{:6.1}", q * 1e-3))
             .collect();
         outln!(
             out,
             "tooth {:>3} ({:>7.2}°, {:<8}) {:>8.1} N: {}",
-            t.tooth,
-            deg(t.angle),
-            t.flank.name(),
-            t.force,
+            t.index,
+            deg(t.angle_rad),
+            t.flank,
+            t.force_n,
             q.join(" ")
         );
     }
@@ -323,31 +299,28 @@ pub fn run(a: &Args) -> miette::Result<String> {
 }
 
 /// Writes the analyze plots; returns their paths.
-fn plot(
-    dir: &Path,
-    model: &LoadedModel,
-    st: &LoadedState,
-    sm: &Summary,
-) -> miette::Result<Vec<PathBuf>> {
+fn plot(dir: &Path, model: &Model, st: &Analysis) -> miette::Result<Vec<PathBuf>> {
     ensure_dir(dir)?;
     let draw = |e: strainwave_report::PlotError| miette::miette!("{e}");
+    let ball_angles: Vec<f64> = st.balls.iter().map(|b| b.angle_rad).collect();
+    let ball_loads: Vec<f64> = st.balls.iter().map(|b| b.load_n).collect();
     let svg_balls = crate::plots::ball_loads_svg(
-        &format!("Ball loads, M_c = {} N·m", st.torque),
-        &st.ball_angles,
-        &st.ball_loads,
+        &format!("Ball loads, M_c = {} N·m", st.torque_nm),
+        &ball_angles,
+        &ball_loads,
     )?;
 
     // Tooth load map: one column per loaded flank (working above, opposite below the
     // middle line would hide overlaps, so the flanks are summed per tooth), one row per
     // face node.
-    let pitch = model.geometry.flexspline.angular_pitch().to_degrees();
-    let b = model.drive.flexspline.face_width_mm;
-    let nz = model.face_nodes.len();
+    let pitch = model.tooth_pitch_rad().to_degrees();
+    let b = model.drive().spec().flexspline.face_width_mm;
+    let nz = model.face_nodes_m().len();
     let dz = b / (nz - 1).max(1) as f64;
     let mut cells = Vec::new();
-    for t in &sm.teeth {
-        let a = t.angle.to_degrees();
-        for &(z, q) in &t.samples {
+    for t in &st.teeth {
+        let a = t.angle_rad.to_degrees();
+        for (&z, &q) in t.z_m.iter().zip(&t.load_n_per_m) {
             let zm = z * 1e3;
             cells.push(HeatCell {
                 x: (a - pitch / 2.0, a + pitch / 2.0),
@@ -364,15 +337,15 @@ fn plot(
     .heat_svg(&cells, "q, N/mm")
     .map_err(draw)?;
 
-    let field = model.deformation(st).map_err(|e| miette::miette!("{e}"))?;
-    let r = model.geometry.mid_radius;
-    let wmax = model.drive.w0_m().max(1e-9);
+    let field = model.deflection(st).map_err(|e| miette::miette!("{e}"))?;
+    let r = model.mid_radius_m();
+    let wmax = model.drive().spec().w0_m().max(1e-9);
     let k = 0.1 * r / wmax;
     let ring = |z: f64| -> Vec<(f64, f64)> {
         (0..=720)
             .map(|i| {
                 let p = std::f64::consts::TAU * i as f64 / 720.0;
-                let rr = (r + k * field.at(p, z).w) * 1e3;
+                let rr = (r + k * field.radial_m(p, z)) * 1e3;
                 (rr * p.cos(), rr * p.sin())
             })
             .collect()
@@ -384,7 +357,7 @@ fn plot(
         })
         .collect();
     let mut series = vec![Series::line("undeformed mid-surface", circle)];
-    for z in [0.0, model.generator.flexspline.ball_plane, b * 1e-3] {
+    for z in [0.0, model.ball_plane_m(), b * 1e-3] {
         series.push(Series::line(format!("z = {:.1} mm", z * 1e3), ring(z)));
     }
     let svg_def = Plot::new(
@@ -395,7 +368,9 @@ fn plot(
     .equal()
     .svg(&series)
     .map_err(draw)?;
-    let svg_bore = crate::plots::bore_pressure_svg(&sm.bore_angles, &sm.bore_pressure)?;
+    let bore_angles: Vec<f64> = st.bore.iter().map(|b| b.angle_rad).collect();
+    let bore_pressure: Vec<f64> = st.bore.iter().map(|b| b.pressure_n_per_m).collect();
+    let svg_bore = crate::plots::bore_pressure_svg(&bore_angles, &bore_pressure)?;
     Ok(vec![
         write_atomic(&dir.join("ball-loads.svg"), svg_balls.as_bytes())?,
         write_atomic(&dir.join("tooth-load-map.svg"), svg_map.as_bytes())?,

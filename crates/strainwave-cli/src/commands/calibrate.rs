@@ -1,7 +1,6 @@
 //! `strainwave calibrate`: the circular-spline shift that gives a target interference.
 
 use serde_json::json;
-use strainwave::analysis::unloaded::Unloaded;
 
 use crate::input::{report, DriveArgs};
 use crate::output::{mm, provenance, provenance_text, to_json};
@@ -28,7 +27,7 @@ pub struct Args {
 /// Runs the command.
 pub fn run(a: &Args) -> miette::Result<String> {
     let input = a.drive.load()?;
-    let drive = &input.loaded.drive;
+    let drive = input.drive.spec();
     if !a.interference_mm.is_finite() {
         return Err(miette::miette!(
             "--interference-mm {} is not a finite number",
@@ -47,7 +46,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
     }
     let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
     let target = a.interference_mm * 1e-3;
-    let unloaded = Unloaded::solve(drive, 0.0).map_err(fail)?;
+    let unloaded = input.drive.assemble(0.0).map_err(fail)?;
     let shift = unloaded
         .calibrate_circular_shift(drive, target, lo, hi)
         .map_err(fail)?;
@@ -63,8 +62,10 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let check = a
         .drive
         .load_with(&[format!("gears.shift_circular={shift}")])?;
-    let got = Unloaded::solve(&check.loaded.drive, 0.0)
-        .and_then(|u| u.interference(&check.loaded.drive))
+    let got = check
+        .drive
+        .assemble(0.0)
+        .and_then(|u| u.interference(check.drive.spec()))
         .map_err(fail)?
         .value;
     let model = super::geometry::model_name(drive);

@@ -4,8 +4,7 @@
 use std::path::PathBuf;
 
 use serde_json::{json, Value};
-use strainwave::analysis::unloaded::Unloaded;
-use strainwave::mesh::DisplacementField;
+use strainwave::{DisplacementField, Unloaded};
 use strainwave_report::{Plot, Series};
 
 use crate::files::{ensure_dir, write_atomic};
@@ -71,9 +70,9 @@ pub fn run(a: &Args) -> miette::Result<String> {
         ));
     }
     let input = a.drive.load()?;
-    let drive = &input.loaded.drive;
+    let drive = input.drive.spec();
     let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
-    let u = Unloaded::solve(drive, a.cage_angle_deg.to_radians()).map_err(fail)?;
+    let u = input.drive.assemble(a.cage_angle_deg).map_err(fail)?;
     let inter = u.interference(drive).map_err(fail)?;
     let field = u.model.field(&u.state);
     let st = &u.state;
@@ -82,7 +81,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let angles: Vec<f64> = (0..steps)
         .map(|i| std::f64::consts::TAU * i as f64 / steps as f64)
         .collect();
-    let mut zs = strainwave::mesh::interference::axial_stations(drive);
+    let mut zs = input.drive.axial_stations_m();
     zs.push(u.model.flexspline.ball_plane);
     zs.sort_by(f64::total_cmp);
     zs.dedup_by(|x, y| (*x - *y).abs() < 1e-9);

@@ -2,8 +2,7 @@
 //! drive under one output torque, averaged over the generator angle.
 
 use serde_json::json;
-use strainwave::analysis::loaded::LoadedModel;
-use strainwave::efficiency::{self, mesh, rolling::Rolling};
+use strainwave::{Model, Options};
 
 use super::analyze::LoadArgs;
 use crate::input::{report, DriveArgs};
@@ -39,25 +38,32 @@ pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
 /// Runs the command.
 pub fn run(a: &Args) -> miette::Result<String> {
     let input = a.load.input(&a.drive, a.torque)?;
-    let drive = &input.loaded.drive;
+    let drive = input.drive.spec();
     let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
-    let model = LoadedModel::new(drive).map_err(fail)?;
+    let model = Model::new(&input.drive).map_err(fail)?;
     let torque = drive.load.output_torque_nm;
     // Each position's state and its friction state; the library tells the count.
     let bar = progress(0, "states (two per generator position)");
-    let (e, _) = efficiency::evaluate(&model, torque, None, |total| {
+    let tick = |total: usize| {
         bar.set_length(total as u64);
         bar.inc(1);
-    })
-    .map_err(fail)?;
+    };
+    let e = model
+        .efficiency_with(
+            torque,
+            &Options {
+                progress: Some(&tick),
+                ..Options::default()
+            },
+        )
+        .map_err(fail)?;
     bar.finish_and_clear();
-    let roll = Rolling::new(drive, model.generator.outer_race_radius);
+    let losses = model.loss_data();
     let eta_h = e.ripple(|p| p.eta_generator);
     let eta_m = e.ripple(|p| p.eta_mesh);
-    let form = match drive.bearing.reduced_radius {
-        strainwave::drive::ReducedRadius::Signed => "signed",
-        strainwave::drive::ReducedRadius::Printed => "printed",
-    };
+    let form = drive.bearing.reduced_radius.name();
+    let rho = losses.reduced_radius_m;
+    let profile_deg = losses.profile_angle_rad.to_degrees();
     if a.json {
         return to_json(&json!({
             "torque_nm": torque,
@@ -72,10 +78,10 @@ pub fn run(a: &Args) -> miette::Result<String> {
             "driving_torque_virtual_work_nm": e.virtual_work_torque,
             "driving_torque_error": e.driving_torque / e.virtual_work_torque - 1.0,
             "input_torque_nm": e.input_torque(),
-            "ball_speed_ratio": roll.ball_speed_ratio,
+            "ball_speed_ratio": losses.ball_speed_ratio,
             "reduced_radius": form,
-            "reduced_radius_mm": [roll.rho.0 * 1e3, roll.rho.1 * 1e3],
-            "profile_angle_deg": mesh::profile_angle(&model).to_degrees(),
+            "reduced_radius_mm": [rho.0 * 1e3, rho.1 * 1e3],
+            "profile_angle_deg": profile_deg,
             "periods_deg": [e.periods.0.to_degrees(), e.periods.1.to_degrees()],
             "positions": e.positions.iter().map(|p| json!({
                 "angle_deg": p.psi.to_degrees(),
@@ -124,16 +130,16 @@ pub fn run(a: &Args) -> miette::Result<String> {
     outln!(
         out,
         "rolling: ρ = {:.1} / {:.1} mm (inner/outer, {form}), ω_ball/ω_h = {:.3}, k = {:.2e} m³",
-        roll.rho.0 * 1e3,
-        roll.rho.1 * 1e3,
-        roll.ball_speed_ratio,
-        roll.k
+        rho.0 * 1e3,
+        rho.1 * 1e3,
+        losses.ball_speed_ratio,
+        losses.rolling_resistance_m3
     );
     outln!(
         out,
         "mesh: f = {}, profile angle {:.2}°; averaged over {} generator positions (ball period {:.2}°, tooth period {:.3}°)",
         drive.mesh.friction_coefficient,
-        mesh::profile_angle(&model).to_degrees(),
+        profile_deg,
         e.positions.len(),
         e.periods.0.to_degrees(),
         e.periods.1.to_degrees()

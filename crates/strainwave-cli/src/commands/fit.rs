@@ -71,7 +71,7 @@ fn points_report(path: &std::path::Path, text: &str, e: &strainwave::Error) -> m
 /// Runs the command.
 pub fn run(a: &Args) -> miette::Result<String> {
     let input = a.load.input(&a.drive, None)?;
-    let drive = &input.loaded.drive;
+    let drive = input.drive.spec();
     let text = std::fs::read_to_string(&a.data).map_err(|e| {
         InputReport::plain(
             format!("cannot read points file {}: {e}", a.data.display()),
@@ -190,7 +190,7 @@ fn drive_file(r: &FitReport, input: &Input, a: &Args) -> String {
             .find(|o| o.split_once('=').map(|(k, _)| k.trim()) == Some(key));
         match set {
             Some(o) => format!("--set {o}"),
-            None if input.loaded.defaults_used.iter().any(|d| d == key) => "default".into(),
+            None if input.drive.defaults_used().iter().any(|d| d == key) => "default".into(),
             None => format!("from {}", input.source.name),
         }
     };

@@ -1,11 +1,7 @@
 //! `strainwave geometry`: gear data, ratio, interference and the gap table.
 
 use serde_json::{json, Value};
-use strainwave::analysis::unloaded::Unloaded;
-use strainwave::geometry::{DriveGeometry, Gear};
-use strainwave::kinematics;
-use strainwave::mesh::interference::unloaded_gaps;
-use strainwave::mesh::GapTable;
+use strainwave::{DriveGeometry, DriveSpec, GapTable, Gear};
 
 use crate::input::{report, DriveArgs};
 use crate::output::{mm, provenance, provenance_text, to_json};
@@ -67,18 +63,17 @@ fn table_json(t: &GapTable, all: bool) -> Vec<Value> {
 }
 
 /// Name of the flexspline model for output.
-pub fn model_name(drive: &strainwave::drive::DriveSpec) -> &'static str {
+pub fn model_name(drive: &DriveSpec) -> &'static str {
     drive.flexspline.model.name()
 }
 
 /// Runs the command.
 pub fn run(a: &Args) -> miette::Result<String> {
     let input = a.drive.load()?;
-    let drive = &input.loaded.drive;
+    let drive = input.drive.spec();
     let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
     let geo = DriveGeometry::new(drive);
-    let unloaded = Unloaded::solve(drive, 0.0).map_err(fail)?;
-    let field = unloaded.model.field(&unloaded.state);
+    let unloaded = input.drive.assemble(0.0).map_err(fail)?;
     let inter = unloaded.interference(drive).map_err(fail)?;
     let model = model_name(drive);
     let psi = a.angle_deg.to_radians();
@@ -91,9 +86,9 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let table = if psi == 0.0 {
         inter.table.clone()
     } else {
-        unloaded_gaps(drive, &geo, &field, psi)
+        unloaded.gaps_at(drive, psi)
     };
-    let ratio = kinematics::gear_ratio(drive);
+    let ratio = input.drive.gear_ratio();
     let bore = 2.0 * geo.bore_radius;
 
     if a.json {

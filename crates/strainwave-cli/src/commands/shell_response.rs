@@ -2,7 +2,7 @@
 //! major axes, the case the CalculiX check compares with (docs/validation-shell.md).
 
 use serde_json::json;
-use strainwave::flexspline::patch::{patch_response, PatchLoad, PatchOver};
+use strainwave::{PatchLoad, PatchOver};
 
 use crate::input::{report, DriveArgs};
 use crate::output::{mm, provenance, provenance_text, to_json};
@@ -59,7 +59,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
         Vec::new()
     };
     let input = a.drive.load_with(&extra)?;
-    let drive = &input.loaded.drive;
+    let drive = input.drive.spec();
     let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
     if !(a.load_n.is_finite() && a.load_n > 0.0) {
         return Err(miette::miette!(
@@ -82,7 +82,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
         },
         ball_plane_held: a.ball_plane == BallPlane::Held,
     };
-    let res = patch_response(drive, &load).map_err(fail)?;
+    let res = input.drive.shell_response(&load).map_err(fail)?;
     let f = &drive.flexspline;
     let over = match a.over {
         Over::Face => "face",
@@ -92,10 +92,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
         BallPlane::Held => "held",
         BallPlane::Free => "free",
     };
-    let diaphragm = match f.diaphragm {
-        strainwave::drive::Diaphragm::RoundSection => "round-section",
-        strainwave::drive::Diaphragm::Plate => "plate",
-    };
+    let diaphragm = f.diaphragm.name();
     let stiffness = res.front_face_stiffness * 1e-3;
     if a.json {
         return to_json(&json!({

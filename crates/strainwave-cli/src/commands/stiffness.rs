@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use serde_json::json;
-use strainwave::analysis::loaded::LoadedModel;
+use strainwave::{Analysis, Model};
 use strainwave_report::{Plot, Series};
 
 use super::analyze::LoadArgs;
@@ -54,17 +54,23 @@ pub fn run(a: &Args) -> miette::Result<String> {
         ));
     }
     let input = a.load.input(&a.drive, None)?;
-    let drive = &input.loaded.drive;
     let fail = |e: strainwave::Error| report(&input.source, &input.overrides, &e);
-    let model = LoadedModel::new(drive).map_err(fail)?;
-    let psi = a.angle_deg.to_radians();
+    let model = Model::new(&input.drive).map_err(fail)?;
     let bar = indicatif::ProgressBar::new(a.steps as u64 + 1).with_message("torques");
     let mut rows = Vec::new();
-    let mut prev = None;
+    let mut prev: Option<Analysis> = None;
     for i in 0..=a.steps {
         let t = a.max_torque * i as f64 / a.steps as f64;
-        let st = model.solve(psi, t, prev.as_ref()).map_err(fail)?;
-        rows.push((t, st.windup.to_degrees(), st.rim_windup.to_degrees()));
+        let st = match &prev {
+            Some(p) => model.analyze_from(t, a.angle_deg, p),
+            None => model.analyze(t, a.angle_deg),
+        }
+        .map_err(fail)?;
+        rows.push((
+            t,
+            st.windup_rad.to_degrees(),
+            st.rim_windup_rad.to_degrees(),
+        ));
         prev = Some(st);
         bar.inc(1);
     }

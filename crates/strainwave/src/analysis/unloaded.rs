@@ -38,6 +38,13 @@ impl Unloaded {
         interference_in(drive, &self.geometry, &self.model.field(&self.state))
     }
 
+    /// The gap table of the rigid teeth in the solved shape at generator angle `psi`
+    /// (rad).
+    pub fn gaps_at(&self, drive: &DriveSpec, psi: f64) -> crate::mesh::GapTable {
+        let field = self.model.field(&self.state);
+        crate::mesh::interference::unloaded_gaps(drive, &self.geometry, &field, psi)
+    }
+
     /// The circular-spline shift that gives a target interference (m) in the solved
     /// shape.
     pub fn calibrate_circular_shift(

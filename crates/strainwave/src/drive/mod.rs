@@ -141,6 +141,16 @@ pub enum Diaphragm {
     Plate,
 }
 
+impl Diaphragm {
+    /// The name in a drive file.
+    pub fn name(self) -> &'static str {
+        match self {
+            Diaphragm::RoundSection => "round-section",
+            Diaphragm::Plate => "plate",
+        }
+    }
+}
+
 /// How the teeth stiffen the rim.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
@@ -249,6 +259,16 @@ pub enum ReducedRadius {
     Signed,
     /// ρ = r_ж r_ш/(r_ж + r_ш), as printed in the paper's eq. (2).
     Printed,
+}
+
+impl ReducedRadius {
+    /// The name in a drive file.
+    pub fn name(self) -> &'static str {
+        match self {
+            ReducedRadius::Signed => "signed",
+            ReducedRadius::Printed => "printed",
+        }
+    }
 }
 
 impl Default for Bearing {

@@ -34,12 +34,21 @@ pub fn apply(table: &mut toml::Table, assignment: &str) -> Result<()> {
     let (key, raw) = assignment
         .split_once('=')
         .ok_or_else(|| fail("expected `dotted.key=value`".into()))?;
-    let key = key.trim();
+    set(table, key.trim(), parse_value(raw)).map_err(fail)
+}
+
+/// Sets the dotted `key` of a drive table to `value`. The key must be one of
+/// [`schema::KEYS`]; the error (an unknown key, with the keys of its section) is the
+/// reason alone, for the caller to frame.
+pub(crate) fn set(
+    table: &mut toml::Table,
+    key: &str,
+    value: toml::Value,
+) -> std::result::Result<(), String> {
     if schema::find(key).is_none() {
         let hint = schema::unknown_key_hint(key);
-        return Err(fail(format!("unknown key `{key}`; {hint}")));
+        return Err(format!("unknown key `{key}`; {hint}"));
     }
-    let value = parse_value(raw);
     let mut parts: Vec<&str> = key.split('.').collect();
     let leaf = parts.pop().unwrap_or(key);
     let mut cur = &mut *table;
@@ -49,7 +58,7 @@ pub fn apply(table: &mut toml::Table, assignment: &str) -> Result<()> {
             .or_insert_with(|| toml::Value::Table(toml::Table::new()));
         cur = match entry {
             toml::Value::Table(t) => t,
-            _ => return Err(fail(format!("`{p}` in the drive is not a table"))),
+            _ => return Err(format!("`{p}` in the drive is not a table")),
         };
     }
     cur.insert(leaf.to_string(), value);

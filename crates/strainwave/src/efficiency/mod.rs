@@ -95,6 +95,27 @@ impl Efficiency {
     }
 }
 
+/// How the period means sample the generator angle: the positions of the lattice and
+/// the warm steps by which each is approached from either side (the drive's
+/// `numerics.generator_positions` and `numerics.branch_steps` by default).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Sampling {
+    /// Generator positions of the lattice (at least 2).
+    pub positions: usize,
+    /// Warm steps over half a tooth period from either side (0: the warm chain).
+    pub branch_steps: usize,
+}
+
+impl Sampling {
+    /// The drive's own sampling.
+    pub fn of(drive: &crate::drive::DriveSpec) -> Sampling {
+        Sampling {
+            positions: drive.numerics.generator_positions.max(2) as usize,
+            branch_steps: drive.numerics.branch_steps.max(0) as usize,
+        }
+    }
+}
+
 /// The two ripple periods of ψ: (ball pattern, mesh pattern), rad.
 pub fn periods(model: &LoadedModel) -> (f64, f64) {
     let d = &model.drive;
@@ -146,8 +167,20 @@ pub fn evaluate(
     start: Option<&LoadedState>,
     progress: impl Fn(usize) + Sync,
 ) -> Result<(Efficiency, LoadedState)> {
-    let first = first_position(model, torque, start)?;
-    let eff = evaluate_from(model, torque, &first, progress)?;
+    evaluate_sampled(model, torque, start, Sampling::of(&model.drive), progress)
+}
+
+/// [`evaluate`] with the generator angle sampled by `sampling` instead of the drive's
+/// own numerics.
+pub fn evaluate_sampled(
+    model: &LoadedModel,
+    torque: f64,
+    start: Option<&LoadedState>,
+    sampling: Sampling,
+    progress: impl Fn(usize) + Sync,
+) -> Result<(Efficiency, LoadedState)> {
+    let first = first_sampled(model, torque, start, sampling)?;
+    let eff = evaluate_from_sampled(model, torque, &first, sampling, progress)?;
     Ok((eff, first))
 }
 
@@ -158,14 +191,19 @@ pub fn first_position(
     torque: f64,
     start: Option<&LoadedState>,
 ) -> Result<LoadedState> {
-    let per = periods(model);
-    let psi = lattice(positions(model), per)[0];
-    position_state(model, psi, torque, start, per.1)
+    first_sampled(model, torque, start, Sampling::of(&model.drive))
 }
 
-/// The number of generator positions of `model`'s lattice (at least 2).
-fn positions(model: &LoadedModel) -> usize {
-    model.drive.numerics.generator_positions.max(2) as usize
+/// [`first_position`] on the lattice of `sampling`.
+fn first_sampled(
+    model: &LoadedModel,
+    torque: f64,
+    start: Option<&LoadedState>,
+    sampling: Sampling,
+) -> Result<LoadedState> {
+    let per = periods(model);
+    let psi = lattice(sampling.positions, per)[0];
+    position_state(model, psi, torque, start, per.1, sampling.branch_steps)
 }
 
 /// [`evaluate`] from the first position's state (from [`first_position`] under the
@@ -177,8 +215,19 @@ pub fn evaluate_from(
     first: &LoadedState,
     progress: impl Fn(usize) + Sync,
 ) -> Result<Efficiency> {
+    evaluate_from_sampled(model, torque, first, Sampling::of(&model.drive), progress)
+}
+
+/// [`evaluate_from`] on the lattice of `sampling`.
+fn evaluate_from_sampled(
+    model: &LoadedModel,
+    torque: f64,
+    first: &LoadedState,
+    sampling: Sampling,
+    progress: impl Fn(usize) + Sync,
+) -> Result<Efficiency> {
     let d = &model.drive;
-    let n = positions(model);
+    let n = sampling.positions;
     let per = periods(model);
     let psis = lattice(n, per);
     let dpsi = per.1 / 8.0;
@@ -200,7 +249,7 @@ pub fn evaluate_from(
         let mut s0 = first.clone();
         for (i, (&psi, slot)) in psis.iter().zip(frictions.iter_mut()).enumerate() {
             if i > 0 {
-                s0 = position_state(model, psi, torque, Some(&s0), per.1)?;
+                s0 = position_state(model, psi, torque, Some(&s0), per.1, sampling.branch_steps)?;
             }
             let own = s0.clone();
             let (friction_at, progress) = (&friction_at, &progress);
@@ -246,7 +295,7 @@ pub fn evaluate_from(
     })
 }
 
-/// The state taken at generator position ψ: with `numerics.branch_steps` = k > 0, the
+/// The state taken at generator position ψ: with k = `branch_steps` > 0, the
 /// lower-Π of the two states reached from ψ − P_t/2 and from ψ + P_t/2 in k warm steps
 /// each (the first step from `start`; a side that does not converge is dropped); with
 /// k = 0, the solve warm from `start`.
@@ -256,8 +305,8 @@ fn position_state(
     torque: f64,
     start: Option<&LoadedState>,
     tooth_period: f64,
+    k: usize,
 ) -> Result<LoadedState> {
-    let k = model.drive.numerics.branch_steps.max(0) as usize;
     if k == 0 {
         return solve_warm_or_cold(model, psi, torque, start);
     }
