@@ -79,10 +79,16 @@ pub fn sliding_work(
     work
 }
 
-/// Friction work ΔA of the mesh between two solved states (eq. 7), J: every flank
-/// loaded in either position, through [`sliding_work`].
+/// Friction work ΔA of the mesh between two solved states (eq. 7), J: f_tr times
+/// [`sliding_work_between`].
 pub fn friction_work(model: &LoadedModel, s0: &LoadedState, s1: &LoadedState) -> Result<f64> {
     let f = model.drive.mesh.friction_coefficient;
+    Ok(f * sliding_work_between(model, s0, s1)?)
+}
+
+/// Σ_k ∫ q̄_k ΔS_k dz between two solved states (eqs. 7–9 without f_tr), J: every
+/// flank loaded in either position, through [`sliding_work`].
+pub fn sliding_work_between(model: &LoadedModel, s0: &LoadedState, s1: &LoadedState) -> Result<f64> {
     let cos_a = profile_angle(model).cos();
     let (a0, a1) = (Summary::new(model, s0), Summary::new(model, s1));
     let mut flanks: Vec<_> = a0
@@ -108,7 +114,7 @@ pub fn friction_work(model: &LoadedModel, s0: &LoadedState, s1: &LoadedState) ->
         })
         .collect();
     let (f0, f1) = (model.deformation(s0)?, model.deformation(s1)?);
-    Ok(f * sliding_work(&model.face_nodes, cos_a, &paths, &f0, &f1))
+    Ok(sliding_work(&model.face_nodes, cos_a, &paths, &f0, &f1))
 }
 
 /// Mesh efficiency of one turn: useful/(useful + ΔA).

@@ -30,6 +30,7 @@ pub mod rolling;
 use std::f64::consts::TAU;
 
 use crate::analysis::loaded::{LoadedModel, LoadedState};
+use crate::drive::DriveSpec;
 use crate::error::Result;
 use crate::kinematics;
 
@@ -226,35 +227,78 @@ fn evaluate_from_sampled(
     sampling: Sampling,
     progress: impl Fn(usize) + Sync,
 ) -> Result<Efficiency> {
-    let d = &model.drive;
+    let forces = period_forces(model, torque, first, sampling, progress)?;
+    Ok(losses(
+        &model.drive,
+        model.generator.outer_race_radius,
+        &forces,
+    ))
+}
+
+/// What the loss formulas read of one generator position's force analysis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PositionForces {
+    /// Generator angle ψ, rad.
+    pub psi: f64,
+    /// Lossless cam torque M_d0, N·m.
+    pub driving_torque: f64,
+    /// Ball loads, N (eq. 1 reads them).
+    pub ball_loads: Vec<f64>,
+    /// Σ_k ∫ q̄_k ΔS_k dz over the turn Δψ to the friction state (eqs. 7–9 without
+    /// f_tr), J.
+    pub sliding_work: f64,
+}
+
+/// The force analysis of one period at one torque: everything of the solved states
+/// that the losses (eqs. 1–9) read, so that a change of a key the force analysis
+/// does not read (the friction coefficient, the rolling-resistance coefficient)
+/// needs no new solve ([`losses`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PeriodForces {
+    /// Output torque M_c, N·m.
+    pub torque: f64,
+    /// Ball period P_b and tooth period P_t of ψ, rad.
+    pub periods: (f64, f64),
+    /// The turn Δψ from each position to its friction state, rad.
+    pub dpsi: f64,
+    /// The positions, in lattice order.
+    pub positions: Vec<PositionForces>,
+}
+
+/// The force analysis of the period from the first position's state: the other
+/// positions in a chain, each warm from the one before, and at each the friction
+/// state a turn Δψ = P_t/8 on, solved in parallel with the chain (docs/model.md §6).
+pub fn period_forces(
+    model: &LoadedModel,
+    torque: f64,
+    first: &LoadedState,
+    sampling: Sampling,
+    progress: impl Fn(usize) + Sync,
+) -> Result<PeriodForces> {
     let n = sampling.positions;
     let per = periods(model);
     let psis = lattice(n, per);
     let dpsi = per.1 / 8.0;
-    let u = kinematics::gear_ratio(d).abs();
-    let out_rate = 1.0 / u;
-    let g = &model.generator;
-    let rolling = rolling::Rolling::new(d, g.outer_race_radius);
-    // Each position's friction work once its two states are solved.
-    let friction_at = |s0: &LoadedState| -> Result<f64> {
+    // Each position's sliding work once its two states are solved.
+    let sliding_at = |s0: &LoadedState| -> Result<f64> {
         let s1 = solve_warm_or_cold(model, s0.psi + dpsi, torque, Some(s0))?;
-        mesh::friction_work(model, s0, &s1)
+        mesh::sliding_work_between(model, s0, &s1)
     };
     let mut states: Vec<LoadedState> = Vec::with_capacity(n);
-    let mut frictions: Vec<Option<Result<f64>>> = (0..n).map(|_| None).collect();
+    let mut slides: Vec<Option<Result<f64>>> = (0..n).map(|_| None).collect();
     // The chain runs on a thread of the pool (`scope`, not `in_place_scope`): a
     // solve's own parallel loops, started from a thread outside it, would wait in the
     // pool's queue behind the friction states (the period mean 30 % slower).
     let chain = rayon::scope(|scope| -> Result<()> {
         let mut s0 = first.clone();
-        for (i, (&psi, slot)) in psis.iter().zip(frictions.iter_mut()).enumerate() {
+        for (i, (&psi, slot)) in psis.iter().zip(slides.iter_mut()).enumerate() {
             if i > 0 {
                 s0 = position_state(model, psi, torque, Some(&s0), per.1, sampling.branch_steps)?;
             }
             let own = s0.clone();
-            let (friction_at, progress) = (&friction_at, &progress);
+            let (sliding_at, progress) = (&sliding_at, &progress);
             scope.spawn(move |_| {
-                *slot = Some(friction_at(&own));
+                *slot = Some(sliding_at(&own));
                 progress(2 * n);
             });
             states.push(s0.clone());
@@ -264,16 +308,45 @@ fn evaluate_from_sampled(
     });
     chain?;
     let mut positions = Vec::with_capacity(n);
-    for (s0, friction) in states.iter().zip(frictions) {
-        let friction = friction.expect("every spawned friction state has run")?;
-        let useful = torque * out_rate * dpsi;
-        let bearing_loss = rolling.loss_moment(&s0.ball_loads);
-        positions.push(Position {
+    for (s0, sliding) in states.into_iter().zip(slides) {
+        positions.push(PositionForces {
             psi: s0.psi,
             driving_torque: s0.driving_torque,
+            sliding_work: sliding.expect("every spawned friction state has run")?,
+            ball_loads: s0.ball_loads,
+        });
+    }
+    Ok(PeriodForces {
+        torque,
+        periods: per,
+        dpsi,
+        positions,
+    })
+}
+
+/// The efficiencies of a period's force analysis under the loss data of `drive`
+/// (a drive whose force analysis is `forces`' own): the rolling loss of eqs. (1)–(3)
+/// from the ball loads, η_H by eq. (5), the friction work f_tr · Σ∫ q̄ ΔS dz of
+/// eq. (7) and η_mesh, each position's and the period means'.
+pub fn losses(drive: &DriveSpec, outer_race_radius: f64, forces: &PeriodForces) -> Efficiency {
+    let torque = forces.torque;
+    let n = forces.positions.len();
+    let dpsi = forces.dpsi;
+    let u = kinematics::gear_ratio(drive).abs();
+    let out_rate = 1.0 / u;
+    let rolling = rolling::Rolling::new(drive, outer_race_radius);
+    let f = drive.mesh.friction_coefficient;
+    let mut positions = Vec::with_capacity(n);
+    for p in &forces.positions {
+        let friction = f * p.sliding_work;
+        let useful = torque * out_rate * dpsi;
+        let bearing_loss = rolling.loss_moment(&p.ball_loads);
+        positions.push(Position {
+            psi: p.psi,
+            driving_torque: p.driving_torque,
             bearing_loss,
             mesh_loss: friction / dpsi,
-            eta_generator: rolling::generator_efficiency(s0.driving_torque, bearing_loss),
+            eta_generator: rolling::generator_efficiency(p.driving_torque, bearing_loss),
             eta_mesh: mesh::mesh_efficiency(useful, friction),
         });
     }
@@ -282,7 +355,7 @@ fn evaluate_from_sampled(
     let bearing_loss = mean(&|p| p.bearing_loss);
     let mesh_loss = mean(&|p| p.mesh_loss);
     let useful = torque * out_rate;
-    Ok(Efficiency {
+    Efficiency {
         torque,
         driving_torque,
         virtual_work_torque: torque * out_rate,
@@ -291,8 +364,8 @@ fn evaluate_from_sampled(
         eta_generator: rolling::generator_efficiency(driving_torque, bearing_loss),
         eta_mesh: mesh::mesh_efficiency(useful, mesh_loss),
         positions,
-        periods: per,
-    })
+        periods: forces.periods,
+    }
 }
 
 /// The state taken at generator position ψ: with k = `branch_steps` > 0, the

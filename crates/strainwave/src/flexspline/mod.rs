@@ -1,4 +1,7 @@
-//! The flexspline as a semi-momentless cylindrical shell (MODEL.md §4).
+//! The flexspline (docs/model.md §4): by default a general thin shell of revolution
+//! ([`revolution`]: Sanders–Koiter, Fourier harmonics, elements along the meridian);
+//! for comparison the semi-momentless (Vlasov) cylindrical shell, whose theory this
+//! module's own items implement (below), and the plane ring.
 //!
 //! # Coordinates and signs
 //!
