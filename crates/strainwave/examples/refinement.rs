@@ -1,4 +1,4 @@
-//! Mesh refinement of the assembled, unloaded paper drive 1 (MODEL.md §8: "results
+//! Mesh refinement of the assembled, unloaded paper drive 1 (docs/model.md §9: "results
 //! converge as harmonics and elements are refined (show the table)").
 //!
 //! Each resolution knob of `[numerics]` is varied with the others at their defaults;

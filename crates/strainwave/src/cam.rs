@@ -1,4 +1,4 @@
-//! Cam shapes (MODEL.md §2 "Cam"): the radial deformation of the flexspline that the
+//! Cam shapes (docs/model.md §2 "Cam"): the radial deformation of the flexspline that the
 //! wave generator imposes, as a Fourier series in the angle φ from the major axis.
 //!
 //! Every shape is reduced to the same form, a dimensionless profile f(φ) with

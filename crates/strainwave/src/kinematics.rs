@@ -1,4 +1,4 @@
-//! Kinematics of a two-wave drive (MODEL.md §1).
+//! Kinematics of a two-wave drive (docs/model.md §1).
 //!
 //! The cam turns at ω_h. With the circular spline fixed the flexspline is the output,
 //! ω_g = −ω_h (Z_b − Z_g)/Z_g and U = ω_h/ω_g = −Z_g/(Z_b − Z_g); with the flexspline

@@ -1,5 +1,5 @@
 //! Thin inextensible ring under radial point forces: the closed forms and their
-//! Fourier series (MODEL.md §2 "Cam" and §8). The cam's first form is the deflection
+//! Fourier series (docs/model.md §2 "Cam" and §9). The cam's first form is the deflection
 //! of such a ring under four equal forces at ±β from the major axis.
 //!
 //! Conventions: radial deflection w positive outwards, forces P positive outwards,

@@ -1,4 +1,4 @@
-//! Bad input is an error that names the key, never a panic (MODEL.md §2).
+//! Bad input is an error that names the key, never a panic (docs/model.md §2).
 //!
 //! Besides the cases tried by hand, a property: random drives built from the presets
 //! (any key set to values across and beyond its range, wrong types, keys and tables

@@ -1,4 +1,4 @@
-//! The contact problem's solver (MODEL.md §5) on cases with a closed form.
+//! The contact problem's solver (docs/model.md §5) on cases with a closed form.
 
 use faer::Mat;
 use strainwave::analysis::complementarity::{Law, Options, Problem};

@@ -1,4 +1,4 @@
-//! The assembled drive with no torque (MODEL.md §4–5): the cam, the flexible bearing
+//! The assembled drive with no torque (docs/model.md §4–5): the cam, the flexible bearing
 //! and the flexspline, with the ball forces and the outer-ring/bore pressure as the
 //! contact unknowns.
 //!

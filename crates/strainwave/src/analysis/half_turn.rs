@@ -4,7 +4,7 @@
 //! an even number of balls and of bore hats, is carried onto itself by a turn of π
 //! about its axis: tooth k onto tooth k + z/2, ball j onto ball j + N/2, bore hat h
 //! onto hat h + H/2, the cam (of period π) onto itself. Its discrete contact problem
-//! ([`Problem`], MODEL.md §5) then has a permutation P of the nodes with P g₀ = g₀,
+//! ([`Problem`], docs/model.md §5) then has a permutation P of the nodes with P g₀ = g₀,
 //! P C Pᵀ = C and equal laws at partners, and each free unknown's coupling column is
 //! either even (the windup: B P = B) or odd (the ring's translation and tilt, the
 //! n = 1 modes: P B = −B, with no load on them). The problem is the optimality system

@@ -1,4 +1,4 @@
-//! The ring's cosine-series kernels (MODEL.md §4): K(Δ) = Σ_n w_n cos nΔ and its slope
+//! The ring's cosine-series kernels (docs/model.md §4): K(Δ) = Σ_n w_n cos nΔ and its slope
 //! dK/dΔ = −Σ_n n w_n sin nΔ for weights w_n (a harmonic compliance times a power of
 //! the hat factor σ_n), summed with the Chebyshev recurrence from cos Δ (and sin Δ),
 //! eight angles side by side.

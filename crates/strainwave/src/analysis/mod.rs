@@ -1,4 +1,4 @@
-//! The force analysis (MODEL.md §5): the discrete contact problem and its solvers.
+//! The force analysis (docs/model.md §5): the discrete contact problem and its solvers.
 
 pub mod complementarity;
 pub mod generator;

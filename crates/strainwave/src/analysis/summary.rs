@@ -1,4 +1,4 @@
-//! What one force analysis of the loaded drive tells a user (MODEL.md §5, outputs):
+//! What one force analysis of the loaded drive tells a user (docs/model.md §5, outputs):
 //! the tooth load map, the mesh zones, the ball deflections, the bore pressure, the
 //! driving torque against virtual work, and the balances of the flexspline and the
 //! outer ring.

@@ -1,6 +1,6 @@
 //! The unloaded drive (no torque, no tooth contact): the assembled wave generator and
 //! flexspline, and the interference of the rigid teeth in the flexspline's deformed
-//! shape (MODEL.md §3 "Interference", §4).
+//! shape (docs/model.md §3 "Interference", §4).
 
 use super::generator::{GeneratorModel, GeneratorState};
 use crate::drive::DriveSpec;

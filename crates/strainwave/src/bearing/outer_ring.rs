@@ -1,6 +1,6 @@
 //! The outer ring of the flexible bearing out of its plane: the twist stiffness of a
 //! thin circular ring under a distributed twisting moment, and the torsion constant of
-//! its rectangular section (MODEL.md §4; the in-plane ring is [`crate::ring`]).
+//! its rectangular section (docs/model.md §4; the in-plane ring is [`crate::ring`]).
 
 /// The twist stiffness of a thin circular ring per unit length, k_β(n), for a
 /// distributed twisting moment m cos nφ about its circumferential axis, with the ring

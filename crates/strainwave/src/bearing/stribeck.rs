@@ -1,7 +1,7 @@
 //! Load distribution of a radial ball bearing with rigid rings under a radial load
 //! (Stribeck 1901; Harris & Kotzalas, "Rolling Bearing Analysis", 5th ed. 2007,
 //! vol. 1, "Distribution of internal loading in statically loaded bearings"). This is
-//! the classical check of the ball law (MODEL.md §8), not the flexible bearing of the
+//! the classical check of the ball law (docs/model.md §9), not the flexible bearing of the
 //! wave generator.
 //!
 //! Model: n balls equally spaced, ball j at ψ_j = 2πj/n from the load line (ball 0

@@ -1,4 +1,4 @@
-//! Hertz point contact of the balls (MODEL.md §4 "Flexible bearing").
+//! Hertz point contact of the balls (docs/model.md §4 "Flexible bearing").
 //!
 //! - [`hertz`]: the classical elliptical point contact, its ellipticity from the
 //!   complete elliptic integrals, the load–deflection law Q = K δ^{3/2}, and the

@@ -1,4 +1,4 @@
-//! The drive description: every input of MODEL.md section 2, as plain serde structs
+//! The drive description: every input of docs/model.md section 2, as plain serde structs
 //! with unit-suffixed keys (mm, N·m, degrees, MPa at this edge; SI inside the model).
 //!
 //! A drive is read from TOML ([`DriveSpec::from_toml_str`]), optionally changed by dotted
@@ -37,7 +37,7 @@ pub struct DriveSpec {
     pub numerics: Numerics,
 }
 
-/// Gear data (MODEL.md §2 "Gears").
+/// Gear data (docs/model.md §2 "Gears").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Gears {
@@ -162,7 +162,7 @@ pub enum TeethRule {
     None,
 }
 
-/// The flexspline (MODEL.md §2 "Flexspline"). The axial coordinate z runs from the
+/// The flexspline (docs/model.md §2 "Flexspline"). The axial coordinate z runs from the
 /// open end (z = 0) towards the diaphragm.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -215,7 +215,7 @@ impl Default for Flexspline {
     }
 }
 
-/// The flexible bearing (MODEL.md §2 "Flexible bearing").
+/// The flexible bearing (docs/model.md §2 "Flexible bearing").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Bearing {
@@ -292,7 +292,7 @@ impl Default for Bearing {
     }
 }
 
-/// The cam shape (MODEL.md §2 "Cam").
+/// The cam shape (docs/model.md §2 "Cam").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum CamShape {

@@ -1,4 +1,4 @@
-//! Checks of a drive description (MODEL.md §2 "Bad input"): every refusal names the
+//! Checks of a drive description (docs/model.md §2 "Bad input"): every refusal names the
 //! key, the value and the reason. Nothing is clamped silently.
 
 use super::{CamShape, Diaphragm, DriveSpec, FlexsplineKind, FlexsplineModel};

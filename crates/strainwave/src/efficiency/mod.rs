@@ -1,4 +1,4 @@
-//! Efficiency of the wave generator and of the mesh (MODEL.md §6; the paper's
+//! Efficiency of the wave generator and of the mesh (docs/model.md §6; the paper's
 //! equations (1)–(9)), averaged over the generator angle.
 //!
 //! **Averaging.** Balls and teeth are discrete, so everything ripples with two periods

@@ -1,4 +1,4 @@
-//! Which Fourier harmonics a model of the flexspline resolves (MODEL.md §4): all, or
+//! Which Fourier harmonics a model of the flexspline resolves (docs/model.md §4): all, or
 //! for a drive that a turn of π carries onto itself the even ones only.
 
 /// Which Fourier harmonics of the flexspline a model resolves.

@@ -1,5 +1,5 @@
 //! The flexspline's response to the bore pressure of the wave generator, harmonic by
-//! harmonic, and the displacement field it produces (MODEL.md §4).
+//! harmonic, and the displacement field it produces (docs/model.md §4).
 //!
 //! The bearing presses on the bore over its width B, centred at z_b. A unit radial
 //! force at angle θ′ spread uniformly over that band is the pressure

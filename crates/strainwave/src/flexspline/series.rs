@@ -1,4 +1,4 @@
-//! The flexspline's displacement field as its Fourier series (MODEL.md §4): per
+//! The flexspline's displacement field as its Fourier series (docs/model.md §4): per
 //! harmonic the amplitude sums of the loads at an axial station, then one harmonic term
 //! each at any angle, with sin nφ and cos nφ by the angle-addition recurrence.
 

@@ -1,4 +1,4 @@
-//! Exact involute geometry of one gear with profile shift (MODEL.md §3): an external
+//! Exact involute geometry of one gear with profile shift (docs/model.md §3): an external
 //! flexspline or an internal circular spline, both cut by the basic rack
 //! (α, h_a*, c*, ρ_f*). No rack approximation: the thickness at any radius follows
 //! from the involute function.

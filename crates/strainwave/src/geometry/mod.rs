@@ -1,5 +1,5 @@
 //! Gear geometry of the drive: the flexspline (external) and circular spline
-//! (internal) teeth, and the flexspline rim (MODEL.md §3).
+//! (internal) teeth, and the flexspline rim (docs/model.md §3).
 
 pub mod gear;
 pub mod involute;

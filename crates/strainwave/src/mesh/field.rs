@@ -42,7 +42,7 @@ pub trait DisplacementField {
 
 /// The plane ring mode: the mid-surface takes the cam-imposed shape w = w_0 f(φ) at
 /// every axial station and stays inextensible, v = −w_0 ∫ f dφ, u = 0
-/// (MODEL.md §4, "a plane ring mode stays available as the special case").
+/// (docs/model.md §4, "a plane ring mode stays available as the special case").
 #[derive(Debug, Clone, PartialEq)]
 pub struct RingField {
     /// Normalised cam profile f.

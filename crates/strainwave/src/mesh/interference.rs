@@ -1,4 +1,4 @@
-//! Interference (MODEL.md §3): the largest overlap of the unloaded drive with rigid
+//! Interference (docs/model.md §3): the largest overlap of the unloaded drive with rigid
 //! teeth, and the inverse problem (the circular-spline shift that gives a target).
 //!
 //! Definition used here (the "натяг" of the paper, measured on the major axis): at

@@ -1,5 +1,5 @@
 //! The tooth mesh: tooth poses on the deformed flexspline, the gap function of both
-//! flanks, and the interference of the unloaded drive (MODEL.md §3).
+//! flanks, and the interference of the unloaded drive (docs/model.md §3).
 
 pub mod field;
 pub mod gap;

@@ -1,4 +1,4 @@
-//! The pose of a flexspline tooth (MODEL.md §3): the tooth is rigid and rides on the
+//! The pose of a flexspline tooth (docs/model.md §3): the tooth is rigid and rides on the
 //! deformed mid-surface; its root point moves by (w, v) and its axis turns with the
 //! section normal by γ.
 

@@ -1,4 +1,4 @@
-//! The paper's figures 2–8 as studies on the built-in drives (MODEL.md §7).
+//! The paper's figures 2–8 as studies on the built-in drives (docs/model.md §7).
 //!
 //! Choices the paper does not state, named here and in docs/results.md:
 //! - torques 100–1600 N·m (the paper's axes reach 1600 N·m; 0 is left out, where the
@@ -43,7 +43,7 @@ impl Metric {
     }
 
     /// The measured range the paper quotes for this efficiency (its experiment on
-    /// drive 1, MODEL.md §7): η_H 0.80–0.85, η_mesh 0.97–0.99; none for η.
+    /// drive 1, docs/model.md §7): η_H 0.80–0.85, η_mesh 0.97–0.99; none for η.
     pub fn measured_band(self) -> Option<(f64, f64)> {
         match self {
             Metric::EtaGenerator => Some((0.80, 0.85)),
@@ -152,7 +152,7 @@ pub struct Figure {
     pub metric: Metric,
     /// The x key of the plot.
     pub x_key: &'static str,
-    /// What the paper finds (MODEL.md §7).
+    /// What the paper finds (docs/model.md §7).
     pub paper: &'static str,
 }
 

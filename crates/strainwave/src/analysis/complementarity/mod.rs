@@ -1,4 +1,4 @@
-//! The contact problem of the force analysis (MODEL.md §5) in its discrete form, and
+//! The contact problem of the force analysis (docs/model.md §5) in its discrete form, and
 //! its two solvers.
 //!
 //! After the Bubnov–Galerkin discretisation every contact — a ball, a hat of the

@@ -1,5 +1,5 @@
 //! The contact compliance of the loaded drive: balls, bore hats and tooth nodes, for
-//! unit forces along each tooth node's gap gradient (MODEL.md §4–5).
+//! unit forces along each tooth node's gap gradient (docs/model.md §4–5).
 
 use faer::Mat;
 use rayon::prelude::*;

@@ -1,6 +1,6 @@
 //! The face hats of the teeth and, per harmonic, the flexspline's responses to their
 //! loads: the face influences, the bore rows' band responses on the hats, and the
-//! tooth–tooth table built from them (MODEL.md §4–5), once per model.
+//! tooth–tooth table built from them (docs/model.md §4–5), once per model.
 
 use rayon::prelude::*;
 

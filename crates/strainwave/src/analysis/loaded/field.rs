@@ -1,6 +1,6 @@
 //! The flexspline's displacement field under the bore and tooth loads of a loaded
 //! state: the per-harmonic responses summed once per face station, then evaluated at
-//! any angle (MODEL.md §3, the Fourier series of the shell).
+//! any angle (docs/model.md §3, the Fourier series of the shell).
 
 use std::sync::{Mutex, PoisonError};
 

@@ -1,4 +1,4 @@
-//! The tooth nodes' exact gaps and their linearisation (MODEL.md §5): the hat-weighted
+//! The tooth nodes' exact gaps and their linearisation (docs/model.md §5): the hat-weighted
 //! mean of the section gaps over a face hat's quadrature, the search for flanks that
 //! come into contact, and the gradient of a node's gap by central differences of the
 //! frozen probe.
@@ -257,7 +257,7 @@ impl LoadedModel {
         out
     }
 
-    /// The exact gap check after a solve (MODEL.md §5): each loaded node's exact gap
+    /// The exact gap check after a solve (docs/model.md §5): each loaded node's exact gap
     /// against its linear one (the solved gap less its layer's compression), each
     /// unloaded node's exact gap against overlap; `forces` and `gaps` are the tooth
     /// nodes' solved forces and gaps. An unloaded node is searched unless `screen`

@@ -1,4 +1,4 @@
-//! The tooth–tooth influence of the flexspline on the lattice of its teeth (MODEL.md
+//! The tooth–tooth influence of the flexspline on the lattice of its teeth (docs/model.md
 //! §4–5): the node–node block of the contact compliance, built once per model.
 //!
 //! The shell is one of revolution, so the work of the harmonic loads of one tooth

@@ -1,4 +1,4 @@
-//! A tooth node's linearised gap (MODEL.md §5) and how its force direction is
+//! A tooth node's linearised gap (docs/model.md §5) and how its force direction is
 //! updated from round to round: fresh, or blended into the last one while the
 //! gradient flips or creeps (the polishing rounds of [`super::solve`]).
 

@@ -1,4 +1,4 @@
-//! The loaded drive (MODEL.md §3–5): the output torque flows from the circular spline
+//! The loaded drive (docs/model.md §3–5): the output torque flows from the circular spline
 //! through the teeth and the flexspline shell into the bearing and the cam.
 //!
 //! Status and measurements: docs/loaded.md. In short: the solve converges on the

@@ -1,6 +1,6 @@
 //! The screens of the loaded solve: which flanks cannot have come into contact since
 //! their last search, and which far, unloaded nodes are still clear without a new
-//! search (MODEL.md §3, the gap as a normal distance).
+//! search (docs/model.md §3, the gap as a normal distance).
 
 use super::field::{Cached, StationSums};
 use crate::geometry::DriveGeometry;
@@ -30,7 +30,7 @@ pub(super) fn moved(pose: &ToothPose, (root, turn): &Mark, reach: f64) -> f64 {
 /// What the flank search of one solve last found at each (tooth, flank, face hat):
 /// the gap g₀ and the tooth's pose. A tooth is rigid, so between two poses no point of
 /// it moves by more than δ ([`moved`]); the gap is a normal distance to the other
-/// flank, which moves by at most as much (MODEL.md §3).
+/// flank, which moves by at most as much (docs/model.md §3).
 /// A flank with g₀ − 2δ ≥ limit cannot be below the limit and is not searched again
 /// (the factor 2 covers the rounding of the switch between flank points and tip
 /// corner) — for limits up to ten rounding widths: a tooth corner radially clear by
@@ -88,7 +88,7 @@ struct Record {
 /// at a fixed material angle φ the change of a Fourier series is at most the sum of
 /// its harmonics' amplitude changes, |Δw| ≤ Σₙ |Δcₙ| + |Δsₙ|, and the tooth moves
 /// along φ with its centre line by Δc, which changes the old field by at most its
-/// Lipschitz bound Σₙ n (|cₙ| + |sₙ|) times |Δc| (MODEL.md §3, the field as harmonic
+/// Lipschitz bound Σₙ n (|cₙ| + |sₙ|) times |Δc| (docs/model.md §3, the field as harmonic
 /// sums: w = Σ W cos nφ + W′ sin nφ, v = Σ V sin nφ − V′ cos nφ, γ = (v − ∂w/∂φ)/R).
 /// The drifts add up from field to field (the triangle inequality).
 #[derive(Debug, Clone)]

@@ -1,4 +1,4 @@
-//! The loaded solve (MODEL.md §5): rounds of linearised tooth contact around the
+//! The loaded solve (docs/model.md §5): rounds of linearised tooth contact around the
 //! current state — two rounds of fresh gradients, then polishing rounds that blend
 //! each node's fresh gradient into its last direction, until the force directions are
 //! the gradients of the state they act in.

@@ -1,5 +1,5 @@
 //! The flexspline as a general thin shell of revolution, harmonic by harmonic
-//! (MODEL.md §4; issue "The wedge, decided (1 of 2)").
+//! (docs/model.md §4; issue "The wedge, decided (1 of 2)").
 //!
 //! The semi-analytical Fourier shell element of Grafton & Strome (1963) and Percy,
 //! Pian, Klein & Navaratna (1965): the displacements are expanded in Fourier harmonics

@@ -1,4 +1,4 @@
-//! The closed-form pieces of the gap of one flank pair (MODEL.md §3): the involute
+//! The closed-form pieces of the gap of one flank pair (docs/model.md §3): the involute
 //! distances of the flexspline's flank points and of the circular spline's tip corner.
 
 use super::smooth::{rounded_max, Piece};

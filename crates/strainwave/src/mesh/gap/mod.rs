@@ -1,4 +1,4 @@
-//! The gap function (MODEL.md §3): for each flexspline tooth, each flank and each
+//! The gap function (docs/model.md §3): for each flexspline tooth, each flank and each
 //! axial station, the signed normal distance to the circular-spline flank it faces.
 //! Negative is overlap.
 //!

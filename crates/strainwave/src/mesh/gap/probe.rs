@@ -1,5 +1,5 @@
 //! A contact gap searched once and its probe: the search's branches frozen, so that the
-//! gap is evaluated at nearby poses in closed form for its derivatives (MODEL.md §3).
+//! gap is evaluated at nearby poses in closed form for its derivatives (docs/model.md §3).
 
 use super::frame::{FlankFit, FlankFrame};
 use super::smooth::{rounded_min, Piece};

@@ -1,4 +1,4 @@
-//! The C¹ roundings of the gap's max and min switches (MODEL.md §3), with the piece
+//! The C¹ roundings of the gap's max and min switches (docs/model.md §3), with the piece
 //! that gives each value, so that a probe can freeze it.
 
 /// Rounding band of the max/min switches in [`super::MeshSetup::contact_gap`], m.
