@@ -85,6 +85,10 @@ fn recovers_two_keys_from_the_models_own_points() {
     );
     assert!(r.converged, "{}", r.termination);
     assert_eq!(calls, r.evaluations);
+    // The groove ratio enters the force analysis (the balls' contact stiffness): every
+    // evaluation solves it at both torques.
+    assert!(!r.forces_reused);
+    assert_eq!(r.force_solves, 2 * (r.evaluations - r.failed_evaluations));
     assert_eq!(r.keys[0].start, 0.07);
     assert_eq!(r.keys[1].start, 0.515);
     for (key, want) in [
@@ -122,6 +126,47 @@ fn recovers_two_keys_from_the_models_own_points() {
             EtaTotal => unreachable!(),
         }
     }
+}
+
+#[test]
+fn a_loss_only_key_reuses_the_force_analysis_with_the_same_result() {
+    // The friction coefficient enters η_mesh's friction work only: one force analysis
+    // per torque serves the whole fit, and the fit is the one that solves it every time.
+    let truth = drive(&["mesh.friction_coefficient=0.093".to_string()]);
+    let points = fit::points::parse(&model_points(&truth, &[400.0, 1200.0])).unwrap();
+    let keys = [FreeKey::parse("mesh.friction_coefficient=0.02:0.2").unwrap()];
+    let start = drive(&["mesh.friction_coefficient=0.07".to_string()]);
+    let mut solves = Vec::new();
+    let reused = fit::fit(&start, &keys, &points, Options::default(), |p| {
+        solves.push((p.force_solves, p.forces_reused));
+    })
+    .unwrap();
+    assert!(reused.converged, "{}", reused.termination);
+    assert!(reused.forces_reused);
+    assert_eq!(reused.force_solves, 2, "one force analysis per torque");
+    assert!(solves.iter().all(|s| *s == (2, true)), "{solves:?}");
+    let options = Options {
+        reuse_forces: false,
+        ..Options::default()
+    };
+    let solved = fit::fit(&start, &keys, &points, options, |_| {}).unwrap();
+    assert!(!solved.forces_reused);
+    assert_eq!(solved.force_solves, 2 * solved.evaluations);
+    assert_eq!(
+        (
+            &reused.fitted,
+            &reused.points,
+            reused.cost,
+            reused.evaluations
+        ),
+        (
+            &solved.fitted,
+            &solved.points,
+            solved.cost,
+            solved.evaluations
+        )
+    );
+    assert!((reused.fitted["mesh.friction_coefficient"] / 0.093 - 1.0).abs() < 1e-4);
 }
 
 #[test]

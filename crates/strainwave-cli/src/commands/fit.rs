@@ -106,10 +106,12 @@ pub fn run(a: &Args) -> miette::Result<String> {
     bar.set_message("first model evaluation");
     bar.enable_steady_tick(std::time::Duration::from_millis(250));
     let started = Instant::now();
+    let torques = points.torques().len();
     let result = fit::fit(drive, &keys, &points, options, |p| {
-        bar.set_message(format!(
-            "{} model evaluations, {} iterations, best cost {:.3e}",
-            p.evaluations, p.iterations, p.best_cost
+        bar.set_message(spinner_message(
+            &p,
+            torques,
+            started.elapsed().as_secs_f64(),
         ));
     });
     bar.finish_and_clear();
@@ -159,6 +161,8 @@ pub fn run(a: &Args) -> miette::Result<String> {
             "iterations": r.iterations,
             "evaluations": r.evaluations,
             "failed_evaluations": r.failed_evaluations,
+            "force_solves": r.force_solves,
+            "forces_reused": r.forces_reused,
             "seconds": seconds,
             "data": a.data.display().to_string(),
             "out": written.map(|p| p.display().to_string()),
@@ -166,6 +170,22 @@ pub fn run(a: &Args) -> miette::Result<String> {
         }));
     }
     Ok(human(&r, &input, a, seconds, written))
+}
+
+/// The spinner's line after an evaluation: the counts, and what an evaluation costs
+/// (the loss formulas on the reused force analysis, or a force analysis at every
+/// torque with its mean time so far).
+fn spinner_message(p: &fit::Progress, torques: usize, seconds: f64) -> String {
+    let cost = if p.forces_reused {
+        "forces solved once and reused: the free keys enter only the losses".to_string()
+    } else {
+        let per = seconds / p.evaluations.max(1) as f64;
+        format!("each evaluation solves the forces at {torques} torques, {per:.1} s")
+    };
+    format!(
+        "{} model evaluations, {} iterations, best cost {:.3e}; {cost}",
+        p.evaluations, p.iterations, p.best_cost
+    )
 }
 
 /// The fitted drive file, with a header that says where it came from.

@@ -196,7 +196,7 @@ pub fn first_position(
 }
 
 /// [`first_position`] on the lattice of `sampling`.
-fn first_sampled(
+pub fn first_sampled(
     model: &LoadedModel,
     torque: f64,
     start: Option<&LoadedState>,
@@ -280,10 +280,7 @@ pub fn period_forces(
     let psis = lattice(n, per);
     let dpsi = per.1 / 8.0;
     // Each position's sliding work once its two states are solved.
-    let sliding_at = |s0: &LoadedState| -> Result<f64> {
-        let s1 = solve_warm_or_cold(model, s0.psi + dpsi, torque, Some(s0))?;
-        mesh::sliding_work_between(model, s0, &s1)
-    };
+    let sliding_at = |s0: &LoadedState| sliding_work(model, torque, dpsi, s0);
     let mut states: Vec<LoadedState> = Vec::with_capacity(n);
     let mut slides: Vec<Option<Result<f64>>> = (0..n).map(|_| None).collect();
     // The chain runs on a thread of the pool (`scope`, not `in_place_scope`): a
@@ -321,6 +318,32 @@ pub fn period_forces(
         periods: per,
         dpsi,
         positions,
+    })
+}
+
+/// Σ_k ∫ q̄_k ΔS_k dz from the state `s0` to its friction state a turn `dpsi` on,
+/// solved warm from `s0` (eq. 7 without f_tr).
+fn sliding_work(model: &LoadedModel, torque: f64, dpsi: f64, s0: &LoadedState) -> Result<f64> {
+    let s1 = solve_warm_or_cold(model, s0.psi + dpsi, torque, Some(s0))?;
+    mesh::sliding_work_between(model, s0, &s1)
+}
+
+/// The force analysis of the first lattice position of `sampling` alone, solved cold:
+/// what [`period_forces`] gives as its first position when it starts from
+/// [`first_position`] without a warm start. A fit compares it across values of a key
+/// to learn whether the force analysis reads the key.
+pub fn first_position_forces(
+    model: &LoadedModel,
+    torque: f64,
+    sampling: Sampling,
+) -> Result<PositionForces> {
+    let s0 = first_sampled(model, torque, None, sampling)?;
+    let dpsi = periods(model).1 / 8.0;
+    Ok(PositionForces {
+        psi: s0.psi,
+        driving_torque: s0.driving_torque,
+        sliding_work: sliding_work(model, torque, dpsi, &s0)?,
+        ball_loads: s0.ball_loads,
     })
 }
 

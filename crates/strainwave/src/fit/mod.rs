@@ -9,13 +9,15 @@
 //! [`fit`] is the entry point. The cost of a fit is its model evaluations: each
 //! solves the loaded drive at `numerics.generator_positions` positions (two states
 //! each) for every distinct torque, so the resolution keys `numerics.*` of the drive
-//! set the time (docs/fit.md).
+//! set the time (docs/fit.md). A fit whose free keys enter only the loss formulas
+//! solves that force analysis once (the reuse module measures which keys these are).
 
 pub mod cup;
 pub mod keys;
 pub mod points;
 pub mod problem;
 pub mod report;
+mod reuse;
 
 use std::collections::BTreeMap;
 
@@ -97,6 +99,7 @@ pub fn fit(
     let model = problem.model_of(&values);
     let cost = problem.cost_of(&model);
     let (evaluations, iterations, failed, _) = problem.counts();
+    let (force_solves, forces_reused) = problem.force_counts();
     let errors = report::standard_errors(points, &sens, cost);
     let fitted_keys: Vec<FittedKey> = keys
         .iter()
@@ -134,6 +137,8 @@ pub fn fit(
         evaluations,
         iterations,
         failed_evaluations: failed,
+        force_solves,
+        forces_reused,
         converged,
         termination,
         drive: keys::drive_at(drive, keys, &x)?,

@@ -2,10 +2,12 @@
 //!
 //! **Model.** For free-key values x (K keys) the drive is the given one with the keys
 //! set ([`super::keys::drive_at`]); one *model evaluation* builds its
-//! [`LoadedModel`] once and computes the period-mean efficiency
-//! ([`efficiency::evaluate`]) at every distinct torque of the points, in ascending
-//! order, each torque warm-started from the previous one (the loading path, as in
-//! [`crate::study`]; the first starts cold, so a model value depends on x alone).
+//! [`LoadedModel`] once and computes the period-mean efficiency at every distinct
+//! torque of the points, in ascending order, each torque warm-started from the
+//! previous one (the loading path, as in [`crate::study`]; the first starts cold, so a
+//! model value depends on x alone). When no free key enters the force analysis
+//! (measured by [`super::reuse`]), the first evaluation's force analysis serves all
+//! the others, which are the loss formulas alone.
 //!
 //! **Cost.** Each measured value i (torque T_i, quantity q_i, weight w_i) has the
 //! residual r_i = √w_i (m_i(x) − y_i), m_i the model's η_H, η_mesh or η_H·η_mesh at
@@ -50,9 +52,9 @@ use nalgebra::{DMatrix, DVector, Dyn};
 
 use super::keys::{drive_at, FreeKey};
 use super::points::Points;
+use super::reuse::{self, Forces};
 use crate::analysis::loaded::LoadedModel;
 use crate::drive::DriveSpec;
-use crate::efficiency;
 use crate::error::{Error, Result};
 
 /// Options of a fit.
@@ -63,6 +65,9 @@ pub struct Options {
     pub max_evaluations: usize,
     /// δ, the relative step of the difference quotients.
     pub relative_step: f64,
+    /// Solve the force analysis once when no free key enters it ([`super::reuse`]);
+    /// `false` solves it at every evaluation (the same values, for checks).
+    pub reuse_forces: bool,
 }
 
 impl Default for Options {
@@ -70,6 +75,7 @@ impl Default for Options {
         Options {
             max_evaluations: 200,
             relative_step: 1e-4,
+            reuse_forces: true,
         }
     }
 }
@@ -83,6 +89,10 @@ pub struct Progress {
     pub iterations: usize,
     /// Smallest cost seen.
     pub best_cost: f64,
+    /// Force analyses solved (one per torque of an evaluation that solves them).
+    pub force_solves: usize,
+    /// Whether the evaluations reuse one force analysis (no free key enters it).
+    pub forces_reused: bool,
 }
 
 /// The model at one x: (η_H, η_mesh) at each distinct torque, ascending.
@@ -90,15 +100,7 @@ type Values = Vec<(f64, f64)>;
 
 /// Evaluates the model at the distinct `torques` (ascending) for the drive `d`.
 pub fn model_values(d: &DriveSpec, torques: &[f64]) -> Result<Values> {
-    let model = LoadedModel::new(d)?;
-    let mut start = None;
-    let mut out = Vec::with_capacity(torques.len());
-    for &t in torques {
-        let (e, s) = efficiency::evaluate(&model, t, start.as_ref(), |_| {})?;
-        start = Some(s);
-        out.push((e.eta_generator, e.eta_mesh));
-    }
-    Ok(out)
+    Ok(Forces::solve(&LoadedModel::new(d)?, torques)?.values(d))
 }
 
 /// What the search keeps between the minimiser's calls.
@@ -113,6 +115,12 @@ struct State<'a, P> {
     error: Option<Error>,
     /// The evaluation limit was reached.
     exhausted: bool,
+    /// Force analyses solved.
+    force_solves: usize,
+    /// Whether reuse has been decided (at the first evaluation that solves).
+    reuse_decided: bool,
+    /// The force analysis every evaluation reuses, when no free key enters it.
+    forces: Option<Forces>,
     progress: &'a mut P,
 }
 
@@ -189,6 +197,9 @@ impl<'a, P: FnMut(Progress)> Problem<'a, P> {
                 cache: Vec::new(),
                 error: None,
                 exhausted: false,
+                force_solves: 0,
+                reuse_decided: false,
+                forces: None,
                 progress,
             }),
         }
@@ -233,7 +244,7 @@ impl<'a, P: FnMut(Progress)> Problem<'a, P> {
             return None;
         }
         st.evaluations += 1;
-        let got = drive_at(self.drive, self.keys, x).and_then(|d| model_values(&d, &self.torques));
+        let got = self.evaluate(&mut st, x);
         let v = match got {
             Ok(v) => Some(v),
             Err(e) => {
@@ -272,9 +283,30 @@ impl<'a, P: FnMut(Progress)> Problem<'a, P> {
             evaluations: st.evaluations,
             iterations: st.iterations,
             best_cost: st.best.0,
+            force_solves: st.force_solves,
+            forces_reused: st.forces.is_some(),
         };
         (st.progress)(p);
         v
+    }
+
+    /// The model's values at x: the loss formulas on the reused force analysis, or a
+    /// new force analysis (the first one that solves decides the reuse).
+    fn evaluate(&self, st: &mut State<'a, P>, x: &[f64]) -> Result<Values> {
+        let d = drive_at(self.drive, self.keys, x)?;
+        if let Some(forces) = &st.forces {
+            return Ok(forces.values(&d));
+        }
+        let forces = Forces::solve(&LoadedModel::new(&d)?, &self.torques)?;
+        st.force_solves += self.torques.len();
+        let values = forces.values(&d);
+        if !st.reuse_decided && self.options.reuse_forces {
+            st.reuse_decided = true;
+            if !reuse::any_key_enters_forces(self.drive, self.keys, x, &forces) {
+                st.forces = Some(forces);
+            }
+        }
+        Ok(values)
     }
 
     /// The weighted residuals at x.
@@ -324,6 +356,12 @@ impl<'a, P: FnMut(Progress)> Problem<'a, P> {
     pub(super) fn counts(&self) -> (usize, usize, usize, bool) {
         let st = self.state.borrow();
         (st.evaluations, st.iterations, st.failed, st.exhausted)
+    }
+
+    /// (force analyses solved, whether the evaluations reuse one).
+    pub(super) fn force_counts(&self) -> (usize, bool) {
+        let st = self.state.borrow();
+        (st.force_solves, st.forces.is_some())
     }
 
     pub(super) fn best(&self) -> (f64, Vec<f64>) {

@@ -92,6 +92,10 @@ pub struct FitReport {
     pub iterations: usize,
     /// Trial points that were invalid drives or did not solve.
     pub failed_evaluations: usize,
+    /// Force analyses solved (one per torque of every evaluation that solved them).
+    pub force_solves: usize,
+    /// Whether the evaluations reused one force analysis: no free key enters it.
+    pub forces_reused: bool,
     /// Whether the minimiser met a convergence test.
     pub converged: bool,
     /// Why it stopped.
