@@ -1,7 +1,7 @@
 //! `strainwave presets` and `strainwave preset NAME`.
 
 use serde_json::json;
-use strainwave::presets::{self, PRESETS};
+use strainwave::Drive;
 
 use crate::input::InputReport;
 use crate::output::to_json;
@@ -24,29 +24,28 @@ pub struct PrintArgs {
 /// Lists the presets.
 pub fn list(a: &ListArgs) -> miette::Result<String> {
     if a.json {
-        let v: Vec<_> = PRESETS
-            .iter()
-            .map(|p| json!({"name": p.name, "title": p.title}))
+        let v: Vec<_> = Drive::preset_names()
+            .map(|(name, title)| json!({"name": name, "title": title}))
             .collect();
         return to_json(&json!(v));
     }
     let mut out = String::new();
-    for p in PRESETS {
-        outln!(out, "{:<10} {}", p.name, p.title);
+    for (name, title) in Drive::preset_names() {
+        outln!(out, "{:<10} {}", name, title);
     }
     Ok(out)
 }
 
 /// Prints one preset as a complete drive file.
 pub fn print(a: &PrintArgs) -> miette::Result<String> {
-    let p = presets::find(&a.name).map_err(|e| {
+    let drive = Drive::preset(&a.name).map_err(|e| {
         InputReport::plain(
             e.to_string(),
             Some("`strainwave presets` lists them".into()),
         )
     })?;
-    let text = p
-        .complete_toml()
-        .map_err(|e| miette::miette!("preset {} does not load: {e}", p.name))?;
+    let text = drive
+        .commented_toml()
+        .map_err(|e| miette::miette!("preset {} does not load: {e}", a.name))?;
     Ok(text)
 }

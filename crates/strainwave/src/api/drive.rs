@@ -334,6 +334,41 @@ impl Drive {
         crate::analysis::unloaded::Unloaded::solve(&self.spec, cage_angle_deg.to_radians())
     }
 
+    /// Every calibration the built-in drives and the defaults can hold, with what each
+    /// reproduces (docs/calibration.md): the calibrated defaults, then the fitted keys
+    /// of the presets.
+    pub fn calibration_catalogue() -> impl Iterator<Item = (&'static str, &'static str)> {
+        schema::CALIBRATIONS
+            .iter()
+            .chain(presets::FIT_CALIBRATIONS)
+            .copied()
+    }
+
+    /// The drive as a complete, commented drive file: every key with its unit, its
+    /// meaning and where its value comes from (for a preset: the paper, a preset
+    /// choice, a calibration or a default; otherwise: given or default).
+    pub fn commented_toml(&self) -> Result<String> {
+        if let (Some(p), true) = (self.preset, self.overrides.is_empty()) {
+            return p.complete_toml();
+        }
+        let origin = |key: &str| -> String {
+            if self.defaults_used.iter().any(|d| d == key) {
+                "default".to_string()
+            } else {
+                "given".to_string()
+            }
+        };
+        let header = format!(
+            "# strainwave drive file: {}\n# Every key is listed with its unit and where its value comes from.\n",
+            self.source
+        );
+        Ok(schema::commented_toml(
+            &header,
+            &self.spec.to_table(),
+            &origin,
+        ))
+    }
+
     /// The drive as a TOML drive file with every key (defaults filled in); reading it
     /// back gives the same parameters.
     pub fn to_toml(&self) -> String {
