@@ -124,7 +124,7 @@ impl CamProfile {
 
     /// [`Self::values`] with the angles in chunks on the rayon pool, in order (the
     /// same values).
-    pub fn values_parallel(&self, phis: &[f64]) -> Vec<f64> {
+    pub(crate) fn values_parallel(&self, phis: &[f64]) -> Vec<f64> {
         phis.par_chunks(512)
             .flat_map_iter(|chunk| self.values(chunk))
             .collect()
@@ -183,7 +183,7 @@ impl CamProfile {
 
     /// max f over one turn (sampled, then refined by a parabola through the best
     /// sample and its neighbours).
-    pub fn max_value(&self) -> f64 {
+    pub(crate) fn max_value(&self) -> f64 {
         let h = TAU / SAMPLES as f64;
         let phis: Vec<f64> = (0..SAMPLES).map(|i| i as f64 * h).collect();
         let (mut best_i, mut best) = (0usize, f64::NEG_INFINITY);

@@ -209,7 +209,7 @@ impl Error {
     /// A solver's error ([`Error::NoConvergence`], [`Error::SingularContactSystem`])
     /// as an [`Error::SolveFailed`] at the given state (angles in rad, torque in N·m);
     /// any other error is returned unchanged.
-    pub fn at_state(self, stage: &str, psi: f64, cage: f64, torque_nm: f64) -> Self {
+    pub(crate) fn at_state(self, stage: &str, psi: f64, cage: f64, torque_nm: f64) -> Self {
         match self {
             Error::NoConvergence { .. } | Error::SingularContactSystem { .. } => {
                 Error::SolveFailed {
@@ -227,7 +227,7 @@ impl Error {
 
     /// Whether a solver ran out of iterations or rounds (as opposed to bad input or a
     /// singular system): a fresh start may succeed where a warm one did not.
-    pub fn is_non_convergence(&self) -> bool {
+    pub(crate) fn is_non_convergence(&self) -> bool {
         match self {
             Error::NoConvergence { .. } | Error::LinearisationNoConvergence { .. } => true,
             Error::SolveFailed { source, .. } => source.is_non_convergence(),

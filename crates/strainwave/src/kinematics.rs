@@ -30,7 +30,7 @@ pub fn flexspline_turn(drive: &DriveSpec, psi: f64) -> f64 {
 
 /// Angular speed of the flexspline over that of the cam, in the fixed frame:
 /// 1/U with the circular spline fixed, 0 with the flexspline fixed.
-pub fn flexspline_speed_ratio(drive: &DriveSpec) -> f64 {
+pub(crate) fn flexspline_speed_ratio(drive: &DriveSpec) -> f64 {
     match drive.kinematics.fixed {
         FixedMember::Circular => 1.0 / gear_ratio(drive),
         FixedMember::Flexspline => 0.0,

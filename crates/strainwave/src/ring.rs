@@ -46,7 +46,7 @@ pub fn four_force_moment(theta: f64, beta: f64) -> f64 {
 /// Fourier cosine coefficient n of the four-force deflection, in P R³/(E I):
 /// a_n = (4/π) cos(nβ)/(n² − 1)² for even n ≥ 2, zero otherwise.
 /// With β = 0 this is twice the two-force ring.
-pub fn four_force_coefficient(n: usize, beta: f64) -> f64 {
+pub(crate) fn four_force_coefficient(n: usize, beta: f64) -> f64 {
     if n < 2 || n % 2 == 1 {
         return 0.0;
     }

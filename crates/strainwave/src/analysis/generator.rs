@@ -151,7 +151,7 @@ impl GeneratorModel {
     /// `parity` only (the others zero): [`Parity::Even`] is exact for a drive with the
     /// half turn ([`crate::analysis::half_turn`]), whose problems it solves on half
     /// their nodes; [`Self::solve`] refuses a problem without that symmetry.
-    pub fn with_parity(
+    pub(crate) fn with_parity(
         drive: &DriveSpec,
         geometry: &DriveGeometry,
         parity: Parity,
@@ -255,7 +255,7 @@ impl GeneratorModel {
     }
 
     /// Bore nodes: hats around the circumference times rows across the width.
-    pub fn hat_nodes(&self) -> usize {
+    pub(crate) fn hat_nodes(&self) -> usize {
         self.hats * self.rows
     }
 
@@ -290,7 +290,7 @@ impl GeneratorModel {
 
     /// The angle of each bore node (node h = k L + l at hat k's angle), with hat 0 at
     /// `offset`.
-    pub fn node_angles_from(&self, offset: f64) -> Vec<f64> {
+    pub(crate) fn node_angles_from(&self, offset: f64) -> Vec<f64> {
         self.hat_angles_from(offset)
             .into_iter()
             .flat_map(|a| std::iter::repeat_n(a, self.rows))
@@ -298,7 +298,7 @@ impl GeneratorModel {
     }
 
     /// The resultant of each hat around the circumference, summed over the rows.
-    pub fn hat_resultants(&self, node_forces: &[f64]) -> Vec<f64> {
+    pub(crate) fn hat_resultants(&self, node_forces: &[f64]) -> Vec<f64> {
         node_forces
             .chunks(self.rows)
             .map(|c| c.iter().sum())
@@ -492,7 +492,7 @@ impl GeneratorModel {
     /// [`Self::load_coefficients_at`], with the odd harmonics zero if `even_only` (bore
     /// forces that a half turn carries onto themselves have none;
     /// [`crate::analysis::half_turn`]).
-    pub fn load_coefficients_with(
+    pub(crate) fn load_coefficients_with(
         &self,
         hat_forces: &[f64],
         offset: f64,
@@ -743,7 +743,7 @@ impl GeneratorModel {
     }
 
     /// [`Self::bore_pressure`] of bore node forces.
-    pub fn bore_line_load(&self, node_forces: &[f64]) -> Vec<f64> {
+    pub(crate) fn bore_line_load(&self, node_forces: &[f64]) -> Vec<f64> {
         let arc = self.flexspline.radius * self.hat_half_width();
         self.hat_resultants(node_forces)
             .iter()

@@ -204,7 +204,7 @@ impl HalfTurn {
     }
 
     /// The reduced problem's compliance, for its storage.
-    pub fn into_compliance(self) -> Mat<f64> {
+    pub(crate) fn into_compliance(self) -> Mat<f64> {
         self.reduced.compliance
     }
 
@@ -217,7 +217,7 @@ impl HalfTurn {
     /// load and laws unchanged), what [`HalfTurn::of`] would give for it: `false`, and
     /// the reduction unchanged, if the new gaps are not carried onto themselves (to
     /// [`SYMMETRY_TOL`]) or do not fit.
-    pub fn set_gaps(&mut self, gap0: &[f64]) -> bool {
+    pub(crate) fn set_gaps(&mut self, gap0: &[f64]) -> bool {
         let n = self.partner.len();
         if gap0.len() != n {
             return false;
@@ -234,7 +234,7 @@ impl HalfTurn {
 
     /// A full problem's solution (a warm start) on the canonical nodes and the even
     /// free unknowns; `None` if it does not fit the full problem.
-    pub fn restrict(&self, s: &Solution) -> Option<Solution> {
+    pub(crate) fn restrict(&self, s: &Solution) -> Option<Solution> {
         let n = self.partner.len();
         if s.forces.len() != n || s.gaps.len() != n || s.free.len() != self.free.len() {
             return None;
@@ -252,7 +252,7 @@ impl HalfTurn {
 
     /// The reduced problem's solution copied to the partners, the odd free unknowns
     /// zero: the full problem's solution.
-    pub fn expand(&self, s: Solution) -> Solution {
+    pub(crate) fn expand(&self, s: Solution) -> Solution {
         let n = self.partner.len();
         let (mut forces, mut gaps) = (vec![0.0; n], vec![0.0; n]);
         for (a, &i) in self.canonical.iter().enumerate() {
@@ -276,7 +276,11 @@ impl HalfTurn {
     }
 
     /// Solves the full problem on its half, from the full warm start `start` if given.
-    pub fn solve_from(&self, options: &Options, start: Option<&Solution>) -> Result<Solution> {
+    pub(crate) fn solve_from(
+        &self,
+        options: &Options,
+        start: Option<&Solution>,
+    ) -> Result<Solution> {
         let start = start.and_then(|s| self.restrict(s));
         let s = self.reduced.solve_from(options, start.as_ref())?;
         Ok(self.expand(s))

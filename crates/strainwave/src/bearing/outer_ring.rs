@@ -23,7 +23,7 @@ pub fn ring_twist_stiffness(n: usize, radius: f64, ei_r: f64, gj: f64) -> f64 {
 
 /// The torsion constant of a solid rectangle a × b (a ≥ b), Roark's
 /// J = a b³ (1/3 − 0.21 (b/a)(1 − (b/a)⁴/12)).
-pub fn rectangle_torsion_constant(a: f64, b: f64) -> f64 {
+pub(crate) fn rectangle_torsion_constant(a: f64, b: f64) -> f64 {
     let (a, b) = if a >= b { (a, b) } else { (b, a) };
     let r = b / a;
     a * b.powi(3) * (1.0 / 3.0 - 0.21 * r * (1.0 - r.powi(4) / 12.0))

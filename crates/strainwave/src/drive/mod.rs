@@ -532,7 +532,7 @@ impl DriveSpec {
     }
 
     /// Module in metres.
-    pub fn module_m(&self) -> f64 {
+    pub(crate) fn module_m(&self) -> f64 {
         self.gears.module_mm * 1e-3
     }
 

@@ -7,7 +7,7 @@ use super::schema;
 use crate::error::{Error, Result};
 
 /// Parses the value half of an override.
-pub fn parse_value(raw: &str) -> toml::Value {
+pub(crate) fn parse_value(raw: &str) -> toml::Value {
     let raw = raw.trim();
     match toml::from_str::<toml::Table>(&format!("v = {raw}")) {
         Ok(mut t) => t

@@ -111,7 +111,7 @@ pub fn find(key: &str) -> Option<&'static KeyDoc> {
 }
 
 /// What to say about an unknown dotted key: the keys of its section, or the sections.
-pub fn unknown_key_hint(key: &str) -> String {
+pub(crate) fn unknown_key_hint(key: &str) -> String {
     let section = key.split('.').next().unwrap_or("");
     let known = section_keys(section);
     if known.is_empty() {
@@ -122,7 +122,7 @@ pub fn unknown_key_hint(key: &str) -> String {
 }
 
 /// The keys of one section, for "did you mean" help.
-pub fn section_keys(section: &str) -> Vec<&'static str> {
+pub(crate) fn section_keys(section: &str) -> Vec<&'static str> {
     KEYS.iter()
         .filter_map(|d| {
             d.key

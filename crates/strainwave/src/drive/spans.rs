@@ -28,7 +28,7 @@ pub fn key_span(text: &str, key: &str) -> Option<Range<usize>> {
 /// `gears.module_mm` for an error on `module_mm = "x"`, `cam.fourier[1].n` inside
 /// the second Fourier term, `gears` on the header `[gears]`. `None` if the text is
 /// not TOML (a syntax error has no key, only a line) or `at` lies outside every key.
-pub fn key_at(text: &str, at: usize) -> Option<String> {
+pub(crate) fn key_at(text: &str, at: usize) -> Option<String> {
     let doc = ImDocument::parse(text.to_string()).ok()?;
     let mut best = None;
     walk(doc.as_item(), at, "", &mut best);

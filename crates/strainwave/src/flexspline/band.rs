@@ -85,7 +85,7 @@ impl BandMatrix {
 
     /// Cholesky factor A = L Lᵀ; `Err(i)` at the first pivot that is not clearly
     /// positive (a singular or indefinite matrix).
-    pub fn cholesky(&self) -> Result<BandCholesky, usize> {
+    pub(crate) fn cholesky(&self) -> Result<BandCholesky, usize> {
         let (n, b) = (self.order(), self.band);
         let w = b + 1;
         let mut l = vec![0.0; n * w];

@@ -138,13 +138,13 @@ impl ShellGeometry {
 }
 
 /// Axial "beam" stiffness of harmonic n: A R²/n⁴, N·m.
-pub fn axial_stiffness(n: usize, radius: f64, membrane_stiffness: f64) -> f64 {
+pub(crate) fn axial_stiffness(n: usize, radius: f64, membrane_stiffness: f64) -> f64 {
     let n4 = (n as f64).powi(4);
     membrane_stiffness * radius * radius / n4
 }
 
 /// Foundation modulus of harmonic n: D (n² − 1)²/R⁴, N/m³.
-pub fn foundation_modulus(n: usize, radius: f64, bending_stiffness: f64) -> f64 {
+pub(crate) fn foundation_modulus(n: usize, radius: f64, bending_stiffness: f64) -> f64 {
     let m = (n * n) as f64 - 1.0;
     bending_stiffness * m * m / radius.powi(4)
 }

@@ -230,7 +230,7 @@ pub struct BoreRow {
 /// across the width is the outer ring's twist, linear in z, and two edge rows carry
 /// every pressure it can tell apart; with more, the rows' compliance is singular
 /// (paper-1 on the ring with five rows: the Newton step diverged).
-pub fn row_count(drive: &DriveSpec) -> usize {
+pub(crate) fn row_count(drive: &DriveSpec) -> usize {
     let rows = drive.numerics.bore_width_hats.max(1) as usize;
     if drive.flexspline.model == FlexsplineModel::Ring {
         rows.min(2)
@@ -456,7 +456,7 @@ impl FlexsplineResponse {
 
     /// [`Self::new`] resolving the harmonics of `parity`; the others are felt nowhere
     /// (a zero response, as n = 1 of a pipe).
-    pub fn with_parity(
+    pub(crate) fn with_parity(
         drive: &DriveSpec,
         geometry: &DriveGeometry,
         harmonics: usize,
@@ -687,17 +687,17 @@ impl FlexsplineResponse {
     }
 
     /// The response of harmonic n to bore row l's unit resultant.
-    pub fn row_response(&self, n: usize, l: usize) -> &Response {
+    pub(crate) fn row_response(&self, n: usize, l: usize) -> &Response {
         &self.responses[n][l]
     }
 
     /// The amplitudes W, V, U of harmonic n at z under bore row l's unit resultant.
-    pub fn row_amplitudes(&self, n: usize, l: usize, z: f64) -> Amplitudes {
+    pub(crate) fn row_amplitudes(&self, n: usize, l: usize, z: f64) -> Amplitudes {
         self.responses[n][l].amplitudes(n, z, self.length, self.radius)
     }
 
     /// The weighted mean over bore row l of f(z).
-    pub fn row_mean(&self, l: usize, f: &dyn Fn(f64) -> f64) -> f64 {
+    pub(crate) fn row_mean(&self, l: usize, f: &dyn Fn(f64) -> f64) -> f64 {
         self.rows[l].quadrature.iter().map(|&(z, w)| w * f(z)).sum()
     }
 

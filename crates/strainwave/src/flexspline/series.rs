@@ -27,7 +27,7 @@ pub type StationSums = Arc<[(usize, HarmonicSums)]>;
 /// bits of z, each computed once even where threads ask for it together (the others
 /// wait for it).
 #[derive(Debug, Default)]
-pub struct StationMemo(Mutex<Vec<(u64, Arc<OnceLock<StationSums>>)>>);
+pub(crate) struct StationMemo(Mutex<Vec<(u64, Arc<OnceLock<StationSums>>)>>);
 
 impl StationMemo {
     /// The sums at z, from the memo or `compute`d.
@@ -104,7 +104,7 @@ pub type HarmonicSums = [f64; 6];
 
 /// Adds `coef` × a response's amplitudes to the sums of the cosine (`(c, 0)`) and sine
 /// (`(0, s)`) families.
-pub fn accumulate(sums: &mut HarmonicSums, (c, s): (f64, f64), a: Amplitudes) {
+pub(crate) fn accumulate(sums: &mut HarmonicSums, (c, s): (f64, f64), a: Amplitudes) {
     sums[0] += c * a.w;
     sums[1] += s * a.w;
     sums[2] += c * a.v;
@@ -133,7 +133,12 @@ pub fn add_harmonic_sums(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, (sn, 
 
 /// ∂/∂φ of [`add_harmonic_sums`]: accumulates (∂w/∂φ, ∂v/∂φ, ∂u/∂φ, ∂²w/∂φ²), so that
 /// [`mid_surface`] of the sums is the slope of the displacement (n = 0 adds nothing).
-pub fn add_harmonic_slope(acc: &mut [f64; 4], n: usize, sums: HarmonicSums, (sn, cn): (f64, f64)) {
+pub(crate) fn add_harmonic_slope(
+    acc: &mut [f64; 4],
+    n: usize,
+    sums: HarmonicSums,
+    (sn, cn): (f64, f64),
+) {
     if n == 0 {
         return;
     }

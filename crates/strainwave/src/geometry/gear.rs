@@ -108,7 +108,7 @@ impl Gear {
     /// Half angle of the involute-bounded body at the pitch circle: of the tooth for
     /// an external gear (s/2r, s = m(π/2 + 2x tan α)), of the space for an internal
     /// one (e/2r, e = m(π/2 + 2x tan α)).
-    pub fn half_angle_at_pitch(&self) -> f64 {
+    pub(crate) fn half_angle_at_pitch(&self) -> f64 {
         let w =
             self.module * (std::f64::consts::FRAC_PI_2 + 2.0 * self.shift * self.rack.alpha.tan());
         w / (2.0 * self.pitch_radius)
@@ -117,7 +117,7 @@ impl Gear {
     /// Half angle, at radius `r`, of the body bounded by the two involutes: the tooth
     /// of an external gear, the space of an internal one:
     /// θ(r) = θ_p + inv α − inv α_r.
-    pub fn involute_half_angle(&self, r: f64) -> f64 {
+    pub(crate) fn involute_half_angle(&self, r: f64) -> f64 {
         self.half_angle_at_pitch() + inv(self.rack.alpha) - inv_at(self.base_radius, r)
     }
 
@@ -140,7 +140,7 @@ impl Gear {
     }
 
     /// Radial extent of the involute flank: (inner, outer) radius.
-    pub fn flank_range(&self) -> (f64, f64) {
+    pub(crate) fn flank_range(&self) -> (f64, f64) {
         match self.teeth {
             Teeth::External => (self.form_radius.max(self.base_radius), self.tip_radius),
             Teeth::Internal => (self.tip_radius, self.form_radius),

@@ -4,7 +4,8 @@
 pub mod gear;
 pub mod involute;
 
-pub use gear::{BasicRack, Gear, Teeth};
+pub(crate) use gear::BasicRack;
+pub use gear::{Gear, Teeth};
 
 use crate::drive::DriveSpec;
 

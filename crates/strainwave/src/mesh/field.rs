@@ -44,7 +44,7 @@ pub trait DisplacementField {
 /// every axial station and stays inextensible, v = −w_0 ∫ f dφ, u = 0
 /// (docs/model.md §4, "a plane ring mode stays available as the special case").
 #[derive(Debug, Clone, PartialEq)]
-pub struct RingField {
+pub(crate) struct RingField {
     /// Normalised cam profile f.
     pub profile: CamProfile,
     /// w_0, metres.

@@ -39,7 +39,7 @@ pub struct Interference {
 
 /// The plane-ring displacement field of a drive (cam shape scaled to w_0 on the
 /// rim's mid-surface).
-pub fn ring_field(drive: &DriveSpec, geometry: &DriveGeometry) -> Result<RingField> {
+pub(crate) fn ring_field(drive: &DriveSpec, geometry: &DriveGeometry) -> Result<RingField> {
     let profile = CamProfile::new(
         &drive.cam,
         geometry.mid_radius,
@@ -66,7 +66,7 @@ pub fn axial_stations(drive: &DriveSpec) -> Vec<f64> {
 }
 
 /// The gap table of the unloaded drive at generator angle `psi` in `field`.
-pub fn unloaded_gaps(
+pub(crate) fn unloaded_gaps(
     drive: &DriveSpec,
     geometry: &DriveGeometry,
     field: &dyn DisplacementField,

@@ -7,6 +7,6 @@ pub mod interference;
 mod minimise;
 pub mod pose;
 
-pub use field::{DisplacementField, MidSurface, RingField};
-pub use gap::{Flank, GapTable, MeshSetup, ToothGaps};
+pub use field::DisplacementField;
+pub use gap::{Flank, GapTable, MeshSetup};
 pub use interference::{calibrate_circular_shift, interference, Interference};

@@ -42,7 +42,7 @@ impl ToothPose {
     /// The pose of the same tooth (centre line and mid radius) under another
     /// displacement `d`: [`ToothPose::new`] bit for bit, without its sine and cosine
     /// of the centre line (nor of the rotation, where `d` keeps this pose's).
-    pub fn displaced(&self, d: &MidSurface) -> Self {
+    pub(crate) fn displaced(&self, d: &MidSurface) -> Self {
         let turn = if d.rotation == self.rotation {
             self.turn
         } else {
@@ -89,7 +89,7 @@ impl ToothPose {
 
     /// [`ToothPose::place`] of the undeformed-tooth point `p0` given in Cartesian
     /// coordinates.
-    pub fn place_point(&self, p0: Point) -> Point {
+    pub(crate) fn place_point(&self, p0: Point) -> Point {
         let d = [p0[0] - self.root0[0], p0[1] - self.root0[1]];
         let (s, c) = self.turn;
         [
@@ -109,13 +109,13 @@ impl ToothPose {
     }
 
     /// Polar angle of the deformed root point.
-    pub fn deformed_angle(&self) -> f64 {
+    pub(crate) fn deformed_angle(&self) -> f64 {
         self.root[1].atan2(self.root[0])
     }
 }
 
 /// Wraps an angle into (−π, π].
-pub fn wrap(a: f64) -> f64 {
+pub(crate) fn wrap(a: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
     let y = a + PI;
     // rem_euclid is exact, so y itself where it is already in [0, 2π) (the fmod behind

@@ -24,7 +24,7 @@ use crate::error::{Error, Result};
 pub const TORQUE_KEY: &str = "load.output_torque_nm";
 
 /// A pseudo-key whose values are built-in drive names: the point's base drive.
-pub const PRESET_KEY: &str = "preset";
+pub(crate) const PRESET_KEY: &str = "preset";
 
 /// Varied keys and their values: one key over a list, or several keys varied together
 /// (each value a tuple, one entry per key).
@@ -46,7 +46,7 @@ impl Vary {
     }
 
     /// Several keys varied together.
-    pub fn zipped(keys: &[&str], values: &[&[&str]]) -> Vary {
+    pub(crate) fn zipped(keys: &[&str], values: &[&[&str]]) -> Vary {
         Vary {
             keys: keys.iter().map(|k| k.to_string()).collect(),
             values: values

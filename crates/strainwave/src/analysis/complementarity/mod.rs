@@ -545,7 +545,11 @@ impl Problem {
 
     /// Solves the problem starting from a previous solution's contact state and forces
     /// (for load sweeps and outer iterations).
-    pub fn solve_from(&self, options: &Options, start: Option<&Solution>) -> Result<Solution> {
+    pub(crate) fn solve_from(
+        &self,
+        options: &Options,
+        start: Option<&Solution>,
+    ) -> Result<Solution> {
         self.check()?;
         let n = self.len();
         let m = self.coupling.ncols();

@@ -69,7 +69,7 @@ impl Elastic {
 /// "Contact stress and deformation" write the same sum as Σ(1 − ν²)/E):
 /// E' = 2 / [(1 − ν₁²)/E₁ + (1 − ν₂²)/E₂].
 /// Note E' = 2E*, with E* the reduced modulus of Johnson's "Contact Mechanics".
-pub fn effective_modulus(body_1: &Elastic, body_2: &Elastic) -> f64 {
+pub(crate) fn effective_modulus(body_1: &Elastic, body_2: &Elastic) -> f64 {
     2.0 / (body_1.compliance() + body_2.compliance())
 }
 
@@ -103,7 +103,7 @@ impl Curvatures {
 
 /// Curvature sum (Harris & Kotzalas, "Rolling bearing macrogeometry"):
 /// Σρ = ρ_I1 + ρ_I2 + ρ_II1 + ρ_II2, 1/m. The reduced radius is R = 1/Σρ.
-pub fn curvature_sum(body_1: Curvatures, body_2: Curvatures) -> f64 {
+pub(crate) fn curvature_sum(body_1: Curvatures, body_2: Curvatures) -> f64 {
     body_1.plane_1 + body_1.plane_2 + body_2.plane_1 + body_2.plane_2
 }
 
@@ -111,7 +111,7 @@ pub fn curvature_sum(body_1: Curvatures, body_2: Curvatures) -> f64 {
 /// F(ρ) = |(ρ_I1 − ρ_I2) + (ρ_II1 − ρ_II2)| / Σρ, in [0, 1) for a point contact.
 /// The absolute value makes it independent of which plane is called 1.
 /// NaN when Σρ = 0 (no point contact).
-pub fn curvature_difference(body_1: Curvatures, body_2: Curvatures) -> f64 {
+pub(crate) fn curvature_difference(body_1: Curvatures, body_2: Curvatures) -> f64 {
     let diff = (body_1.plane_1 - body_1.plane_2) + (body_2.plane_1 - body_2.plane_2);
     diff.abs() / curvature_sum(body_1, body_2)
 }
@@ -171,7 +171,7 @@ pub fn complete_elliptic_integrals(modulus: f64) -> Result<(f64, f64)> {
 /// F(ρ) = [(κ² + 1) E(e) − 2 K(e)] / [(κ² − 1) E(e)],  e² = 1 − 1/κ².
 /// Evaluated in the cancellation-free form F = (S − T/e²)/(1 − S) of the AGM sums,
 /// so it stays accurate as κ → 1 (where F ≈ 3e²/8). NaN for κ < 1 or non-finite κ.
-pub fn curvature_difference_of_ellipticity(kappa: f64) -> f64 {
+pub(crate) fn curvature_difference_of_ellipticity(kappa: f64) -> f64 {
     if !(kappa.is_finite() && kappa >= 1.0) {
         return f64::NAN;
     }
@@ -184,7 +184,7 @@ pub fn curvature_difference_of_ellipticity(kappa: f64) -> f64 {
 
 /// Hamrock & Brewe (1983) fit of the ellipticity, used only as the starting value of
 /// the exact solve: κ ≈ 1.0339 (R_y/R_x)^0.636, with R_y/R_x = (1 + F)/(1 − F).
-pub fn hamrock_brewe_ellipticity(curvature_difference: f64) -> f64 {
+pub(crate) fn hamrock_brewe_ellipticity(curvature_difference: f64) -> f64 {
     let f = curvature_difference;
     1.0339 * ((1.0 + f) / (1.0 - f)).powf(0.636)
 }

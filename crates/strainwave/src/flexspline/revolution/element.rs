@@ -46,7 +46,7 @@ impl Section {
     }
 
     /// Strain energy per unit area ½ εᵀ C ε.
-    pub fn energy_density(&self, e: &[f64; 6]) -> f64 {
+    pub(crate) fn energy_density(&self, e: &[f64; 6]) -> f64 {
         0.5 * self
             .stress(e)
             .iter()
@@ -132,7 +132,7 @@ pub fn strain_powers(c: Cone, f: &Fields) -> [[f64; 6]; 3] {
 
 /// Degrees of freedom of an element, local order: U_a, V_a, W_a, W′_a, then U and V at
 /// ξ = 1/3 and 2/3, then U_b, V_b, W_b, W′_b.
-pub const ELEMENT_DOFS: usize = 12;
+pub(crate) const ELEMENT_DOFS: usize = 12;
 /// Local positions of the four Lagrange values of U and V, and of the Hermite DOFs of W.
 const U_AT: [usize; 4] = [0, 4, 6, 8];
 const V_AT: [usize; 4] = [1, 5, 7, 9];
@@ -187,7 +187,7 @@ pub fn to_local(c: Cone, g: &[f64; ELEMENT_DOFS]) -> [f64; ELEMENT_DOFS] {
 }
 
 /// The transpose of [`to_local`]: global forces from local ones.
-pub fn to_global(c: Cone, f: &[f64; ELEMENT_DOFS]) -> [f64; ELEMENT_DOFS] {
+pub(crate) fn to_global(c: Cone, f: &[f64; ELEMENT_DOFS]) -> [f64; ELEMENT_DOFS] {
     let mut g = *f;
     for o in [0, 8] {
         g[o] = c.dr * f[o] + c.dz * f[o + 2];
@@ -314,7 +314,7 @@ impl Frustum {
 
 /// An element stiffness's powers in the harmonic, [`Frustum::stiffness_powers`]:
 /// `[p][i][j]` = (K_p)_ij.
-pub type StiffnessPowers = [[[f64; ELEMENT_DOFS]; ELEMENT_DOFS]; 5];
+pub(crate) type StiffnessPowers = [[[f64; ELEMENT_DOFS]; ELEMENT_DOFS]; 5];
 
 /// Harmonic n's element stiffness c_n Σ_p n^p K_p from its powers (Horner in n).
 pub fn stiffness_at(n: usize, k: &StiffnessPowers) -> [[f64; ELEMENT_DOFS]; ELEMENT_DOFS] {
@@ -330,7 +330,7 @@ pub fn stiffness_at(n: usize, k: &StiffnessPowers) -> [[f64; ELEMENT_DOFS]; ELEM
 
 /// The fields of each unit global DOF of an element at each Gauss point,
 /// [`Frustum::unit_fields`].
-pub type UnitFields = [[Fields; ELEMENT_DOFS]; GAUSS5.len()];
+pub(crate) type UnitFields = [[Fields; ELEMENT_DOFS]; GAUSS5.len()];
 
 #[cfg(test)]
 mod tests {

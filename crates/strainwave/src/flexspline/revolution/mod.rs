@@ -329,7 +329,7 @@ impl RevolutionHarmonic {
 
     /// The deflection under a load vector (entries at held DOFs are reactions and are
     /// ignored).
-    pub fn solve_vector(&self, f: &[f64]) -> RevolutionDeflection {
+    pub(crate) fn solve_vector(&self, f: &[f64]) -> RevolutionDeflection {
         let mut one = self.solve_vectors(std::slice::from_ref(&f));
         one.pop().expect("one load vector, one deflection")
     }
@@ -365,7 +365,7 @@ impl RevolutionHarmonic {
     /// The deflections under load vectors (of this meridian's DOFs), solved together:
     /// the held DOFs' entries (reactions) ignored on the way in and zero on the way
     /// out.
-    pub fn solve_vectors(&self, vectors: &[&[f64]]) -> Vec<RevolutionDeflection> {
+    pub(crate) fn solve_vectors(&self, vectors: &[&[f64]]) -> Vec<RevolutionDeflection> {
         let (count, ndof) = (vectors.len(), self.held.len());
         let mut x = vec![0.0; ndof * count];
         for (c, f) in vectors.iter().enumerate() {

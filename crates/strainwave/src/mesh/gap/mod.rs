@@ -55,7 +55,7 @@ impl Flank {
 }
 
 /// The gaps of one tooth at one axial station: [working, opposite], metres.
-pub type FlankGaps = [Option<f64>; 2];
+pub(crate) type FlankGaps = [Option<f64>; 2];
 
 /// Gaps of one tooth over the axial stations.
 #[derive(Debug, Clone, PartialEq)]
