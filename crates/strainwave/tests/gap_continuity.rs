@@ -1,20 +1,24 @@
-//! Continuity of the contact gap: for every tooth and flank of paper-1 in the loaded
-//! state at ψ = 1.5°, 800 N·m, at five axial stations, the gap of
-//! `MeshSetup::contact_gap` as the tooth's radial displacement w (then its tangential
-//! displacement v) is shifted over ±2 µm in 0.01 µm steps; reports the steps where the
-//! gap changes by more than `limit` µm beyond its neighbours' change (a jump, not a
-//! slope). Run: `cargo run --release -p strainwave --example gap_continuity -- [limit_um]`.
+//! Continuity of the searched contact gap (docs/loaded.md, "Open"). Slow (a minute in
+//! release): `cargo test --release -p strainwave --test gap_continuity -- --ignored
+//! --nocapture` prints every step it finds.
 
 use strainwave::geometry::DriveGeometry;
 use strainwave::mesh::field::DisplacementField;
 use strainwave::mesh::gap::{Flank, MeshSetup};
 use strainwave::mesh::pose::ToothPose;
 
-fn main() -> Result<(), strainwave::Error> {
-    let limit: f64 = std::env::args()
-        .nth(1)
-        .and_then(|a| a.parse().ok())
-        .unwrap_or(0.02);
+/// A step: a change of the gap beyond its neighbours' change (a jump, not a slope), m.
+const REPORTED: f64 = 0.02e-6;
+
+/// For every tooth and flank of paper-1 in the loaded state at ψ = 1.5°, 800 N·m, at
+/// five axial stations, the gap of `MeshSetup::contact_gap` as the tooth's radial
+/// displacement w (then its tangential displacement v) is shifted over ±2 µm in
+/// 0.01 µm steps. Measured: 1 076 sections near contact; the gap jumps at 6 of them,
+/// by 0.022–0.038 µm (each jump shows as a pair of opposite bends), about 10 µm out of
+/// contact. The check is that no step reaches 0.1 µm.
+#[test]
+#[ignore]
+fn the_contact_gap_steps_by_less_than_0_1_um() -> Result<(), strainwave::Error> {
     let d = strainwave::presets::find("paper-1")?.load(&[])?.drive;
     let geometry = DriveGeometry::new(&d);
     let model = strainwave::analysis::loaded::LoadedModel::new(&d)?;
@@ -30,7 +34,7 @@ fn main() -> Result<(), strainwave::Error> {
         sample_table: None,
     };
     let (h, steps) = (1e-8, 400);
-    let (mut sections, mut jumps) = (0, 0);
+    let (mut sections, mut jumps, mut largest) = (0, 0, 0.0f64);
     for k in 0..geometry.flexspline.z as usize {
         let (center, from_major) = setup.tooth_angles(k);
         for (z, along) in [0.0, 7.5e-3, 15e-3, 22.5e-3, 30e-3]
@@ -57,23 +61,30 @@ fn main() -> Result<(), strainwave::Error> {
                 sections += 1;
                 for i in 1..steps {
                     let bend = (g[i + 1] - g[i]) - (g[i] - g[i - 1]);
-                    if bend.abs() > limit * 1e-6 {
+                    largest = largest.max(bend.abs());
+                    if bend.abs() > REPORTED {
                         jumps += 1;
                         println!(
-                        "tooth {k:3} ({:7.2}°) {:8} z {:4.1} mm: at {}{:+.2} µm the gap {:.4} µm jumps by {:+.4} µm",
-                        from_major.to_degrees(),
-                        flank.name(),
-                        z * 1e3,
-                        if along == 0 { "w" } else { "v" },
-                        (i as f64 - steps as f64 / 2.0) * h * 1e6,
-                        g[i] * 1e6,
-                        bend * 1e6
-                    );
+                            "tooth {k:3} ({:7.2}°) {:8} z {:4.1} mm: at {}{:+.2} µm the gap {:.4} µm steps by {:+.4} µm",
+                            from_major.to_degrees(),
+                            flank.name(),
+                            z * 1e3,
+                            if along == 0 { "w" } else { "v" },
+                            (i as f64 - steps as f64 / 2.0) * h * 1e6,
+                            g[i] * 1e6,
+                            bend * 1e6
+                        );
                     }
                 }
             }
         }
     }
-    println!("{jumps} jumps above {limit} µm in {sections} sections near contact");
+    println!(
+        "{jumps} steps above {} µm in {sections} sections near contact; the largest {:.3} µm",
+        REPORTED * 1e6,
+        largest * 1e6
+    );
+    assert!(sections > 500, "{sections} sections near contact");
+    assert!(largest < 0.1e-6, "a step of {:.3} µm", largest * 1e6);
     Ok(())
 }
