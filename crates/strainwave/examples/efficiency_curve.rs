@@ -6,10 +6,11 @@
 //! averaged over the generator angle and starts warm from the torque before).
 //!
 //! Run: `cargo run --release -p strainwave --example efficiency_curve [-- DRIVE.toml]`
-//! (10–20 s). Without an argument it reads `examples/drives/paper-1.toml` (the paper's
-//! drive 1, written by `strainwave preset paper-1`) at the tested drive's effective
-//! circular-spline shift X_b = 4.306 (docs/calibration.md): the file's printed 3.95
-//! jams the teeth and takes minutes a curve.
+//! (about 12 s of CPU, 6 s on two idle cores). Without an argument it reads
+//! `examples/drives/paper-1.toml` (the paper's drive 1, written by
+//! `strainwave preset paper-1`) at the tested drive's effective circular-spline shift
+//! X_b = 4.306 (docs/calibration.md): the file's printed 3.95 jams the teeth and takes
+//! minutes a curve.
 
 use strainwave::{Drive, Model, Options};
 

@@ -10,8 +10,9 @@
 //! number is quoted.
 //!
 //! Run: `cargo run --release -p strainwave --example shift_sweep [-- DRIVE.toml]`
-//! (10–20 s; default `examples/drives/paper-1.toml`). The command line's
-//! `strainwave sweep` does the same in parallel and writes a CSV and a plot.
+//! (about 12 s of CPU, 6 s on two idle cores; default `examples/drives/paper-1.toml`).
+//! The command line's `strainwave sweep` does the same in parallel and writes a CSV
+//! and a plot.
 
 use strainwave::{Drive, Model, Options};
 
