@@ -6,7 +6,7 @@
 //! torque of the points, in ascending order, each torque warm-started from the
 //! previous one (the loading path, as in [`crate::study`]; the first starts cold, so a
 //! model value depends on x alone). When no free key enters the force analysis
-//! (measured by [`super::reuse`]), the first evaluation's force analysis serves all
+//! (measured by the `reuse` module), the first evaluation's force analysis serves all
 //! the others, which are the loss formulas alone.
 //!
 //! **Cost.** Each measured value i (torque T_i, quantity q_i, weight w_i) has the
@@ -65,7 +65,7 @@ pub struct Options {
     pub max_evaluations: usize,
     /// δ, the relative step of the difference quotients.
     pub relative_step: f64,
-    /// Solve the force analysis once when no free key enters it ([`super::reuse`]);
+    /// Solve the force analysis once when no free key enters it (the `reuse` module);
     /// `false` solves it at every evaluation (the same values, for checks).
     pub reuse_forces: bool,
 }
