@@ -2,9 +2,207 @@
 //!
 //! One generic x–y line plot covers what the commands draw: ball loads around the
 //! bearing, the deformed flexspline over the cam (with equal axes), pressures and
-//! study curves.
+//! study curves. The layout is checked against the frame without a font at hand, by
+//! an estimate of the text's width ([`text_width_px`]): a title wider than the plot
+//! is wrapped onto more lines, the legend goes where it covers the fewest data, and
+//! an axis whose values are all integers (tooth counts, ball counts, torques in whole
+//! N·m) has ticks at integers only.
 
+use std::ops::Range;
+
+use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
+
+/// The title's font size, in plotters' units (the SVG's `font-size` is this / 1.24).
+pub const TITLE_FONT: f64 = 18.0;
+
+/// The plot's margin around the chart, px.
+const MARGIN: u32 = 12;
+
+/// An estimate of the width, in px, of `text` in a sans-serif font of plotters'
+/// `size`: 0.55 em a character, over the widths DejaVu Sans gives mixed titles and
+/// legends (0.49–0.54 em, measured with rsvg-convert; Arial and Helvetica are
+/// narrower). Plotters' own estimate, 0.7 em a byte, is far off for η, ·, ₀.
+pub fn text_width_px(text: &str, size: f64) -> f64 {
+    text.chars().count() as f64 * 0.55 * size / 1.24
+}
+
+/// `text` broken at spaces into lines of at most `width` px at plotters' font `size`
+/// ([`text_width_px`]); a word wider than a line stays whole on its own line.
+pub fn wrap(text: &str, width: f64, size: f64) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split_whitespace() {
+        match lines.last_mut() {
+            Some(line) if text_width_px(&format!("{line} {word}"), size) <= width => {
+                line.push(' ');
+                line.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    if lines.is_empty() {
+        lines.push(String::new());
+    }
+    lines
+}
+
+/// Whether `x` is an integer (to rounding).
+fn is_integer(x: f64) -> bool {
+    x.is_finite() && (x - x.round()).abs() <= 1e-9 * x.abs().max(1.0)
+}
+
+/// Integer ticks over `range`, at most `max` of them, a step of 1, 2 or 5 × 10^k.
+fn integer_ticks(range: &Range<f64>, max: usize) -> Vec<f64> {
+    let (lo, hi) = (range.start.ceil(), range.end.floor());
+    if !range.start.is_finite() || !range.end.is_finite() || hi < lo || max == 0 {
+        return Vec::new();
+    }
+    let mut step = 1.0;
+    'search: loop {
+        for m in [1.0, 2.0, 5.0] {
+            if ((hi - lo) / (step * m)).floor() + 1.0 <= max as f64 {
+                step *= m;
+                break 'search;
+            }
+        }
+        step *= 10.0;
+    }
+    let first = (lo / step).ceil() * step;
+    (0..)
+        .map(|i| first + i as f64 * step)
+        .take_while(|x| *x <= hi)
+        .collect()
+}
+
+/// An axis of f64 values with plotters' own ticks, or, if `integral`, its integer
+/// ticks only (plotters' where they are integers, else every few integers).
+struct Axis {
+    inner: RangedCoordf64,
+    integral: bool,
+}
+
+impl Axis {
+    fn new(range: Range<f64>, integral: bool) -> Self {
+        Axis {
+            inner: range.into(),
+            integral,
+        }
+    }
+}
+
+impl Ranged for Axis {
+    type FormatOption = NoDefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.inner.map(value, limit)
+    }
+
+    fn key_points<H: KeyPointHint>(&self, hint: H) -> Vec<f64> {
+        let (max, light) = (hint.max_num_points(), hint.weight().allow_light_points());
+        let points = self.inner.key_points(hint);
+        if !self.integral {
+            return points;
+        }
+        let integers: Vec<f64> = points
+            .into_iter()
+            .filter(|x| is_integer(*x))
+            .map(f64::round)
+            .collect();
+        if integers.len() >= 2 || light {
+            integers
+        } else {
+            integer_ticks(&self.inner.range(), max)
+        }
+    }
+
+    fn range(&self) -> Range<f64> {
+        self.inner.range()
+    }
+}
+
+impl ValueFormatter<f64> for Axis {
+    fn format(value: &f64) -> String {
+        RangedCoordf64::format(value)
+    }
+
+    /// Plotters' tick label, or on an integral axis the integer (no "-0").
+    fn format_ext(&self, value: &f64) -> String {
+        if self.integral {
+            format!("{}", value.round() as i64)
+        } else {
+            Self::format(value)
+        }
+    }
+}
+
+/// Where a legend box of `size` (px) goes in a plotting area of `area` (px), among
+/// plotters' corner, side and centre places, so that it covers the fewest of the
+/// `samples` (px, relative to the area): the first of the fewest in the order upper
+/// right, upper left, lower right, lower left, middle right, middle left, upper
+/// middle, lower middle.
+fn legend_place(size: (i32, i32), area: (i32, i32), samples: &[(i32, i32)]) -> SeriesLabelPosition {
+    use SeriesLabelPosition::*;
+    let places = [
+        UpperRight,
+        UpperLeft,
+        LowerRight,
+        LowerLeft,
+        MiddleRight,
+        MiddleLeft,
+        UpperMiddle,
+        LowerMiddle,
+    ];
+    let (w, h) = size;
+    let corner = |p: &SeriesLabelPosition| {
+        let x = match p {
+            UpperLeft | MiddleLeft | LowerLeft => 5,
+            UpperMiddle | MiddleMiddle | LowerMiddle => (area.0 - w) / 2,
+            _ => area.0 - w - 5,
+        };
+        let y = match p {
+            UpperLeft | UpperMiddle | UpperRight => 5,
+            MiddleLeft | MiddleMiddle | MiddleRight => (area.1 - h) / 2,
+            _ => area.1 - h - 5,
+        };
+        (x, y)
+    };
+    // A marker's radius and a line's half width around the box.
+    let pad = 4;
+    let covered = |p: &SeriesLabelPosition| {
+        let (x, y) = corner(p);
+        samples
+            .iter()
+            .filter(|(sx, sy)| {
+                (x - pad..=x + w + pad).contains(sx) && (y - pad..=y + h + pad).contains(sy)
+            })
+            .count()
+    };
+    let mut best = (usize::MAX, MiddleRight);
+    for p in places {
+        let n = covered(&p);
+        if n < best.0 {
+            best = (n, p);
+        }
+    }
+    best.1
+}
+
+/// Points along the polyline through `pixels` about every 2 px (each vertex too).
+fn along(pixels: &[(i32, i32)]) -> Vec<(i32, i32)> {
+    let mut out: Vec<(i32, i32)> = pixels.to_vec();
+    for w in pixels.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (dx, dy) = (f64::from(b.0 - a.0), f64::from(b.1 - a.1));
+        let n = (dx.hypot(dy) / 2.0).ceil().min(2000.0) as i32;
+        for k in 1..n {
+            let t = f64::from(k) / f64::from(n);
+            out.push((a.0 + (t * dx).round() as i32, a.1 + (t * dy).round() as i32));
+        }
+    }
+    out
+}
 
 /// A plotting failure (plotters' drawing errors, as text).
 #[derive(Debug, thiserror::Error)]
@@ -14,6 +212,20 @@ pub struct PlotError {
     pub title: String,
     /// What the drawing backend said.
     pub message: String,
+}
+
+/// `area` less the plot's margin, with `title` centred on top, on as many lines as
+/// its width needs ([`wrap`]); returns the area below the title.
+fn titled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+) -> Result<DrawingArea<DB, plotters::coord::Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut area = area.margin(MARGIN, MARGIN, MARGIN, MARGIN);
+    let width = f64::from(area.dim_in_pixel().0);
+    for line in wrap(title, width, TITLE_FONT) {
+        area = area.titled(&line, ("sans-serif", TITLE_FONT))?;
+    }
+    Ok(area)
 }
 
 /// One named curve.
@@ -135,16 +347,29 @@ impl Plot {
             let half = ((x1 - x0).max(y1 - y0)) / 2.0;
             (x0, x1, y0, y1) = (cx - half, cx + half, cy - half, cy + half);
         }
+        let finite = || {
+            series
+                .iter()
+                .flat_map(|s| s.points.iter())
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+        };
+        let any = finite().next().is_some();
+        let x_integral = any && finite().all(|(x, _)| is_integer(*x));
+        let y_integral = any
+            && finite().all(|(_, y)| is_integer(*y))
+            && self
+                .band
+                .as_ref()
+                .is_none_or(|(_, lo, hi)| is_integer(*lo) && is_integer(*hi));
         let mut out = String::new();
         {
             let root = SVGBackend::with_string(&mut out, self.size).into_drawing_area();
             root.fill(&WHITE).map_err(|e| fail(&e))?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(&self.title, ("sans-serif", 18))
-                .margin(12)
+            let area = titled(&root, &self.title).map_err(|e| fail(&e))?;
+            let mut chart = ChartBuilder::on(&area)
                 .x_label_area_size(40)
                 .y_label_area_size(60)
-                .build_cartesian_2d(x0..x1, y0..y1)
+                .build_cartesian_2d(Axis::new(x0..x1, x_integral), Axis::new(y0..y1, y_integral))
                 .map_err(|e| fail(&e))?;
             chart
                 .configure_mesh()
@@ -152,6 +377,7 @@ impl Plot {
                 .y_desc(&self.y_label)
                 .draw()
                 .map_err(|e| fail(&e))?;
+            let mut labels: Vec<&str> = Vec::new();
             if let Some((label, lo, hi)) = &self.band {
                 let shade = RGBColor(120, 120, 120).mix(0.18);
                 chart
@@ -164,7 +390,10 @@ impl Plot {
                     .legend(move |(x, y)| {
                         Rectangle::new([(x, y - 5), (x + 16, y + 5)], shade.filled())
                     });
+                labels.push(label);
             }
+            let base = chart.plotting_area().get_base_pixel();
+            let mut samples: Vec<(i32, i32)> = Vec::new();
             for (i, s) in series.iter().enumerate() {
                 let color = Palette99::pick(i).to_rgba();
                 let pts: Vec<(f64, f64)> = s
@@ -173,6 +402,14 @@ impl Plot {
                     .copied()
                     .filter(|(x, y)| x.is_finite() && y.is_finite())
                     .collect();
+                let pixels: Vec<(i32, i32)> = pts
+                    .iter()
+                    .map(|p| {
+                        let (x, y) = chart.backend_coord(p);
+                        (x - base.0, y - base.1)
+                    })
+                    .collect();
+                samples.extend(along(&pixels));
                 chart
                     .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
                     .map_err(|e| fail(&e))?
@@ -180,6 +417,7 @@ impl Plot {
                     .legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
                     });
+                labels.push(&s.label);
                 if s.markers {
                     chart
                         .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
@@ -187,8 +425,19 @@ impl Plot {
                 }
             }
             if series.len() > 1 || self.band.is_some() {
+                // The box as plotters sizes it: its default 12-point font, 30 px for
+                // the symbol and a margin of 10 px.
+                let font: TextStyle = ("sans-serif", 12).into_font().into();
+                let mut text = MultiLineText::<(i32, i32), &str>::new((0, 0), &font);
+                for l in labels {
+                    text.push_line(l);
+                }
+                let (w, h) = text.estimate_dimension().map_err(|e| fail(&e))?;
+                let (aw, ah) = chart.plotting_area().dim_in_pixel();
+                let place = legend_place((w + 50, h + 20), (aw as i32, ah as i32), &samples);
                 chart
                     .configure_series_labels()
+                    .position(place)
                     .background_style(WHITE.mix(0.85))
                     .border_style(BLACK)
                     .draw()
@@ -261,9 +510,8 @@ impl Plot {
             let root = SVGBackend::with_string(&mut out, self.size).into_drawing_area();
             root.fill(&WHITE).map_err(|e| fail(&e))?;
             let (main, legend) = root.split_horizontally(self.size.0 - 110);
+            let main = titled(&main, &self.title).map_err(|e| fail(&e))?;
             let mut chart = ChartBuilder::on(&main)
-                .caption(&self.title, ("sans-serif", 18))
-                .margin(12)
                 .x_label_area_size(40)
                 .y_label_area_size(60)
                 .build_cartesian_2d(x0..x1, y0..y1)
@@ -366,6 +614,94 @@ mod tests {
         assert!(s.contains("#660000"), "the largest cell is not dark red");
         assert_eq!(heat_colour(0.0), RGBColor(255, 255, 255));
         assert_eq!(heat_colour(1.0), RGBColor(102, 0, 0));
+    }
+
+    /// The text lines of an SVG (plotters writes each text's content on a line of its
+    /// own) with their font size, for the title's lines.
+    fn texts(svg: &str) -> Vec<(f64, String)> {
+        let lines: Vec<&str> = svg.lines().collect();
+        lines
+            .windows(2)
+            .filter_map(|w| {
+                let size = w[0].split("font-size=\"").nth(1)?.split('"').next()?;
+                Some((size.parse().ok()?, w[1].to_string()))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_long_title_is_wrapped_to_the_frame() {
+        let title = "Figure 2: η_H of drive 1 against load, X_b = 3.99, 3.97, 3.95 (printed) and 4.306 (effective, calibrated)";
+        let s = Plot::new(title, "x", "y")
+            .svg(&[Series::line("a", vec![(0.0, 1.0), (1.0, 2.0)])])
+            .unwrap();
+        let size = TITLE_FONT / 1.24;
+        let lines: Vec<String> = texts(&s)
+            .into_iter()
+            .filter(|(f, _)| (f - size).abs() < 1e-9)
+            .map(|(_, t)| t)
+            .collect();
+        assert_eq!(lines.len(), 2, "{lines:?}");
+        assert_eq!(lines.join(" "), title);
+        for l in &lines {
+            assert!(text_width_px(l, TITLE_FONT) <= 720.0 - 2.0 * 12.0, "{l}");
+        }
+        // The estimate is not below what DejaVu Sans draws (740 px for this title).
+        assert!(text_width_px(title, TITLE_FONT) >= 740.0);
+        // A short title stays on one line.
+        assert_eq!(wrap("Figure 3", 696.0, TITLE_FONT), vec!["Figure 3"]);
+    }
+
+    #[test]
+    fn an_integral_axis_has_integer_ticks_only() {
+        // Tooth counts 196 … 198: plotters alone would tick every 0.2.
+        let s = Plot::new("teeth", "Z_g", "η")
+            .svg(&[Series::marked(
+                "a",
+                vec![(196.0, 0.5), (197.0, 0.55), (198.0, 0.6)],
+            )])
+            .unwrap();
+        for t in ["\n196\n", "\n197\n", "\n198\n"] {
+            assert!(s.contains(t), "{t}");
+        }
+        assert!(!s.contains("196.5") && !s.contains("196.0"), "{s}");
+        // The y axis, not integral, keeps its decimals.
+        assert!(s.contains("\n0.5\n"));
+        // Torques in whole N·m: 200, not 200.0.
+        let t = Plot::new("load", "M_c, N·m", "η")
+            .svg(&[Series::marked("a", vec![(100.0, 0.1), (1600.0, 0.3)])])
+            .unwrap();
+        assert!(t.contains("\n200\n") && !t.contains("200.0"), "{t}");
+        assert_eq!(integer_ticks(&(0.2..0.8), 10), Vec::<f64>::new());
+        assert_eq!(integer_ticks(&(-0.5..2.5), 10), vec![0.0, 1.0, 2.0]);
+        assert_eq!(integer_ticks(&(0.0..100.0), 5), vec![0.0, 50.0, 100.0]);
+    }
+
+    #[test]
+    fn the_legend_goes_where_it_covers_no_curve() {
+        // Two curves along the top: the legend box goes below them.
+        let s = Plot::new("t", "x", "y")
+            .svg(&[
+                Series::line("one", vec![(0.0, 1.0), (10.0, 1.0)]),
+                Series::line("two", vec![(0.0, 0.0), (10.0, 0.9)]),
+            ])
+            .unwrap();
+        assert!(s.contains("one") && s.contains("two"));
+        let area = (600, 400);
+        let top: Vec<(i32, i32)> = along(&[(0, 10), (600, 10)]);
+        assert!(matches!(
+            legend_place((120, 50), area, &top),
+            SeriesLabelPosition::LowerRight
+        ));
+        let rising = along(&[(0, 400), (600, 0)]);
+        assert!(matches!(
+            legend_place((120, 50), area, &rising),
+            SeriesLabelPosition::UpperLeft
+        ));
+        assert!(matches!(
+            legend_place((120, 50), area, &[]),
+            SeriesLabelPosition::UpperRight
+        ));
     }
 
     #[test]
