@@ -1,4 +1,5 @@
-//! Plots for strainwave results, as SVG text (no files: the caller writes them).
+//! Plots for strainwave results, as SVG text, and the tables of the results pages as
+//! HTML or Markdown ([`page`]); no files: the caller writes them.
 //!
 //! One generic x–y line plot covers what the commands draw: ball loads around the
 //! bearing, the deformed flexspline over the cam (with equal axes), pressures and
@@ -7,6 +8,8 @@
 //! is wrapped onto more lines, the legend goes where it covers the fewest data, and
 //! an axis whose values are all integers (tooth counts, ball counts, torques in whole
 //! N·m) has ticks at integers only.
+
+pub mod page;
 
 use std::ops::Range;
 
