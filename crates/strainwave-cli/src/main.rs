@@ -6,6 +6,7 @@ mod output;
 mod commands;
 mod files;
 mod input;
+mod notation;
 mod plots;
 mod studies;
 

@@ -16,6 +16,7 @@ use strainwave::study::{Point, Row, Study, TORQUE_KEY};
 use strainwave_report::{Plot, Series};
 
 use crate::files::{ensure_dir, write_atomic};
+use crate::notation;
 
 /// The exit code of a study that wrote its outputs but has failed points.
 pub const EXIT_POINTS_FAILED: u8 = 3;
@@ -339,8 +340,83 @@ pub fn x_index(study: &Study, x: Option<&str>) -> usize {
         .unwrap_or(0)
 }
 
-/// An SVG plot of `metric` against the x key, one series per combination of the
-/// other varied keys, with an optional shaded band (label, low, high) behind them.
+/// A study's curve: the rows that differ only in the x key (and the keys varied
+/// with it), named in the paper's notation ([`notation::legend`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    /// Legend: the other varied keys' values, or the metric if there are none.
+    pub label: String,
+    /// The x values as written in the study (shown by [`notation::value`]), in grid
+    /// order, and each row's metric (`None`: the point failed).
+    pub points: Vec<(String, Option<f64>)>,
+    /// Each row's re-chosen X_b (studies that hold the interference; NaN if failed).
+    pub shift_circular: Vec<f64>,
+}
+
+/// The curves of `metric` against the x key: one per combination of the varied keys
+/// other than the x key and those varied with it (`Vary::zipped`), in grid order.
+/// The plot and the result tables are drawn from these.
+pub fn curves(study: &Study, rows: &[Row], metric: Metric, x: Option<&str>) -> Vec<Curve> {
+    let xi = x_index(study, x);
+    let keys = study.keys();
+    // The keys of the x key's Vary move with it: they name no curve.
+    let along: Vec<&str> = study
+        .vary
+        .iter()
+        .find(|v| {
+            keys.get(xi)
+                .is_some_and(|k| v.keys.iter().any(|vk| vk == k))
+        })
+        .map(|v| v.keys.iter().map(String::as_str).collect())
+        .unwrap_or_default();
+    let mut out: Vec<(Vec<&str>, Curve)> = Vec::new();
+    for r in rows {
+        let others: Vec<(&str, &str)> = keys
+            .iter()
+            .zip(&r.point.values)
+            .enumerate()
+            .filter(|(i, (k, _))| *i != xi && !along.contains(k))
+            .map(|(_, (k, v))| (*k, v.as_str()))
+            .collect();
+        let id: Vec<&str> = others.iter().map(|(_, v)| *v).collect();
+        let x = r.point.values.get(xi).cloned().unwrap_or_default();
+        let y = r.result.as_ref().ok().map(|e| metric.of(e));
+        match out.iter_mut().find(|(i, _)| *i == id) {
+            Some((_, c)) => {
+                c.points.push((x, y));
+                c.shift_circular.push(r.shift_circular);
+            }
+            None => {
+                let label = if others.is_empty() {
+                    metric.label().to_string()
+                } else {
+                    notation::legend(&others)
+                };
+                out.push((
+                    id,
+                    Curve {
+                        label,
+                        points: vec![(x, y)],
+                        shift_circular: vec![r.shift_circular],
+                    },
+                ));
+            }
+        }
+    }
+    out.into_iter().map(|(_, c)| c).collect()
+}
+
+/// The x axis label of a study's plot ([`notation::axis`]).
+pub fn x_label(study: &Study, x: Option<&str>) -> String {
+    study
+        .keys()
+        .get(x_index(study, x))
+        .map_or("point".to_string(), |k| notation::axis(k))
+}
+
+/// An SVG plot of `metric` against the x key, one series per [`Curve`] (its solved
+/// points with a numeric x), with an optional shaded band (label, low, high) behind
+/// them.
 pub fn plot_svg(
     study: &Study,
     rows: &[Row],
@@ -349,43 +425,18 @@ pub fn plot_svg(
     x: Option<&str>,
     band: Option<(&str, f64, f64)>,
 ) -> miette::Result<String> {
-    let xi = x_index(study, x);
-    let keys = study.keys();
-    let mut series: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
-    for r in rows {
-        let name: Vec<String> = keys
-            .iter()
-            .zip(&r.point.values)
-            .enumerate()
-            .filter(|(i, _)| *i != xi)
-            .map(|(_, (k, x))| format!("{k} = {}", x.trim_matches('"')))
-            .collect();
-        let name = if name.is_empty() {
-            metric.label().to_string()
-        } else {
-            name.join(", ")
-        };
-        let x = r.point.values.get(xi).and_then(|v| v.parse::<f64>().ok());
-        let (Some(x), Some(y)) = (x, r.result.as_ref().ok().map(|e| metric.of(e))) else {
-            continue;
-        };
-        match series.iter_mut().find(|(n, _)| *n == name) {
-            Some((_, pts)) => pts.push((x, y)),
-            None => series.push((name, vec![(x, y)])),
-        }
-    }
-    let xlabel = keys.get(xi).map_or("point".to_string(), |k| {
-        if *k == TORQUE_KEY {
-            "output torque M_c, N·m".to_string()
-        } else {
-            k.to_string()
-        }
-    });
-    let s: Vec<Series> = series
+    let s: Vec<Series> = curves(study, rows, metric, x)
         .into_iter()
-        .map(|(n, p)| Series::marked(n, p))
+        .filter_map(|c| {
+            let pts: Vec<(f64, f64)> = c
+                .points
+                .iter()
+                .filter_map(|(x, y)| Some((x.trim_matches('"').parse::<f64>().ok()?, (*y)?)))
+                .collect();
+            (!pts.is_empty()).then(|| Series::marked(c.label, pts))
+        })
         .collect();
-    let mut plot = Plot::new(title, xlabel, metric.label());
+    let mut plot = Plot::new(title, x_label(study, x), metric.label());
     if let Some((label, lo, hi)) = band {
         plot = plot.band(label, lo, hi);
     }
