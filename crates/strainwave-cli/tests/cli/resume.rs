@@ -25,7 +25,7 @@ impl Rng {
 }
 
 /// Checks that every file under an output folder is whole: each CSV equal to the
-/// uninterrupted run's (`reference`, by name), SVG and HTML complete, each kept curve
+/// uninterrupted run's (`reference`, by name), SVG, HTML and Markdown complete, each kept curve
 /// a TOML file with its rows, nothing else but temporaries. Returns the number of
 /// kept curves.
 fn assert_whole(dir: &std::path::Path, reference: &std::path::Path) -> usize {
@@ -68,6 +68,11 @@ fn assert_whole(dir: &std::path::Path, reference: &std::path::Path) -> usize {
             );
         } else if name.ends_with(".html") {
             assert!(text.trim_end().ends_with("</html>"), "{name} is cut");
+        } else if name.ends_with(".md") {
+            assert!(
+                text.starts_with("strainwave ") && text.trim_end().ends_with('|'),
+                "{name} is cut"
+            );
         } else {
             panic!("unexpected file {name} in the output folder");
         }
