@@ -79,7 +79,7 @@ impl Table {
 
     /// The table as an HTML `<table>`, the text escaped, ending in a newline; the
     /// cells of column `class_of.0` get the class `class_of.1` gives their text.
-    pub fn html(&self, class_of: Option<(usize, &dyn Fn(&str) -> &'static str)>) -> String {
+    pub fn html(&self, class_of: Option<ClassColumn>) -> String {
         let mut out = String::from("<table><tr>");
         for h in self.padded(&self.header) {
             out.push_str(&format!("<th>{}</th>", html_escape(h)));
@@ -105,6 +105,10 @@ impl Table {
         out
     }
 }
+
+/// A column of a table whose cells get an HTML class from their text (e.g. a verdict
+/// column coloured by the verdict).
+pub type ClassColumn<'a> = (usize, &'a dyn Fn(&str) -> &'static str);
 
 /// A page without the markers of its generated part.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
