@@ -163,7 +163,6 @@ pub fn axis(key: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use strainwave::drive::schema;
 
     #[test]
     fn legends_are_in_the_papers_notation() {
@@ -199,7 +198,8 @@ mod tests {
     #[test]
     fn the_symbols_are_the_drive_files() {
         for s in SYMBOLS.iter().filter(|s| s.key != PRESET_KEY) {
-            let doc = schema::find(s.key).unwrap_or_else(|| panic!("{} is no drive key", s.key));
+            let doc = strainwave::Drive::key_doc(s.key)
+                .unwrap_or_else(|| panic!("{} is no drive key", s.key));
             assert!(
                 doc.doc.contains(s.symbol),
                 "{}: {} not in `{}`",
@@ -209,13 +209,12 @@ mod tests {
             );
             assert_eq!(doc.unit, s.unit, "{}", s.key);
         }
-        for p in strainwave::presets::PRESETS {
+        for (name, _) in strainwave::Drive::preset_names() {
             assert!(
                 VALUES
                     .iter()
-                    .any(|(k, v, _)| *k == PRESET_KEY && *v == p.name),
-                "{}",
-                p.name
+                    .any(|(k, v, _)| *k == PRESET_KEY && *v == name),
+                "{name}"
             );
         }
     }

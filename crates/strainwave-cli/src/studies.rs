@@ -11,8 +11,7 @@
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
-use strainwave::study::figures::Metric;
-use strainwave::study::{Point, Row, Study, TORQUE_KEY};
+use strainwave::study::{Metric, Point, Row, Study, TORQUE_KEY};
 use strainwave_report::{Plot, Series};
 
 use crate::files::{ensure_dir, write_atomic};
@@ -467,8 +466,8 @@ pub fn write(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use strainwave::efficiency::{Efficiency, Position};
     use strainwave::study::Vary;
+    use strainwave::{Efficiency, Position};
 
     #[test]
     fn a_kept_curve_reads_back_to_the_same_bytes() {

@@ -79,6 +79,7 @@ pub use analysis::unloaded::Unloaded;
 pub use api::analysis::{Analysis, Ball, BorePressure, Branches, SolverReport, Tooth};
 pub use api::drive::{Drive, Value};
 pub use api::model::{Deflection, LossData, Model, Options};
+pub use drive::schema::KeyDoc;
 pub use drive::DriveSpec;
 pub use efficiency::{Efficiency, Position};
 pub use error::{Error, Result};

@@ -9,10 +9,11 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use strainwave::presets;
-use strainwave::study::conclusions::{self, Conclusion, FigureRows};
-use strainwave::study::figures::{paper_figures, Figure, Resolution};
-use strainwave::study::Row;
+use strainwave::study::{
+    conclusions, paper_figures, Conclusion, Figure, FigureRows, Resolution, Row,
+    EFFECTIVE_SHIFT_WHY,
+};
+use strainwave::Drive;
 
 use strainwave_report::page::{self, html_escape as esc, Table};
 
@@ -398,27 +399,26 @@ fn index_html(r: &Results, res: Resolution) -> miette::Result<String> {
         }
     }
     w(&mut h, "<h2>Drive data</h2>\n<p>Each built-in drive as a complete drive file: every key with its unit and where its value comes from (the paper, a preset choice, a calibration or a documented default).</p>\n");
-    for p in presets::PRESETS {
-        let text = p.complete_toml().map_err(|e| miette::miette!("{e}"))?;
+    for (name, title) in Drive::preset_names() {
+        let text = Drive::preset(name)
+            .and_then(|d| d.commented_toml())
+            .map_err(|e| miette::miette!("{e}"))?;
         let _ = writeln!(
             h,
             "<details><summary>{} — {}</summary><pre>{}</pre></details>",
-            p.name,
-            esc(p.title),
+            name,
+            esc(title),
             esc(&text)
         );
     }
     w(&mut h, "<h2>Calibrations</h2>\n<ul>\n");
-    for (k, what) in strainwave::drive::schema::CALIBRATIONS
-        .iter()
-        .chain(presets::FIT_CALIBRATIONS)
-    {
+    for (k, what) in Drive::calibration_catalogue() {
         let _ = writeln!(h, "<li><code>{k}</code>: {}</li>", esc(what));
     }
     let _ = writeln!(
         h,
         "<li><code>gears.shift_circular</code> of the tested drive 1 (figures 2, 5, 7, 8): {}</li>",
-        esc(strainwave::study::figures::EFFECTIVE_SHIFT_WHY)
+        esc(EFFECTIVE_SHIFT_WHY)
     );
     w(&mut h, "</ul>\n</body></html>\n");
     Ok(h)
@@ -427,7 +427,7 @@ fn index_html(r: &Results, res: Resolution) -> miette::Result<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use strainwave::efficiency::Efficiency;
+    use strainwave::Efficiency;
 
     /// Rows for every point of the quick figures: `fill(figure, point)` gives each one.
     fn synthetic(

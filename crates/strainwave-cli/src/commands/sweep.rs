@@ -3,13 +3,12 @@
 
 use std::path::PathBuf;
 
-use strainwave::study::{Study, Vary};
+use strainwave::study::{Metric, Study, Vary};
 
 use crate::files::ensure_dir;
 use crate::input::{report, DriveArgs};
 use crate::output::provenance_text;
 use crate::studies;
-use strainwave::study::figures::Metric;
 
 /// Arguments of `sweep`.
 #[derive(Debug, clap::Args)]

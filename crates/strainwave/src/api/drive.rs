@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use crate::drive::schema::KeyDoc;
 use crate::drive::{self, overrides, schema, DriveSpec};
 use crate::error::{Error, Result};
 use crate::presets::{self, Preset};
@@ -342,6 +343,12 @@ impl Drive {
             .iter()
             .chain(presets::FIT_CALIBRATIONS)
             .copied()
+    }
+
+    /// The documentation of dotted `key` (its unit and meaning, docs/drive-file.md),
+    /// or `None` for a key the drive file does not have.
+    pub fn key_doc(key: &str) -> Option<&'static KeyDoc> {
+        schema::find(key)
     }
 
     /// The drive as a complete, commented drive file: every key with its unit, its

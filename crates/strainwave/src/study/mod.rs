@@ -14,6 +14,9 @@
 pub mod conclusions;
 pub mod figures;
 
+pub use conclusions::{Conclusion, FigureRows};
+pub use figures::{paper_figures, Figure, Metric, Resolution, EFFECTIVE_SHIFT_WHY};
+
 use crate::analysis::loaded::LoadedModel;
 use crate::analysis::unloaded::Unloaded;
 use crate::drive::{self, DriveSpec};
@@ -24,7 +27,7 @@ use crate::error::{Error, Result};
 pub const TORQUE_KEY: &str = "load.output_torque_nm";
 
 /// A pseudo-key whose values are built-in drive names: the point's base drive.
-pub(crate) const PRESET_KEY: &str = "preset";
+pub const PRESET_KEY: &str = "preset";
 
 /// Varied keys and their values: one key over a list, or several keys varied together
 /// (each value a tuple, one entry per key).
