@@ -16,7 +16,7 @@
 //! (`SW_MATERIAL_HATS=1` lets the bore hats ride on the material, which removes the
 //! bore's Galerkin defect from the rest.)
 
-use strainwave::analysis::loaded::{LoadedModel, LoadedState, LocalBalance};
+use strainwave::analysis::loaded::{LoadedModel, LoadedState, LocalBalance, SolveOptions};
 
 /// The balls' and hats' placement energy at a cage angle, with the state's forces and
 /// ring translation frozen.
@@ -42,7 +42,10 @@ fn main() -> Result<(), strainwave::Error> {
     let d = strainwave::presets::find(preset)?.load(&sets)?.drive;
     let mut model = LoadedModel::new(&d)?;
     if std::env::var_os("SW_MATERIAL_HATS").is_some() {
-        model.material_hats = true;
+        model.set_options(SolveOptions {
+            material_hats: true,
+            ..model.options()
+        });
     }
     // `lattice:N`: the N generator positions of `efficiency::lattice`.
     let angles: Vec<f64> = match which.strip_prefix("lattice:") {
@@ -66,7 +69,7 @@ fn main() -> Result<(), strainwave::Error> {
     let beta = strainwave::kinematics::cage_turn(&d, 1.0, ri, ro);
     println!(
         "{preset} at {torque} N·m {sets:?}, material hats {}, β = {beta:.5}",
-        model.material_hats
+        model.options().material_hats
     );
     println!(
         "ψ, deg   M_d      traction  (analytic/FD)    miss     cage left  defect   rest  (N·m)"

@@ -7,7 +7,7 @@
 //! interference some 800 flank nodes are in contact and a solve takes seconds — those
 //! checks are `#[ignore]`d here and run with `--ignored` (docs/loaded.md).
 
-use strainwave::analysis::loaded::{LoadedModel, LoadedState};
+use strainwave::analysis::loaded::{LoadedModel, LoadedState, SolveOptions};
 use strainwave::analysis::summary::Summary;
 use strainwave::drive::DriveSpec;
 use strainwave::efficiency;
@@ -261,8 +261,12 @@ fn budget_rest(model: &LoadedModel, psi_deg: f64) -> f64 {
 /// the pointwise gap closer.
 #[test]
 fn the_energy_budget_closes() {
-    let mut model = LoadedModel::new(&default_resolution()).unwrap();
-    model.material_hats = true;
+    let model = LoadedModel::new(&default_resolution())
+        .unwrap()
+        .with_options(SolveOptions {
+            material_hats: true,
+            ..Default::default()
+        });
     let material = budget_rest(&model, 1.5);
     let mut uniform = default_resolution();
     uniform.numerics.bore_width_hats = 1;
@@ -280,8 +284,10 @@ fn the_energy_budget_closes() {
 #[ignore]
 fn the_energy_budget_closes_at_the_wedge() {
     let d = presets::find("paper-1").unwrap().load(&[]).unwrap().drive;
-    let mut model = LoadedModel::new(&d).unwrap();
-    model.material_hats = true;
+    let model = LoadedModel::new(&d).unwrap().with_options(SolveOptions {
+        material_hats: true,
+        ..Default::default()
+    });
     for psi in [0.0, 3.0] {
         let rest = budget_rest(&model, psi);
         assert!(rest.abs() < 5e-4, "ψ = {psi}°: {rest:+.2e}");
@@ -362,7 +368,7 @@ fn driving_torque_converges_with_the_face_hats() {
 /// the cam identity is off by 1–2·10⁻⁴ (docs/loaded.md: the hat-mean direction is
 /// exact only for a gradient uniform over the hat). The steps must not cross a change
 /// of contact state: ±5 N·m already does, and ±10⁻⁴ A does with the bore hats riding
-/// on the material (`LoadedModel::material_hats`: the cam identity is then 2.7·10⁻⁴
+/// on the material (`SolveOptions::material_hats`: the cam identity is then 2.7·10⁻⁴
 /// off, and 2·10⁻⁶ at ±10⁻⁵ A), so the steps are ±1 N·m and ±10⁻⁵ A.
 #[test]
 fn stored_energy_is_conjugate_to_the_torque_and_the_cam() {
@@ -414,7 +420,7 @@ fn paper_presets_solve_at_the_nominal_load() {
         let model = LoadedModel::new(&d).unwrap();
         let st = model.solve(0.0, 800.0, None).unwrap();
         assert!(
-            st.rounds <= model.max_rounds / 2,
+            st.rounds <= model.options().max_rounds / 2,
             "{name}: {} rounds",
             st.rounds
         );
@@ -531,8 +537,12 @@ fn restoring_forces_and_active_set_agree() {
 
 #[test]
 fn non_convergence_is_a_typed_error() {
-    let mut model = LoadedModel::new(&drive(&[])).unwrap();
-    model.max_rounds = 1;
+    let model = LoadedModel::new(&drive(&[]))
+        .unwrap()
+        .with_options(SolveOptions {
+            max_rounds: 1,
+            ..Default::default()
+        });
     match model.solve(0.0, 800.0, None) {
         Err(Error::LinearisationNoConvergence {
             rounds,

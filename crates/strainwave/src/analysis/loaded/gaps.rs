@@ -108,7 +108,7 @@ impl LoadedModel {
         pose: &ToothPose,
         flank: Flank,
     ) -> (f64, f64) {
-        let search = setup.contact_gap_search(pose, flank, self.contact_smoothing);
+        let search = setup.contact_gap_search(pose, flank, self.options.contact_smoothing);
         (search.value(), search.radial_clearance())
     }
 
@@ -123,7 +123,7 @@ impl LoadedModel {
     ) -> GapSearch<'a> {
         field.search((tooth, flank, z), || {
             let pose = setup.pose(tooth, z, field).0;
-            setup.contact_gap_search(&pose, flank, self.contact_smoothing)
+            setup.contact_gap_search(&pose, flank, self.options.contact_smoothing)
         })
     }
 
@@ -222,7 +222,7 @@ impl LoadedModel {
                     if !(free(node) || partner.is_some_and(free)) {
                         continue;
                     }
-                    if self.screen_flanks && screen.surely_clear(slot, center, limit) {
+                    if self.options.screen_flanks && screen.surely_clear(slot, center, limit) {
                         continue;
                     }
                     candidates.push((node, slot, partner));
@@ -236,7 +236,7 @@ impl LoadedModel {
             .par_iter()
             .map(|&(node, slot, _)| {
                 let pose = setup.pose(node.tooth, self.face_nodes[node.hat], field).0;
-                if self.screen_flanks && view.clear_of(slot, &pose, limit) {
+                if self.options.screen_flanks && view.clear_of(slot, &pose, limit) {
                     return None;
                 }
                 let gap = self.screened_gap(setup, &pose, node.flank);
@@ -279,7 +279,7 @@ impl LoadedModel {
         // The canonical slots of the unloaded nodes, in the order the nodes reach them.
         let mut slots: Vec<(usize, ToothNode)> = Vec::new();
         let mut slot_of: HashMap<usize, usize> = HashMap::default();
-        if self.screen_nodes {
+        if self.options.screen_nodes {
             for (a, &node) in nodes.iter().enumerate() {
                 if !loaded(a) {
                     let canon = self.canonical(field, node);
@@ -297,7 +297,9 @@ impl LoadedModel {
                 nodes
                     .par_iter()
                     .enumerate()
-                    .map(|(a, &node)| (loaded(a) || !self.screen_nodes).then(|| exact(node)))
+                    .map(|(a, &node)| {
+                        (loaded(a) || !self.options.screen_nodes).then(|| exact(node))
+                    })
                     .collect()
             },
             || {

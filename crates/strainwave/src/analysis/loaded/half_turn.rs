@@ -55,9 +55,9 @@ impl LoadedModel {
     }
 
     /// The model of every harmonic: this one, or for a model of the even harmonics its
-    /// twin, built at the first call with this model's settings (the screens, the
-    /// halving, the rounds, the cam amplitude, the layer and the torsion as they are
-    /// then).
+    /// twin, built at the first call with this model's settings (its
+    /// [`SolveOptions`](super::SolveOptions), the halving, the cam amplitude, the layer
+    /// and the torsion as they are then; new options build it again).
     pub fn full(&self) -> Result<&LoadedModel> {
         if self.parity() == Parity::All {
             return Ok(self);
@@ -74,12 +74,7 @@ impl LoadedModel {
         m.cam_amplitude = self.cam_amplitude;
         m.torsion = self.torsion;
         m.layer = self.layer;
-        m.material_hats = self.material_hats;
-        m.screen_flanks = self.screen_flanks;
-        m.screen_nodes = self.screen_nodes;
-        m.far_nodes_wait = self.far_nodes_wait;
-        m.max_rounds = self.max_rounds;
-        m.contact_smoothing = self.contact_smoothing;
+        m.options = self.options;
         m.generator.half_turn = self.generator.half_turn;
         m.generator.options = self.generator.options;
         Ok(self.full.0.get_or_init(|| Box::new(m)))

@@ -98,6 +98,7 @@ use gaps::{hat_quadrature, ExactCheck};
 use influence::ToothInfluence;
 use linear::direction_change;
 pub(crate) use linear::Linear;
+pub use options::SolveOptions;
 use screen::{FlankScreen, NodeScreen};
 pub use state::{Branches, LoadedState, LocalBalance};
 
@@ -106,7 +107,7 @@ const CANDIDATE_GAP: f64 = 0.02e-3;
 /// Unloaded nodes whose gap exceeds this keep their gradients between rounds (m).
 const FAR_GAP: f64 = 10e-6;
 /// Unloaded nodes whose gap exceeds this wait outside a round's contact problem once
-/// teeth carry the torque ([`LoadedModel::far_nodes_wait`]), m. Half of [`FAR_GAP`]:
+/// teeth carry the torque ([`SolveOptions::far_nodes_wait`]), m. Half of [`FAR_GAP`]:
 /// on paper-2's wedge efficiency at the study resolution the nodes inside were 440 of
 /// 593 at 10 µm and ≈ 340 at 5 µm, for 7–10 % less CPU again (paired runs; 2 µm saved
 /// no more), the same states to 4·10⁻⁵ at a position.
@@ -164,24 +165,6 @@ pub struct LoadedModel {
     pub layer: f64,
     /// Inner and outer race radii, m.
     races: (f64, f64),
-    /// Whether the bore hats ride on the flexspline's material (see
-    /// [`Self::hat_offset`]) instead of staying on the wave (the default). On the
-    /// material the energy budget closes exactly, but the hats' phase is a third
-    /// period that the lattice of generator positions does not average out
-    /// (docs/loaded.md, "The energy budget"); for energy checks.
-    pub material_hats: bool,
-    /// Whether the search for flanks entering contact skips the flanks that cannot
-    /// have closed since they were last searched (`FlankScreen`); off only to check
-    /// that the skipping changes nothing.
-    pub screen_flanks: bool,
-    /// Whether the exact gap check skips the unloaded nodes that cannot have closed
-    /// to within `FAR_GAP` since it last searched them (`NodeScreen`; their
-    /// linear gap stands in); off only to check what the skipping changes.
-    pub screen_nodes: bool,
-    /// Whether, once teeth carry the torque, the unloaded nodes farther off than
-    /// `WAIT_GAP` wait outside a round's contact problem (they join when the exact
-    /// check finds them closer); off only to check that the waiting changes nothing.
-    pub far_nodes_wait: bool,
     /// [`hat_trig`] of the hats on the wave (offset 0), built once.
     wave_hat_trig: Vec<Vec<(f64, f64)>>,
     /// The flank search's sample radii and angles, built once ([`FlankSamples`]).
@@ -194,13 +177,8 @@ pub struct LoadedModel {
     /// For a model of the even harmonics, the one of every harmonic that answers the
     /// states without the half turn, built at first need ([`Self::full`]).
     full: half_turn::FullModel,
-    /// Most linearisation rounds before [`Error::LinearisationNoConvergence`] (default
-    /// 100; a solve takes 5–25, a few at the papers' interference up to ≈ 60, where the
-    /// force directions settle slowly).
-    pub max_rounds: usize,
-    /// Rounding width of the contact gap's max/min switches, m
-    /// ([`crate::mesh::gap::CONTACT_SMOOTHING`] by default).
-    pub contact_smoothing: f64,
+    /// How the model solves (the switches that the checks turn).
+    options: SolveOptions,
 }
 
 /// One tooth node.
@@ -376,12 +354,7 @@ impl LoadedModel {
             torsion,
             layer: drive.mesh.tooth_pair_stiffness_n_per_mm_um * 1e9,
             races: (outer - generator.ball_diameter, outer),
-            max_rounds: 100,
-            contact_smoothing: crate::mesh::gap::CONTACT_SMOOTHING,
-            material_hats: false,
-            screen_flanks: true,
-            screen_nodes: true,
-            far_nodes_wait: true,
+            options: SolveOptions::default(),
             wave_hat_trig: hat_trig(&generator, 0.0),
             flank_samples: FlankSamples::new(
                 &geometry,
@@ -393,6 +366,27 @@ impl LoadedModel {
             geometry,
             generator,
         }))
+    }
+
+    /// How the model solves.
+    pub fn options(&self) -> SolveOptions {
+        self.options
+    }
+
+    /// The model solving with `options` (builder style: `LoadedModel::new(&drive)?
+    /// .with_options(SolveOptions { screen_nodes: false, ..Default::default() })`).
+    pub fn with_options(mut self, options: SolveOptions) -> Self {
+        self.set_options(options);
+        self
+    }
+
+    /// Solves with `options` from now on. A model of every harmonic built for this one
+    /// ([`Self::full`]) is dropped, to be built again with them at the next need.
+    pub fn set_options(&mut self, options: SolveOptions) {
+        if options != self.options {
+            self.options = options;
+            self.full = Default::default();
+        }
     }
 
     /// The lengths that make a node's direction components comparable in
@@ -408,7 +402,7 @@ impl LoadedModel {
     /// half a spacing of the major axis (the pattern is the same; warm starts move
     /// their hat forces onto the new hats).
     pub fn hat_offset(&self, psi: f64) -> f64 {
-        if self.material_hats {
+        if self.options.material_hats {
             let spacing = TAU / self.generator.hats as f64;
             let turn = kinematics::flexspline_turn(&self.drive, psi) - psi;
             turn - spacing * (turn / spacing).round()
@@ -644,6 +638,7 @@ mod gaps;
 mod half_turn;
 mod influence;
 mod linear;
+mod options;
 mod reuse;
 mod screen;
 mod solve;

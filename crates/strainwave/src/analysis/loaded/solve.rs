@@ -144,7 +144,11 @@ impl LoadedModel {
             _ => None,
         }
         .unwrap_or_else(|| {
-            FlankScreen::new(&self.geometry, &self.face_nodes, self.contact_smoothing)
+            FlankScreen::new(
+                &self.geometry,
+                &self.face_nodes,
+                self.options.contact_smoothing,
+            )
         });
         let mut node_screen = NodeScreen::new(&self.geometry);
         // Per node, the linear gap that stands in for the exact one where the last
@@ -154,7 +158,7 @@ impl LoadedModel {
         let mut contact_set_iterations = 0;
         let mut halved_rounds = 0;
         let mut waited = 0;
-        for round in 1..=self.max_rounds {
+        for round in 1..=self.options.max_rounds {
             let (field, rim) = match carried.take() {
                 Some(c) => c,
                 None => {
@@ -255,7 +259,7 @@ impl LoadedModel {
             // nodes inside.) From a reference without tooth forces (a cold
             // start) every candidate is inside: the windup is free there, and some
             // tooth must take the torque.
-            let waiting = self.far_nodes_wait && forces[nb + nh..].iter().any(|&f| f > 0.0);
+            let waiting = self.options.far_nodes_wait && forces[nb + nh..].iter().any(|&f| f > 0.0);
             let inside: Vec<usize> = (0..nt)
                 .filter(|&i| !waiting || forces[nb + nh + i] > 0.0 || lin[i].gap <= WAIT_GAP)
                 .collect();
@@ -473,7 +477,7 @@ impl LoadedModel {
             join_unloaded(&mut previous, nb + nh + nt, joined);
         }
         Err(Error::LinearisationNoConvergence {
-            rounds: self.max_rounds,
+            rounds: self.options.max_rounds,
             psi_deg: psi.to_degrees(),
             torque_nm: torque,
             gap_error_um: last_error * 1e6,

@@ -71,7 +71,7 @@ pub struct LoadedState {
     /// share is −Y R_i/(R_i + R_o) (docs/loaded.md, "The energy budget").
     pub traction_torque: f64,
     /// The contact solution of the last linearisation, for all nodes: those that
-    /// waited outside the problem ([`LoadedModel::far_nodes_wait`](super::LoadedModel::far_nodes_wait)) with no force and
+    /// waited outside the problem ([`SolveOptions::far_nodes_wait`](super::SolveOptions::far_nodes_wait)) with no force and
     /// their reference gap.
     pub solution: Solution,
     /// Linearisation of each node (force directions), for warm starts.
@@ -88,10 +88,10 @@ pub struct LoadedState {
     /// nodes ([`crate::analysis::half_turn`]).
     pub halved_rounds: usize,
     /// Exact gap checks of far, unloaded nodes that the node screen spared over the
-    /// rounds ([`LoadedModel::screen_nodes`](super::LoadedModel::screen_nodes)).
+    /// rounds ([`SolveOptions::screen_nodes`](super::SolveOptions::screen_nodes)).
     pub screened_checks: usize,
     /// Node-rounds that far, unloaded nodes waited outside the contact problem
-    /// ([`LoadedModel::far_nodes_wait`](super::LoadedModel::far_nodes_wait)).
+    /// ([`SolveOptions::far_nodes_wait`](super::SolveOptions::far_nodes_wait)).
     pub waited: usize,
     /// Largest difference between exact and linearised gaps of loaded nodes, m.
     pub linearisation_error: f64,
@@ -123,7 +123,7 @@ impl LoadedState {
     }
 
     /// Angle of bore hat 0 from the major axis in this state, rad (0 unless the hats
-    /// ride on the material, [`LoadedModel::material_hats`](super::LoadedModel::material_hats)).
+    /// ride on the material, [`SolveOptions::material_hats`](super::SolveOptions::material_hats)).
     pub fn hat_offset(&self) -> f64 {
         self.hat_angles.first().copied().unwrap_or(0.0)
     }

@@ -19,7 +19,10 @@ fn the_flank_screen_changes_nothing() {
             [a, b, c].map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.rounds))
         };
         let screened = run(&model);
-        model.screen_flanks = false;
+        model.set_options(SolveOptions {
+            screen_flanks: false,
+            ..model.options()
+        });
         assert_eq!(screened, run(&model), "{shift}");
     }
 }
@@ -51,7 +54,11 @@ fn the_flank_screens_drift_bounds_the_teeths_movement() {
             (Cached::new(f), rim)
         })
         .collect();
-    let mut screen = FlankScreen::new(&model.geometry, &model.face_nodes, model.contact_smoothing);
+    let mut screen = FlankScreen::new(
+        &model.geometry,
+        &model.face_nodes,
+        model.options().contact_smoothing,
+    );
     let z = model.geometry.flexspline.z as usize;
     let nz = model.face_nodes.len();
     let slot = |k: usize, f: usize, m: usize| (k * 2 + f) * nz + m;
@@ -129,7 +136,10 @@ fn the_node_screen_keeps_the_states() {
     for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
         let mut model = paper_1_with(&[shift, "numerics.harmonics=32", "numerics.bore_hats=32"]);
         let screened = cold_then_step(&model);
-        model.screen_nodes = false;
+        model.set_options(SolveOptions {
+            screen_nodes: false,
+            ..model.options()
+        });
         let searched = cold_then_step(&model);
         // A tenth of the force that the linearisation tolerance resolves at the softest
         // node (LINEAR_TOL of gap: 0.03 N here).
@@ -230,7 +240,10 @@ fn far_nodes_waiting_outside_keep_the_states() {
     for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
         let mut model = paper_1_with(&[shift, "numerics.harmonics=32", "numerics.bore_hats=32"]);
         let waiting = cold_then_step(&model);
-        model.far_nodes_wait = false;
+        model.set_options(SolveOptions {
+            far_nodes_wait: false,
+            ..model.options()
+        });
         let inside = cold_then_step(&model);
         let resolved = resolved_force(&model);
         let waited: usize = waiting.iter().map(|s| s.waited).sum();
@@ -258,7 +271,10 @@ fn a_cold_start_with_every_tooth_clear_solves() {
         "numerics.face_hats=4",
     ]);
     let waiting = model.solve(0.0, 800.0, None).unwrap();
-    model.far_nodes_wait = false;
+    model.set_options(SolveOptions {
+        far_nodes_wait: false,
+        ..model.options()
+    });
     let inside = model.solve(0.0, 800.0, None).unwrap();
     assert_same_state(&waiting, &inside, resolved_force(&model), 2e-5, "clear");
 }
