@@ -32,9 +32,9 @@ fn main() -> Result<(), strainwave::Error> {
             "{psi:6.3}  {:9.4}  {balance:12.4}  {:+.2} %  {} ({}, {})",
             mid.driving_torque,
             100.0 * (mid.driving_torque / balance - 1.0),
-            mid.rounds,
-            lb.before.rounds,
-            lb.after.rounds
+            mid.stats.rounds,
+            lb.before.stats.rounds,
+            lb.after.stats.rounds
         );
     }
     Ok(())

@@ -30,7 +30,7 @@ fn complementary(model: &LoadedModel, st: &LoadedState, cage: f64) -> f64 {
         .chain(&st.hat_forces)
         .copied()
         .collect();
-    p.placement_energy(&f, &st.solution.free[..2])
+    p.placement_energy(&f, &st.ring_translation)
 }
 
 fn main() -> Result<(), strainwave::Error> {

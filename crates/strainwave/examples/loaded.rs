@@ -24,9 +24,9 @@ fn main() -> Result<(), strainwave::Error> {
         "model {:?}, solve {:?}; {} rounds, linearisation error {:.2e} m, {} contact iterations",
         t1 - t0,
         t2 - t1,
-        st.rounds,
-        st.linearisation_error,
-        st.solution.iterations
+        st.stats.rounds,
+        st.stats.linearisation_error,
+        st.stats.last_contact.iterations
     );
     println!(
         "M_c = {torque} N·m: M_d = {:.4} N·m, M_c/|U| = {:.4} N·m (error {:+.2} %)",

@@ -33,7 +33,7 @@ fn main() -> Result<(), strainwave::Error> {
             psi.to_degrees(),
             st.driving_torque,
             st.windup.to_degrees(),
-            st.rounds
+            st.stats.rounds
         );
         sum += st.driving_torque;
         prev = Some(st);

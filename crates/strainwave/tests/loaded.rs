@@ -310,7 +310,7 @@ fn traction_torque_is_the_slope_of_the_balls_placement_energy() {
         .chain(&st.hat_forces)
         .copied()
         .collect();
-    let t = [st.solution.free[0], st.solution.free[1]];
+    let t = st.ring_translation;
     let energy = |cage: f64| {
         g.problem_with_hats(model.cam_amplitude, cage, offset)
             .placement_energy(&forces, &t)
@@ -420,9 +420,9 @@ fn paper_presets_solve_at_the_nominal_load() {
         let model = LoadedModel::new(&d).unwrap();
         let st = model.solve(0.0, 800.0, None).unwrap();
         assert!(
-            st.rounds <= model.options().max_rounds / 2,
+            st.stats.rounds <= model.options().max_rounds / 2,
             "{name}: {} rounds",
-            st.rounds
+            st.stats.rounds
         );
     }
 }
@@ -644,13 +644,13 @@ fn a_solved_state_is_a_fixed_point() {
         "M_d {:.5} from cold, {:.5} restarted ({} and {} rounds)",
         cold.driving_torque,
         again.driving_torque,
-        cold.rounds,
-        again.rounds
+        cold.stats.rounds,
+        again.stats.rounds
     );
     assert!(
-        again.rounds <= 2,
+        again.stats.rounds <= 2,
         "{} rounds from a solved state",
-        again.rounds
+        again.stats.rounds
     );
 }
 
@@ -664,7 +664,7 @@ fn a_creeping_node_converges_on_the_shell_of_revolution() {
     d.flexspline.model = strainwave::drive::FlexsplineModel::Revolution;
     let model = LoadedModel::new(&d).unwrap();
     let st = model.solve(1.51f64.to_radians(), 800.0, None).unwrap();
-    assert!(st.rounds < 40, "{} rounds", st.rounds);
+    assert!(st.stats.rounds < 40, "{} rounds", st.stats.rounds);
 }
 
 /// A bistable contact is found and told apart: paper-1 at X_b = 4.34, ψ = 1.5°, with

@@ -68,7 +68,7 @@ impl Summary {
             if f <= 0.0 {
                 continue;
             }
-            let lin = &state.linear[i];
+            let lin = &state.warm.linear[i];
             tooth_torque += f * lin.windup;
             // (F_r, F_t) = f ∂g/∂(w, v) at the tooth's angle.
             let (s, c) = lin.angle.sin_cos();

@@ -121,7 +121,7 @@ impl Analysis {
     /// The analysis of a solved state.
     pub(crate) fn new(model: &LoadedModel, st: LoadedState) -> Analysis {
         let sm = Summary::new(model, &st);
-        let sol = &st.solution;
+        let contact = &st.stats.last_contact;
         Analysis {
             torque_nm: st.torque,
             angle_rad: st.psi,
@@ -171,15 +171,15 @@ impl Analysis {
             strain_energy_j: st.energy,
             potential_j: st.potential(),
             solver: SolverReport {
-                method: sol.method.name().to_string(),
-                iterations: sol.iterations,
-                newton_iterations: sol.newton_iterations,
-                residual: sol.residual,
-                linearisation_rounds: st.rounds,
-                contact_set_iterations: st.contact_set_iterations,
-                halved_rounds: st.halved_rounds,
+                method: contact.method.name().to_string(),
+                iterations: contact.iterations,
+                newton_iterations: contact.newton_iterations,
+                residual: contact.residual,
+                linearisation_rounds: st.stats.rounds,
+                contact_set_iterations: st.stats.contact_set_iterations,
+                halved_rounds: st.stats.halved_rounds,
                 harmonics_resolved: model.parity().name().to_string(),
-                linearisation_error_m: st.linearisation_error,
+                linearisation_error_m: st.stats.linearisation_error,
             },
             state: Some(Arc::new(st)),
         }

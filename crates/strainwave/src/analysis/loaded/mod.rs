@@ -100,7 +100,8 @@ use linear::direction_change;
 pub(crate) use linear::Linear;
 pub use options::SolveOptions;
 use screen::{FlankScreen, NodeScreen};
-pub use state::{Branches, LoadedState, LocalBalance};
+pub use state::{Branches, ContactStats, LoadedState, LocalBalance, SolveStats};
+use state::WarmStart;
 
 /// Flanks whose reference gap is below this join the problem at once (m).
 const CANDIDATE_GAP: f64 = 0.02e-3;
@@ -620,7 +621,7 @@ impl LoadedModel {
 
     /// The displacement field and the rim windup of a solved state.
     fn state_field<'a>(&'a self, state: &LoadedState) -> Result<(LoadedField<'a>, f64)> {
-        let lin: Vec<Option<Linear>> = state.linear.iter().map(|l| Some(*l)).collect();
+        let lin: Vec<Option<Linear>> = state.warm.linear.iter().map(|l| Some(*l)).collect();
         self.field(
             (&state.hat_forces, state.hat_offset()),
             &lin,

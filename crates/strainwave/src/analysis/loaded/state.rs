@@ -2,7 +2,7 @@
 //! a bistable angle, and a state with its neighbours for the local energy balance.
 
 use super::{Linear, ToothNode};
-use crate::analysis::complementarity::Solution;
+use crate::analysis::complementarity::{Method, Solution};
 
 /// A solve at one angle from two starts ([`LoadedModel::branches`](super::LoadedModel::branches)).
 #[derive(Debug, Clone)]
@@ -70,15 +70,21 @@ pub struct LoadedState {
     /// traction at both races, equal at each (the ball's moment balance); the cam's
     /// share is −Y R_i/(R_i + R_o) (docs/loaded.md, "The energy budget").
     pub traction_torque: f64,
-    /// The contact solution of the last linearisation, for all nodes: those that
-    /// waited outside the problem ([`SolveOptions::far_nodes_wait`](super::SolveOptions::far_nodes_wait)) with no force and
-    /// their reference gap.
-    pub solution: Solution,
-    /// Linearisation of each node (force directions), for warm starts.
-    pub(crate) linear: Vec<Linear>,
-    /// The flank screen after the last check, for a warm solve at the same generator
-    /// and cage angles ([`FlankScreen`](super::screen::FlankScreen)).
-    pub(super) flank_screen: Option<std::sync::Arc<super::screen::FlankScreen>>,
+    /// The outer ring's translation (x, y), m.
+    pub ring_translation: [f64; 2],
+    /// Strain energy stored in the bodies and contacts, J: ½ fᵀ C f plus the Hertz
+    /// (2/5 P δ) and tooth-layer (½ f²/k) energies of the loaded nodes.
+    pub energy: f64,
+    /// What the solve took ([`SolveStats`]).
+    pub stats: SolveStats,
+    /// What a solve started from this state takes over.
+    pub(crate) warm: WarmStart,
+}
+
+/// What a loaded solve took: its rounds and the work in them (docs/loaded.md, "What is
+/// solved"; `analyze` reports them).
+#[derive(Debug, Clone, Default)]
+pub struct SolveStats {
     /// Linearisation rounds.
     pub rounds: usize,
     /// Outer (contact-set) iterations of the rounds' complementarity solves, in all
@@ -95,9 +101,49 @@ pub struct LoadedState {
     pub waited: usize,
     /// Largest difference between exact and linearised gaps of loaded nodes, m.
     pub linearisation_error: f64,
-    /// Strain energy stored in the bodies and contacts, J: ½ fᵀ C f plus the Hertz
-    /// (2/5 P δ) and tooth-layer (½ f²/k) energies of the loaded nodes.
-    pub energy: f64,
+    /// The last round's complementarity solve.
+    pub last_contact: ContactStats,
+}
+
+/// How one complementarity solve went.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ContactStats {
+    /// The method used.
+    pub method: Method,
+    /// Outer iterations used.
+    pub iterations: usize,
+    /// Inner Newton iterations used in all.
+    pub newton_iterations: usize,
+    /// Final complementarity residual, relative to the gap scale.
+    pub residual: f64,
+}
+
+impl ContactStats {
+    /// The statistics of a solution.
+    pub(super) fn of(s: &Solution) -> Self {
+        ContactStats {
+            method: s.method,
+            iterations: s.iterations,
+            newton_iterations: s.newton_iterations,
+            residual: s.residual,
+        }
+    }
+}
+
+/// What a solve started from a state takes over from it: the contact solution, the
+/// force directions and the flank screen (docs/loaded.md, "Which nodes").
+#[derive(Debug, Clone)]
+pub(crate) struct WarmStart {
+    /// The contact solution of the last linearisation, for all nodes: those that
+    /// waited outside the problem
+    /// ([`SolveOptions::far_nodes_wait`](super::SolveOptions::far_nodes_wait)) with no
+    /// force and their reference gap.
+    pub(super) solution: Solution,
+    /// Linearisation of each node (force directions).
+    pub(crate) linear: Vec<Linear>,
+    /// The flank screen after the last check, for a warm solve at the same generator
+    /// and cage angles ([`FlankScreen`](super::screen::FlankScreen)).
+    pub(super) flank_screen: Option<std::sync::Arc<super::screen::FlankScreen>>,
 }
 
 /// A solve and its two neighbours in the generator angle, with the cam torque that the

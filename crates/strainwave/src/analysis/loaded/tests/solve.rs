@@ -16,7 +16,7 @@ fn the_flank_screen_changes_nothing() {
         let run = |model: &LoadedModel| {
             let [a, b] = cold_then_step(model);
             let c = model.solve(b.psi, 1000.0, Some(&b)).unwrap();
-            [a, b, c].map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.rounds))
+            [a, b, c].map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.stats.rounds))
         };
         let screened = run(&model);
         model.set_options(SolveOptions {
@@ -144,12 +144,12 @@ fn the_node_screen_keeps_the_states() {
         // A tenth of the force that the linearisation tolerance resolves at the softest
         // node (LINEAR_TOL of gap: 0.03 N here).
         let resolved = 0.1 * resolved_force(&model);
-        let spared: usize = screened.iter().map(|s| s.screened_checks).sum();
+        let spared: usize = screened.iter().map(|s| s.stats.screened_checks).sum();
         assert!(spared > 100, "{shift}: only {spared} checks spared");
-        assert!(searched.iter().all(|s| s.screened_checks == 0));
+        assert!(searched.iter().all(|s| s.stats.screened_checks == 0));
         for (s, t) in screened.iter().zip(&searched) {
             assert_eq!(s.nodes, t.nodes, "{shift}");
-            assert_eq!(s.rounds, t.rounds, "{shift}");
+            assert_eq!(s.stats.rounds, t.stats.rounds, "{shift}");
             assert_same_state(s, t, resolved, 1e-6, shift);
         }
     }
@@ -174,7 +174,7 @@ fn a_solve_is_the_same_bits_on_one_thread_and_on_three() {
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         for (s, t) in one.iter().zip(&three) {
             assert_eq!(s.nodes, t.nodes, "{shift}");
-            assert_eq!(s.rounds, t.rounds, "{shift}");
+            assert_eq!(s.stats.rounds, t.stats.rounds, "{shift}");
             assert_eq!(bits(&s.node_forces), bits(&t.node_forces), "{shift}");
             assert_eq!(bits(&s.ball_loads), bits(&t.ball_loads), "{shift}");
             assert_eq!(bits(&s.hat_forces), bits(&t.hat_forces), "{shift}");
@@ -246,9 +246,9 @@ fn far_nodes_waiting_outside_keep_the_states() {
         });
         let inside = cold_then_step(&model);
         let resolved = resolved_force(&model);
-        let waited: usize = waiting.iter().map(|s| s.waited).sum();
+        let waited: usize = waiting.iter().map(|s| s.stats.waited).sum();
         assert!(waited > 100, "{shift}: only {waited} node-rounds waited");
-        assert!(inside.iter().all(|s| s.waited == 0));
+        assert!(inside.iter().all(|s| s.stats.waited == 0));
         for (s, t) in waiting.iter().zip(&inside) {
             assert_same_state(s, t, resolved, 2e-5, shift);
         }
@@ -461,10 +461,10 @@ fn a_load_step_keeps_the_active_set_across_rounds() {
     let before = model.solve(0.0, 720.0, None).unwrap();
     let step = model.solve(0.0, 800.0, Some(&before)).unwrap();
     assert!(
-        step.contact_set_iterations <= 3 * step.rounds,
+        step.stats.contact_set_iterations <= 3 * step.stats.rounds,
         "{} active-set iterations in {} rounds",
-        step.contact_set_iterations,
-        step.rounds
+        step.stats.contact_set_iterations,
+        step.stats.rounds
     );
 }
 
@@ -526,9 +526,9 @@ fn the_half_turn_keeps_the_states() {
         model.generator.half_turn = false;
         let full = cold_then_step(&model);
         for (h, f) in halved.iter().zip(&full) {
-            assert_eq!(h.halved_rounds, h.rounds, "{shift}: every round halved");
-            assert_eq!(f.halved_rounds, 0, "{shift}: none halved when off");
-            assert_eq!(h.rounds, f.rounds, "{shift}");
+            assert_eq!(h.stats.halved_rounds, h.stats.rounds, "{shift}: every round halved");
+            assert_eq!(f.stats.halved_rounds, 0, "{shift}: none halved when off");
+            assert_eq!(h.stats.rounds, f.stats.rounds, "{shift}");
             let sorted = |st: &LoadedState| {
                 let mut nodes = st.nodes.clone();
                 nodes.sort_by_key(|n| (n.tooth, n.flank != Flank::BOTH[0], n.hat));
@@ -564,7 +564,7 @@ fn a_drive_without_the_half_turn_is_solved_in_full() {
         // its sizing could not be halved on the even harmonics.
         assert_eq!(model.parity(), Parity::All, "{odd}");
         let st = model.solve(0.0, 800.0, None).unwrap();
-        assert_eq!(st.halved_rounds, 0, "{odd}");
+        assert_eq!(st.stats.halved_rounds, 0, "{odd}");
         assert!(st.node_forces.iter().any(|&f| f > 0.0), "{odd}");
     }
 }
@@ -586,8 +586,8 @@ fn the_even_harmonics_answer_as_all_of_them() {
         let rel = (even.cam_amplitude - all.cam_amplitude).abs() / all.cam_amplitude;
         assert!(rel < 1e-12, "{shift}: cam amplitude {rel:e} apart");
         for (e, a) in cold_then_step(&even).iter().zip(&cold_then_step(&all)) {
-            assert_eq!(e.halved_rounds, e.rounds, "{shift}");
-            assert_eq!(e.rounds, a.rounds, "{shift}");
+            assert_eq!(e.stats.halved_rounds, e.stats.rounds, "{shift}");
+            assert_eq!(e.stats.rounds, a.stats.rounds, "{shift}");
             let mut nodes = [e.nodes.clone(), a.nodes.clone()];
             for n in &mut nodes {
                 n.sort_by_key(|n| (n.tooth, n.flank != Flank::BOTH[0], n.hat));
@@ -661,9 +661,9 @@ fn the_reduced_compliance_is_the_full_one_reduced() {
     let base = g.problem_with_hats(model.cam_amplitude, st.cage_angle, offset);
     let trig = model.hat_trig_at(offset);
     let partners = model.problem_partners(&st.nodes).expect("paired nodes");
-    assert!(model.paired_linearisations(&partners, &st.linear));
+    assert!(model.paired_linearisations(&partners, &st.warm.linear));
     let pad = &mut CompliancePad::default();
-    let full = model.contact_compliance(&base.compliance, &st.nodes, &st.linear, &trig, None, pad);
+    let full = model.contact_compliance(&base.compliance, &st.nodes, &st.warm.linear, &trig, None, pad);
     let head = g.balls + g.hat_nodes();
     let teeth: Vec<usize> = (0..st.nodes.len())
         .filter(|&a| head + a < partners[head + a])
@@ -671,7 +671,7 @@ fn the_reduced_compliance_is_the_full_one_reduced() {
     let direct = model.reduced_compliance(
         &model.canonical_base(&base.compliance),
         &teeth.iter().map(|&a| st.nodes[a]).collect::<Vec<_>>(),
-        &teeth.iter().map(|&a| st.linear[a]).collect::<Vec<_>>(),
+        &teeth.iter().map(|&a| st.warm.linear[a]).collect::<Vec<_>>(),
         &trig,
         None,
         pad,
