@@ -10,8 +10,10 @@ use std::f64::consts::{PI, TAU};
 
 use rayon::prelude::*;
 
-use crate::drive::{Cam, CamShape};
+use crate::drive::{Cam, CamShape, DriveSpec};
 use crate::error::{Error, Result};
+use crate::geometry::check::{circular_tip_key, mm};
+use crate::geometry::DriveGeometry;
 use crate::ring;
 
 /// A normalised cam profile f(φ), max f = 1, as Fourier coefficients.
@@ -202,6 +204,71 @@ impl CamProfile {
         } else {
             best
         }
+    }
+}
+
+/// The checks of a drive that need its cam profile (docs/model.md §2 "Bad input", "Cam").
+impl CamProfile {
+    /// [`CamProfile::new`] of a drive whose geometry is valid
+    /// ([`DriveGeometry::checked`]), refused where the wave cannot work: terms given for
+    /// a shape the cam does not have are checked all the same, so that a drive never
+    /// carries a NaN (they serve when cam.shape is changed); the flexspline's tips must
+    /// clear the circular spline's near the minor axis; the bearing's clearance must be
+    /// below w_0 and w_0 below a tenth of the bore radius.
+    pub fn checked(drive: &DriveSpec, geometry: &DriveGeometry) -> Result<Self> {
+        let w0 = drive.w0_m();
+        let harmonics = drive.numerics.harmonics as usize;
+        let profile = CamProfile::new(&drive.cam, geometry.mid_radius, w0, harmonics)?;
+        for (shape, given) in [
+            (CamShape::Fourier, !drive.cam.fourier.is_empty()),
+            (CamShape::Table, !drive.cam.table.is_empty()),
+        ] {
+            if given && drive.cam.shape != shape {
+                let cam = Cam {
+                    shape,
+                    ..drive.cam.clone()
+                };
+                CamProfile::new(&cam, geometry.mid_radius, w0, harmonics)?;
+            }
+        }
+        let (fs, cs) = (&geometry.flexspline, &geometry.circular);
+        let (cs_tip_key, cs_tip_value) = circular_tip_key(drive);
+        let w_min = w0 * profile.minimum();
+        let fs_tip_minor = fs.tip_radius + w_min;
+        if fs_tip_minor >= cs.tip_radius {
+            return Err(Error::invalid(cs_tip_key, cs_tip_value, format!(
+                "the flexspline tips strike the circular spline's tips near the minor axis: there the flexspline tip circle reaches {} (w = {}), beyond the circular spline's tip circle {}; raise gears.tip_diameter_circular_mm or lower gears.tip_diameter_flexspline_mm",
+                mm(fs_tip_minor), mm(w_min), mm(cs.tip_radius))));
+        }
+        let clearance = drive.bearing.radial_clearance_mm * 1e-3;
+        if clearance >= w0 {
+            return Err(Error::invalid(
+                "bearing.radial_clearance_mm",
+                drive.bearing.radial_clearance_mm,
+                format!(
+                    "not below w_0 = {} (cam.deformation_ratio × m): the clearance would swallow the wave and no ball would carry load",
+                    mm(w0)
+                ),
+            ));
+        }
+        if w0 >= geometry.bore_radius * 0.1 {
+            return Err(Error::invalid(
+                "cam.deformation_ratio",
+                drive.cam.deformation_ratio,
+                "w0 is above a tenth of the bore radius: far outside a thin-shell model",
+            ));
+        }
+        Ok(profile)
+    }
+
+    /// Smallest value of the profile over a turn (sampled at 0.1°).
+    fn minimum(&self) -> f64 {
+        let phis: Vec<f64> = (0..3600)
+            .map(|i| f64::from(i).to_radians() / 10.0)
+            .collect();
+        self.values_parallel(&phis)
+            .into_iter()
+            .fold(f64::INFINITY, f64::min)
     }
 }
 

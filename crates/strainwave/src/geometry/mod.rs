@@ -1,6 +1,7 @@
 //! Gear geometry of the drive: the flexspline (external) and circular spline
 //! (internal) teeth, and the flexspline rim (MODEL.md §3).
 
+pub(crate) mod check;
 pub mod gear;
 pub mod involute;
 
@@ -23,7 +24,8 @@ pub struct DriveGeometry {
 }
 
 impl DriveGeometry {
-    /// Geometry of a drive. Unchecked: call [`DriveSpec::validate`] first for user input.
+    /// Geometry of a drive. Unchecked: [`Self::checked`] refuses a geometry that cannot
+    /// work ([`DriveSpec::validate`] checks a drive from user input in full).
     pub fn new(drive: &DriveSpec) -> Self {
         let g = &drive.gears;
         let rack = BasicRack {
