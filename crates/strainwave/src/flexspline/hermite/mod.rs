@@ -395,6 +395,183 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
+/// The DOFs held at zero in y (the supports of the end conditions and the anchors) and
+/// the linear functions a + b z that the supports allow, in (a, b̃ = b L): every
+/// support is a row of a 2-column system, and its null space is the modes. The
+/// anchors hold y so that it excludes the modes: with two modes W and W' at z = 0,
+/// with one the DOF where the mode is largest (never a support).
+fn supports_and_anchors(
+    ndof: usize,
+    left: EndCondition,
+    right: EndCondition,
+) -> (Vec<bool>, Vec<[f64; 2]>) {
+    let mut fixed = vec![false; ndof];
+    let (w0, s0) = left.fixes();
+    let (w1, s1) = right.fixes();
+    fixed[0] = w0;
+    fixed[1] = s0;
+    fixed[ndof - 2] = w1;
+    fixed[ndof - 1] = s1;
+
+    let mut rows: Vec<[f64; 2]> = Vec::new();
+    if w0 {
+        rows.push([1.0, 0.0]);
+    }
+    if s0 || s1 {
+        rows.push([0.0, 1.0]);
+    }
+    if w1 {
+        rows.push([1.0, 1.0]);
+    }
+    let scaled: Vec<[f64; 2]> = match rows.first() {
+        None => vec![[1.0, 0.0], [0.0, 1.0]],
+        Some(r) => {
+            let nv = [-r[1], r[0]];
+            if rows
+                .iter()
+                .all(|q| (q[0] * nv[0] + q[1] * nv[1]).abs() < 1e-12)
+            {
+                vec![nv]
+            } else {
+                vec![]
+            }
+        }
+    };
+    match scaled.len() {
+        2 => {
+            fixed[0] = true;
+            fixed[1] = true;
+        }
+        1 => {
+            let [a, bt] = scaled[0];
+            let cand = [(0, a), (1, bt), (ndof - 2, a + bt), (ndof - 1, bt)];
+            let (i, _) = cand.iter().copied().fold((0, 0.0), |best, c| {
+                if c.1.abs() > best.1 {
+                    (c.0, c.1.abs())
+                } else {
+                    best
+                }
+            });
+            fixed[i] = true;
+        }
+        _ => {}
+    }
+    (fixed, scaled)
+}
+
+/// The banded K = Σ_e (bending + foundation) of the elements, with the `fixed` DOFs
+/// decoupled (each solved as zero).
+fn assemble(mesh: &BeamMesh, fixed: &[bool]) -> BandMatrix {
+    let mut band = BandMatrix::zeros(mesh.dof_count(), BAND);
+    for e in 0..mesh.element_count() {
+        let l = mesh.element_length(e);
+        let (ei, k) = mesh.coefficients(e);
+        let kb = bending_matrix(ei, l);
+        let kf = foundation_matrix(k, l);
+        for r in 0..4 {
+            for c in 0..=r {
+                band.add(2 * e + r, 2 * e + c, kb[r][c] + kf[r][c]);
+            }
+        }
+    }
+    for (i, &fx) in fixed.iter().enumerate() {
+        if fx {
+            band.hold(i);
+        }
+    }
+    band
+}
+
+impl LinearMode {
+    /// The mode (a, b̃ = b L) on `mesh`: its DOFs, its coupling K_f Z (the `fixed`
+    /// DOFs zero) and A_yy⁻¹ of that by the factorised y system.
+    fn new(
+        mesh: &BeamMesh,
+        fixed: &[bool],
+        factor: &BandCholesky,
+        [a, bt]: [f64; 2],
+        len: f64,
+    ) -> Self {
+        let ndof = mesh.dof_count();
+        let (a, b) = (a, bt / len);
+        let mut z = vec![0.0; ndof];
+        for (i, &zn) in mesh.nodes().iter().enumerate() {
+            z[2 * i] = a + b * zn;
+            z[2 * i + 1] = b;
+        }
+        let mut g = vec![0.0; ndof];
+        for e in 0..mesh.element_count() {
+            let kf = foundation_matrix(mesh.coefficients(e).1, mesh.element_length(e));
+            for r in 0..4 {
+                for c in 0..4 {
+                    g[2 * e + r] += kf[r][c] * z[2 * e + c];
+                }
+            }
+        }
+        let mut coupling = g;
+        for (v, &fx) in coupling.iter_mut().zip(fixed) {
+            if fx {
+                *v = 0.0;
+            }
+        }
+        let mut response = coupling.clone();
+        factor.solve(&mut response);
+        LinearMode {
+            a,
+            b,
+            dofs: z,
+            coupling,
+            response,
+        }
+    }
+}
+
+/// The inverse of the Schur complement S_ij = Z_iᵀ K_f Z_j − g_iᵀ A_yy⁻¹ g_j of the
+/// modes (Z_iᵀ K_f Z_j from the elements); `None` where S is not positive definite
+/// (the beam can move as a rigid body).
+fn schur_inverse(mesh: &BeamMesh, modes: &[LinearMode]) -> Option<[[f64; 2]; 2]> {
+    let m = modes.len();
+    let mut s = [[0.0; 2]; 2];
+    for i in 0..m {
+        for j in 0..m {
+            let zkz: f64 = (0..mesh.element_count())
+                .map(|e| {
+                    let kf = foundation_matrix(mesh.coefficients(e).1, mesh.element_length(e));
+                    let (zi, zj) = (
+                        &modes[i].dofs[2 * e..2 * e + 4],
+                        &modes[j].dofs[2 * e..2 * e + 4],
+                    );
+                    kf.iter()
+                        .zip(zi)
+                        .map(|(row, a)| a * dot(row, zj))
+                        .sum::<f64>()
+                })
+                .sum();
+            s[i][j] = zkz - dot(&modes[i].coupling, &modes[j].response);
+        }
+    }
+    match m {
+        0 => Some([[0.0; 2]; 2]),
+        1 => {
+            if s[0][0].is_nan() || s[0][0] <= 0.0 {
+                return None;
+            }
+            Some([[1.0 / s[0][0], 0.0], [0.0, 0.0]])
+        }
+        _ => {
+            let det = s[0][0] * s[1][1] - s[0][1] * s[1][0];
+            let ok = s[0][0] > 0.0 && s[1][1] > 0.0 && det > 1e-12 * s[0][0] * s[1][1];
+            if !ok {
+                return None;
+            }
+            Some([
+                [s[1][1] / det, -s[0][1] / det],
+                [-s[1][0] / det, s[0][0] / det],
+            ])
+        }
+    }
+}
+
 /// The assembled and factorised beam: build once, solve for many loads.
 ///
 /// The linear functions W = a + b z that the supports allow have no bending energy;
@@ -430,156 +607,13 @@ impl BeamSystem {
                 "the beam can move as a rigid body: it has no foundation and too few supports",
             )
         };
-        let mut fixed = vec![false; ndof];
-        let (w0, s0) = left.fixes();
-        let (w1, s1) = right.fixes();
-        fixed[0] = w0;
-        fixed[1] = s0;
-        fixed[ndof - 2] = w1;
-        fixed[ndof - 1] = s1;
-
-        // Linear functions a + b z allowed by the supports, in (a, b̃ = b L): every
-        // support is a row of a 2-column system; its null space is the modes.
-        let mut rows: Vec<[f64; 2]> = Vec::new();
-        if w0 {
-            rows.push([1.0, 0.0]);
-        }
-        if s0 || s1 {
-            rows.push([0.0, 1.0]);
-        }
-        if w1 {
-            rows.push([1.0, 1.0]);
-        }
-        let scaled: Vec<[f64; 2]> = match rows.first() {
-            None => vec![[1.0, 0.0], [0.0, 1.0]],
-            Some(r) => {
-                let nv = [-r[1], r[0]];
-                if rows
-                    .iter()
-                    .all(|q| (q[0] * nv[0] + q[1] * nv[1]).abs() < 1e-12)
-                {
-                    vec![nv]
-                } else {
-                    vec![]
-                }
-            }
-        };
-        // Anchors: DOFs held in y so that y excludes the modes. Two modes: W and W' at
-        // z = 0. One mode: the DOF where it is largest (never a support).
-        match scaled.len() {
-            2 => {
-                fixed[0] = true;
-                fixed[1] = true;
-            }
-            1 => {
-                let [a, bt] = scaled[0];
-                let cand = [(0, a), (1, bt), (ndof - 2, a + bt), (ndof - 1, bt)];
-                let (i, _) = cand.iter().copied().fold((0, 0.0), |best, c| {
-                    if c.1.abs() > best.1 {
-                        (c.0, c.1.abs())
-                    } else {
-                        best
-                    }
-                });
-                fixed[i] = true;
-            }
-            _ => {}
-        }
-
-        let mut band = BandMatrix::zeros(ndof, BAND);
-        for e in 0..mesh.element_count() {
-            let l = mesh.element_length(e);
-            let (ei, k) = mesh.coefficients(e);
-            let kb = bending_matrix(ei, l);
-            let kf = foundation_matrix(k, l);
-            for r in 0..4 {
-                for c in 0..=r {
-                    band.add(2 * e + r, 2 * e + c, kb[r][c] + kf[r][c]);
-                }
-            }
-        }
-        for (i, &fx) in fixed.iter().enumerate() {
-            if fx {
-                // The DOF decouples and is solved as zero.
-                band.hold(i);
-            }
-        }
-        let factor = band.cholesky().map_err(|_| singular())?;
-
-        let mut modes = Vec::new();
-        for [a, bt] in scaled {
-            let (a, b) = (a, bt / len);
-            let mut z = vec![0.0; ndof];
-            for (i, &zn) in mesh.nodes().iter().enumerate() {
-                z[2 * i] = a + b * zn;
-                z[2 * i + 1] = b;
-            }
-            let mut g = vec![0.0; ndof];
-            for e in 0..mesh.element_count() {
-                let kf = foundation_matrix(mesh.coefficients(e).1, mesh.element_length(e));
-                for r in 0..4 {
-                    for c in 0..4 {
-                        g[2 * e + r] += kf[r][c] * z[2 * e + c];
-                    }
-                }
-            }
-            let mut coupling = g;
-            for (v, &fx) in coupling.iter_mut().zip(&fixed) {
-                if fx {
-                    *v = 0.0;
-                }
-            }
-            let mut response = coupling.clone();
-            factor.solve(&mut response);
-            modes.push(LinearMode {
-                a,
-                b,
-                dofs: z,
-                coupling,
-                response,
-            });
-        }
-        // S_ij = Z_iᵀ K_f Z_j − g_iᵀ A_yy⁻¹ g_j; Z_iᵀ K_f Z_j from the elements.
-        let m = modes.len();
-        let mut s = [[0.0; 2]; 2];
-        for i in 0..m {
-            for j in 0..m {
-                let zkz: f64 = (0..mesh.element_count())
-                    .map(|e| {
-                        let kf = foundation_matrix(mesh.coefficients(e).1, mesh.element_length(e));
-                        let (zi, zj) = (
-                            &modes[i].dofs[2 * e..2 * e + 4],
-                            &modes[j].dofs[2 * e..2 * e + 4],
-                        );
-                        kf.iter()
-                            .zip(zi)
-                            .map(|(row, a)| a * dot(row, zj))
-                            .sum::<f64>()
-                    })
-                    .sum();
-                s[i][j] = zkz - dot(&modes[i].coupling, &modes[j].response);
-            }
-        }
-        let schur_inv = match m {
-            0 => [[0.0; 2]; 2],
-            1 => {
-                if s[0][0].is_nan() || s[0][0] <= 0.0 {
-                    return Err(singular());
-                }
-                [[1.0 / s[0][0], 0.0], [0.0, 0.0]]
-            }
-            _ => {
-                let det = s[0][0] * s[1][1] - s[0][1] * s[1][0];
-                let ok = s[0][0] > 0.0 && s[1][1] > 0.0 && det > 1e-12 * s[0][0] * s[1][1];
-                if !ok {
-                    return Err(singular());
-                }
-                [
-                    [s[1][1] / det, -s[0][1] / det],
-                    [-s[1][0] / det, s[0][0] / det],
-                ]
-            }
-        };
+        let (fixed, scaled) = supports_and_anchors(ndof, left, right);
+        let factor = assemble(&mesh, &fixed).cholesky().map_err(|_| singular())?;
+        let modes: Vec<LinearMode> = scaled
+            .into_iter()
+            .map(|ab| LinearMode::new(&mesh, &fixed, &factor, ab, len))
+            .collect();
+        let schur_inv = schur_inverse(&mesh, &modes).ok_or_else(singular)?;
         Ok(BeamSystem {
             mesh: Arc::new(mesh),
             fixed,
