@@ -88,7 +88,11 @@ pub fn friction_work(model: &LoadedModel, s0: &LoadedState, s1: &LoadedState) ->
 
 /// Σ_k ∫ q̄_k ΔS_k dz between two solved states (eqs. 7–9 without f_tr), J: every
 /// flank loaded in either position, through [`sliding_work`].
-pub fn sliding_work_between(model: &LoadedModel, s0: &LoadedState, s1: &LoadedState) -> Result<f64> {
+pub fn sliding_work_between(
+    model: &LoadedModel,
+    s0: &LoadedState,
+    s1: &LoadedState,
+) -> Result<f64> {
     let cos_a = profile_angle(model).cos();
     let (a0, a1) = (Summary::new(model, s0), Summary::new(model, s1));
     let mut flanks: Vec<_> = a0

@@ -100,8 +100,8 @@ use linear::direction_change;
 pub(crate) use linear::Linear;
 pub use options::SolveOptions;
 use screen::{FlankScreen, NodeScreen};
-pub use state::{Branches, ContactStats, LoadedState, LocalBalance, SolveStats};
 use state::WarmStart;
+pub use state::{Branches, ContactStats, LoadedState, LocalBalance, SolveStats};
 
 /// Flanks whose reference gap is below this join the problem at once (m).
 const CANDIDATE_GAP: f64 = 0.02e-3;

@@ -100,7 +100,8 @@ impl LoadedModel {
             let inside = self.inside(&at, &mut r, &lin);
             let problem = self.linear_problem(&at, &inside, &field, rim, torque);
             let (solved, partners) = self.assemble(&at, &mut r, problem, &inside);
-            let Some(sol) = self.solve_contact(&at, &mut r, &solved, partners.as_deref(), &inside)?
+            let Some(sol) =
+                self.solve_contact(&at, &mut r, &solved, partners.as_deref(), &inside)?
             else {
                 return Ok(None);
             };
@@ -108,7 +109,9 @@ impl LoadedModel {
             let nt = r.nodes.len();
             let checked = self.check(&at, &mut r, &sol, &sol_all, &lin)?;
             if checked.converged {
-                return Ok(Some(self.finish(&at, r, &sol, sol_all, lin, solved, &checked)));
+                return Ok(Some(
+                    self.finish(&at, r, &sol, sol_all, lin, solved, &checked),
+                ));
             }
             // The problem's compliance, whose storage the next round reuses, the state
             // just checked, which is the next round's reference, and its solution, the
@@ -158,7 +161,11 @@ impl LoadedModel {
     /// or without a start the generator's solution alone (no tooth nodes, θ = 0);
     /// with the flank screen of a start at the same generator and cage angles, else a
     /// new one. `None` where the generator's problem cannot be halved.
-    fn reference(&self, at: &SolvePoint, start: Option<&LoadedState>) -> Result<Option<Rounds<'_>>> {
+    fn reference(
+        &self,
+        at: &SolvePoint,
+        start: Option<&LoadedState>,
+    ) -> Result<Option<Rounds<'_>>> {
         let g = &self.generator;
         let forces: Vec<f64>;
         let nodes: Vec<ToothNode>;
@@ -238,7 +245,11 @@ impl LoadedModel {
     /// The round's reference field and rim windup: the field that the last round's
     /// check computed, or that of the reference forces along their directions
     /// ([`Self::field`]).
-    fn reference_field<'m>(&'m self, at: &SolvePoint, r: &mut Rounds<'m>) -> Result<(Cached<'m>, f64)> {
+    fn reference_field<'m>(
+        &'m self,
+        at: &SolvePoint,
+        r: &mut Rounds<'m>,
+    ) -> Result<(Cached<'m>, f64)> {
         Ok(match r.carried.take() {
             Some(c) => c,
             None => {
@@ -280,7 +291,13 @@ impl LoadedModel {
             .collect();
         if keep.len() < r.nodes.len() {
             // The complementarity warm start, cut to the same nodes.
-            cut_reference(&mut r.forces, &mut r.previous, at.head, r.nodes.len(), &keep);
+            cut_reference(
+                &mut r.forces,
+                &mut r.previous,
+                at.head,
+                r.nodes.len(),
+                &keep,
+            );
             r.lin_prev = keep.iter().map(|&i| r.lin_prev[i]).collect();
             r.nodes = keep.iter().map(|&i| r.nodes[i]).collect();
         }
@@ -289,7 +306,13 @@ impl LoadedModel {
     /// The candidates: every flank whose gap at the reference is below
     /// [`CANDIDATE_GAP`] joins the current nodes unloaded, the flank screen sparing
     /// the search of those that cannot have closed ([`FlankScreen`]).
-    fn screen_candidates(&self, at: &SolvePoint, r: &mut Rounds, setup: &MeshSetup, field: &Cached) {
+    fn screen_candidates(
+        &self,
+        at: &SolvePoint,
+        r: &mut Rounds,
+        setup: &MeshSetup,
+        field: &Cached,
+    ) {
         let fresh = self.flanks_below(setup, field, &r.nodes, CANDIDATE_GAP, &mut r.screen);
         join_unloaded(&mut r.previous, at.head + r.nodes.len(), fresh.len());
         r.join(fresh);
@@ -338,7 +361,13 @@ impl LoadedModel {
         r.turned = direction_change(&r.lin_prev, &lin, &r.forces[at.head..], self.scales());
         let keep: Vec<usize> = (0..r.nodes.len()).filter(|&i| lin[i].is_some()).collect();
         if keep.len() < r.nodes.len() {
-            cut_reference(&mut r.forces, &mut r.previous, at.head, r.nodes.len(), &keep);
+            cut_reference(
+                &mut r.forces,
+                &mut r.previous,
+                at.head,
+                r.nodes.len(),
+                &keep,
+            );
         }
         r.nodes = keep.iter().map(|&i| r.nodes[i]).collect();
         Ok(keep.iter().filter_map(|&i| lin[i]).collect())

@@ -16,7 +16,15 @@ fn the_flank_screen_changes_nothing() {
         let run = |model: &LoadedModel| {
             let [a, b] = cold_then_step(model);
             let c = model.solve(b.psi, 1000.0, Some(&b)).unwrap();
-            [a, b, c].map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.stats.rounds))
+            [a, b, c].map(|s| {
+                (
+                    s.nodes,
+                    s.node_forces,
+                    s.ball_loads,
+                    s.windup,
+                    s.stats.rounds,
+                )
+            })
         };
         let screened = run(&model);
         model.set_options(SolveOptions {
@@ -526,7 +534,10 @@ fn the_half_turn_keeps_the_states() {
         model.generator.half_turn = false;
         let full = cold_then_step(&model);
         for (h, f) in halved.iter().zip(&full) {
-            assert_eq!(h.stats.halved_rounds, h.stats.rounds, "{shift}: every round halved");
+            assert_eq!(
+                h.stats.halved_rounds, h.stats.rounds,
+                "{shift}: every round halved"
+            );
             assert_eq!(f.stats.halved_rounds, 0, "{shift}: none halved when off");
             assert_eq!(h.stats.rounds, f.stats.rounds, "{shift}");
             let sorted = |st: &LoadedState| {
@@ -663,7 +674,14 @@ fn the_reduced_compliance_is_the_full_one_reduced() {
     let partners = model.problem_partners(&st.nodes).expect("paired nodes");
     assert!(model.paired_linearisations(&partners, &st.warm.linear));
     let pad = &mut CompliancePad::default();
-    let full = model.contact_compliance(&base.compliance, &st.nodes, &st.warm.linear, &trig, None, pad);
+    let full = model.contact_compliance(
+        &base.compliance,
+        &st.nodes,
+        &st.warm.linear,
+        &trig,
+        None,
+        pad,
+    );
     let head = g.balls + g.hat_nodes();
     let teeth: Vec<usize> = (0..st.nodes.len())
         .filter(|&a| head + a < partners[head + a])
