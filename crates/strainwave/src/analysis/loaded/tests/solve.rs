@@ -16,10 +16,21 @@ fn the_flank_screen_changes_nothing() {
         let run = |model: &LoadedModel| {
             let [a, b] = cold_then_step(model);
             let c = model.solve(b.psi, 1000.0, Some(&b)).unwrap();
-            [a, b, c].map(|s| (s.nodes, s.node_forces, s.ball_loads, s.windup, s.rounds))
+            [a, b, c].map(|s| {
+                (
+                    s.nodes,
+                    s.node_forces,
+                    s.ball_loads,
+                    s.windup,
+                    s.stats.rounds,
+                )
+            })
         };
         let screened = run(&model);
-        model.screen_flanks = false;
+        model.set_options(SolveOptions {
+            screen_flanks: false,
+            ..model.options()
+        });
         assert_eq!(screened, run(&model), "{shift}");
     }
 }
@@ -51,7 +62,11 @@ fn the_flank_screens_drift_bounds_the_teeths_movement() {
             (Cached::new(f), rim)
         })
         .collect();
-    let mut screen = FlankScreen::new(&model.geometry, &model.face_nodes, model.contact_smoothing);
+    let mut screen = FlankScreen::new(
+        &model.geometry,
+        &model.face_nodes,
+        model.options().contact_smoothing,
+    );
     let z = model.geometry.flexspline.z as usize;
     let nz = model.face_nodes.len();
     let slot = |k: usize, f: usize, m: usize| (k * 2 + f) * nz + m;
@@ -129,17 +144,20 @@ fn the_node_screen_keeps_the_states() {
     for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
         let mut model = paper_1_with(&[shift, "numerics.harmonics=32", "numerics.bore_hats=32"]);
         let screened = cold_then_step(&model);
-        model.screen_nodes = false;
+        model.set_options(SolveOptions {
+            screen_nodes: false,
+            ..model.options()
+        });
         let searched = cold_then_step(&model);
         // A tenth of the force that the linearisation tolerance resolves at the softest
         // node (LINEAR_TOL of gap: 0.03 N here).
         let resolved = 0.1 * resolved_force(&model);
-        let spared: usize = screened.iter().map(|s| s.screened_checks).sum();
+        let spared: usize = screened.iter().map(|s| s.stats.screened_checks).sum();
         assert!(spared > 100, "{shift}: only {spared} checks spared");
-        assert!(searched.iter().all(|s| s.screened_checks == 0));
+        assert!(searched.iter().all(|s| s.stats.screened_checks == 0));
         for (s, t) in screened.iter().zip(&searched) {
             assert_eq!(s.nodes, t.nodes, "{shift}");
-            assert_eq!(s.rounds, t.rounds, "{shift}");
+            assert_eq!(s.stats.rounds, t.stats.rounds, "{shift}");
             assert_same_state(s, t, resolved, 1e-6, shift);
         }
     }
@@ -164,7 +182,7 @@ fn a_solve_is_the_same_bits_on_one_thread_and_on_three() {
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         for (s, t) in one.iter().zip(&three) {
             assert_eq!(s.nodes, t.nodes, "{shift}");
-            assert_eq!(s.rounds, t.rounds, "{shift}");
+            assert_eq!(s.stats.rounds, t.stats.rounds, "{shift}");
             assert_eq!(bits(&s.node_forces), bits(&t.node_forces), "{shift}");
             assert_eq!(bits(&s.ball_loads), bits(&t.ball_loads), "{shift}");
             assert_eq!(bits(&s.hat_forces), bits(&t.hat_forces), "{shift}");
@@ -230,12 +248,15 @@ fn far_nodes_waiting_outside_keep_the_states() {
     for shift in ["gears.shift_circular=3.95", "gears.shift_circular=4.34"] {
         let mut model = paper_1_with(&[shift, "numerics.harmonics=32", "numerics.bore_hats=32"]);
         let waiting = cold_then_step(&model);
-        model.far_nodes_wait = false;
+        model.set_options(SolveOptions {
+            far_nodes_wait: false,
+            ..model.options()
+        });
         let inside = cold_then_step(&model);
         let resolved = resolved_force(&model);
-        let waited: usize = waiting.iter().map(|s| s.waited).sum();
+        let waited: usize = waiting.iter().map(|s| s.stats.waited).sum();
         assert!(waited > 100, "{shift}: only {waited} node-rounds waited");
-        assert!(inside.iter().all(|s| s.waited == 0));
+        assert!(inside.iter().all(|s| s.stats.waited == 0));
         for (s, t) in waiting.iter().zip(&inside) {
             assert_same_state(s, t, resolved, 2e-5, shift);
         }
@@ -258,7 +279,10 @@ fn a_cold_start_with_every_tooth_clear_solves() {
         "numerics.face_hats=4",
     ]);
     let waiting = model.solve(0.0, 800.0, None).unwrap();
-    model.far_nodes_wait = false;
+    model.set_options(SolveOptions {
+        far_nodes_wait: false,
+        ..model.options()
+    });
     let inside = model.solve(0.0, 800.0, None).unwrap();
     assert_same_state(&waiting, &inside, resolved_force(&model), 2e-5, "clear");
 }
@@ -445,10 +469,10 @@ fn a_load_step_keeps_the_active_set_across_rounds() {
     let before = model.solve(0.0, 720.0, None).unwrap();
     let step = model.solve(0.0, 800.0, Some(&before)).unwrap();
     assert!(
-        step.contact_set_iterations <= 3 * step.rounds,
+        step.stats.contact_set_iterations <= 3 * step.stats.rounds,
         "{} active-set iterations in {} rounds",
-        step.contact_set_iterations,
-        step.rounds
+        step.stats.contact_set_iterations,
+        step.stats.rounds
     );
 }
 
@@ -510,9 +534,12 @@ fn the_half_turn_keeps_the_states() {
         model.generator.half_turn = false;
         let full = cold_then_step(&model);
         for (h, f) in halved.iter().zip(&full) {
-            assert_eq!(h.halved_rounds, h.rounds, "{shift}: every round halved");
-            assert_eq!(f.halved_rounds, 0, "{shift}: none halved when off");
-            assert_eq!(h.rounds, f.rounds, "{shift}");
+            assert_eq!(
+                h.stats.halved_rounds, h.stats.rounds,
+                "{shift}: every round halved"
+            );
+            assert_eq!(f.stats.halved_rounds, 0, "{shift}: none halved when off");
+            assert_eq!(h.stats.rounds, f.stats.rounds, "{shift}");
             let sorted = |st: &LoadedState| {
                 let mut nodes = st.nodes.clone();
                 nodes.sort_by_key(|n| (n.tooth, n.flank != Flank::BOTH[0], n.hat));
@@ -548,7 +575,7 @@ fn a_drive_without_the_half_turn_is_solved_in_full() {
         // its sizing could not be halved on the even harmonics.
         assert_eq!(model.parity(), Parity::All, "{odd}");
         let st = model.solve(0.0, 800.0, None).unwrap();
-        assert_eq!(st.halved_rounds, 0, "{odd}");
+        assert_eq!(st.stats.halved_rounds, 0, "{odd}");
         assert!(st.node_forces.iter().any(|&f| f > 0.0), "{odd}");
     }
 }
@@ -570,8 +597,8 @@ fn the_even_harmonics_answer_as_all_of_them() {
         let rel = (even.cam_amplitude - all.cam_amplitude).abs() / all.cam_amplitude;
         assert!(rel < 1e-12, "{shift}: cam amplitude {rel:e} apart");
         for (e, a) in cold_then_step(&even).iter().zip(&cold_then_step(&all)) {
-            assert_eq!(e.halved_rounds, e.rounds, "{shift}");
-            assert_eq!(e.rounds, a.rounds, "{shift}");
+            assert_eq!(e.stats.halved_rounds, e.stats.rounds, "{shift}");
+            assert_eq!(e.stats.rounds, a.stats.rounds, "{shift}");
             let mut nodes = [e.nodes.clone(), a.nodes.clone()];
             for n in &mut nodes {
                 n.sort_by_key(|n| (n.tooth, n.flank != Flank::BOTH[0], n.hat));
@@ -645,9 +672,16 @@ fn the_reduced_compliance_is_the_full_one_reduced() {
     let base = g.problem_with_hats(model.cam_amplitude, st.cage_angle, offset);
     let trig = model.hat_trig_at(offset);
     let partners = model.problem_partners(&st.nodes).expect("paired nodes");
-    assert!(model.paired_linearisations(&partners, &st.linear));
+    assert!(model.paired_linearisations(&partners, &st.warm.linear));
     let pad = &mut CompliancePad::default();
-    let full = model.contact_compliance(&base.compliance, &st.nodes, &st.linear, &trig, None, pad);
+    let full = model.contact_compliance(
+        &base.compliance,
+        &st.nodes,
+        &st.warm.linear,
+        &trig,
+        None,
+        pad,
+    );
     let head = g.balls + g.hat_nodes();
     let teeth: Vec<usize> = (0..st.nodes.len())
         .filter(|&a| head + a < partners[head + a])
@@ -655,7 +689,7 @@ fn the_reduced_compliance_is_the_full_one_reduced() {
     let direct = model.reduced_compliance(
         &model.canonical_base(&base.compliance),
         &teeth.iter().map(|&a| st.nodes[a]).collect::<Vec<_>>(),
-        &teeth.iter().map(|&a| st.linear[a]).collect::<Vec<_>>(),
+        &teeth.iter().map(|&a| st.warm.linear[a]).collect::<Vec<_>>(),
         &trig,
         None,
         pad,
