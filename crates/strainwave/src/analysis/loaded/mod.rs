@@ -605,12 +605,12 @@ impl LoadedModel {
     }
 
     /// Line load of a node, N/m.
-    pub fn line_load(&self, node: ToothNode, force: f64) -> f64 {
+    pub(crate) fn line_load(&self, node: ToothNode, force: f64) -> f64 {
         force / self.face_weights[node.hat]
     }
 
     /// Angle of tooth `k` from the major axis in a solved state, rad.
-    pub fn tooth_angle(&self, state: &LoadedState, k: usize) -> f64 {
+    pub(crate) fn tooth_angle(&self, state: &LoadedState, k: usize) -> f64 {
         self.setup(state.psi, state.rim_windup).tooth_angles(k).1
     }
 

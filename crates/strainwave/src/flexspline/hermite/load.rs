@@ -41,7 +41,7 @@ pub enum AxialLoad {
 
 impl AxialLoad {
     /// A unit point load at `z`.
-    pub fn unit_point(z: f64) -> Self {
+    pub(crate) fn unit_point(z: f64) -> Self {
         AxialLoad::Point { z, force: 1.0 }
     }
 

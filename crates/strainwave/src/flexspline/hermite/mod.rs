@@ -47,7 +47,7 @@ pub fn shape(l: f64, xi: f64) -> [f64; 4] {
 }
 
 /// First derivatives dN_i/dz at ξ.
-pub fn shape_slope(l: f64, xi: f64) -> [f64; 4] {
+pub(crate) fn shape_slope(l: f64, xi: f64) -> [f64; 4] {
     let x2 = xi * xi;
     [
         6.0 * (x2 - xi) / l,
@@ -58,7 +58,7 @@ pub fn shape_slope(l: f64, xi: f64) -> [f64; 4] {
 }
 
 /// Second derivatives d²N_i/dz² at ξ.
-pub fn shape_curvature(l: f64, xi: f64) -> [f64; 4] {
+pub(crate) fn shape_curvature(l: f64, xi: f64) -> [f64; 4] {
     [
         (12.0 * xi - 6.0) / (l * l),
         (6.0 * xi - 4.0) / l,
@@ -68,13 +68,13 @@ pub fn shape_curvature(l: f64, xi: f64) -> [f64; 4] {
 }
 
 /// Third derivatives d³N_i/dz³ (constant on the element).
-pub fn shape_third(l: f64) -> [f64; 4] {
+pub(crate) fn shape_third(l: f64) -> [f64; 4] {
     let l2 = l * l;
     [12.0 / (l2 * l), 6.0 / l2, -12.0 / (l2 * l), 6.0 / l2]
 }
 
 /// Element bending stiffness ∫ EI N_i'' N_j'' dz.
-pub fn bending_matrix(ei: f64, l: f64) -> [[f64; 4]; 4] {
+pub(crate) fn bending_matrix(ei: f64, l: f64) -> [[f64; 4]; 4] {
     let c = ei / (l * l * l);
     let (l1, l2) = (l, l * l);
     [
@@ -86,7 +86,7 @@ pub fn bending_matrix(ei: f64, l: f64) -> [[f64; 4]; 4] {
 }
 
 /// Consistent element foundation matrix ∫ k N_i N_j dz.
-pub fn foundation_matrix(k: f64, l: f64) -> [[f64; 4]; 4] {
+pub(crate) fn foundation_matrix(k: f64, l: f64) -> [[f64; 4]; 4] {
     let c = k * l / 420.0;
     let (l1, l2) = (l, l * l);
     [
@@ -98,7 +98,7 @@ pub fn foundation_matrix(k: f64, l: f64) -> [[f64; 4]; 4] {
 }
 
 /// Consistent element load of a line load `p` at ξ: p N_i(ξ).
-pub fn point_load_vector(l: f64, xi: f64, p: f64) -> [f64; 4] {
+pub(crate) fn point_load_vector(l: f64, xi: f64, p: f64) -> [f64; 4] {
     shape(l, xi).map(|n| p * n)
 }
 
@@ -122,7 +122,7 @@ const GAUSS3: [(f64, f64); 3] = [
 
 /// One piece of the beam with constant coefficients.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BeamPiece {
+pub(crate) struct BeamPiece {
     /// Length of the piece.
     pub length: f64,
     /// Coefficient of the W'''' term (EI).
@@ -144,7 +144,7 @@ pub struct BeamMesh {
 impl BeamMesh {
     /// Builds the mesh of consecutive pieces starting at z = 0. Errors name
     /// `beam.pieces[i].<field>`.
-    pub fn from_pieces(pieces: &[BeamPiece]) -> Result<Self> {
+    pub(crate) fn from_pieces(pieces: &[BeamPiece]) -> Result<Self> {
         if pieces.is_empty() {
             return Err(Error::invalid(
                 "beam.pieces",
@@ -204,7 +204,7 @@ impl BeamMesh {
     }
 
     /// Number of elements.
-    pub fn element_count(&self) -> usize {
+    pub(crate) fn element_count(&self) -> usize {
         self.stiffness.len()
     }
 
@@ -219,7 +219,7 @@ impl BeamMesh {
     }
 
     /// Length of element `e`.
-    pub fn element_length(&self, e: usize) -> f64 {
+    pub(crate) fn element_length(&self, e: usize) -> f64 {
         self.nodes[e + 1] - self.nodes[e]
     }
 
@@ -227,7 +227,7 @@ impl BeamMesh {
     /// the element on its right (the last node to the last element). Positions within
     /// 10⁻⁹ L outside [0, L] are taken as the end; farther ones are an error (`key`
     /// names the caller's parameter).
-    pub fn locate(&self, z: f64, key: &str) -> Result<(usize, f64)> {
+    pub(crate) fn locate(&self, z: f64, key: &str) -> Result<(usize, f64)> {
         let len = self.length();
         let tol = 1e-9 * len;
         if !z.is_finite() || z < -tol || z > len + tol {
@@ -641,7 +641,7 @@ impl BeamSystem {
 
     /// Deflection under a consistent load vector (length [`BeamMesh::dof_count`]);
     /// entries at supported DOFs are reactions and are ignored.
-    pub fn solve_vector(&self, f: &[f64]) -> Result<BeamDeflection> {
+    pub(crate) fn solve_vector(&self, f: &[f64]) -> Result<BeamDeflection> {
         if f.len() != self.mesh.dof_count() {
             return Err(Error::invalid(
                 "load_vector.len",
@@ -686,7 +686,7 @@ impl BeamSystem {
 
     /// fᵢᵀ K⁻¹ fⱼ for every pair of load vectors: the Bubnov–Galerkin compliance
     /// matrix when the loads are the basis functions (symmetric).
-    pub fn compliance_matrix(&self, loads: &[Vec<f64>]) -> Result<Vec<Vec<f64>>> {
+    pub(crate) fn compliance_matrix(&self, loads: &[Vec<f64>]) -> Result<Vec<Vec<f64>>> {
         let sols = loads
             .iter()
             .map(|f| self.solve_vector(f))
@@ -714,7 +714,7 @@ impl BeamDeflection {
     }
 
     /// Full DOF vector (W_0, W'_0, W_1, W'_1, …).
-    pub fn dofs(&self) -> Vec<f64> {
+    pub(crate) fn dofs(&self) -> Vec<f64> {
         let (a, b) = self.linear;
         let mut x = self.dofs.clone();
         for (i, &z) in self.mesh.nodes().iter().enumerate() {
