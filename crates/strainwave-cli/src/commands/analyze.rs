@@ -200,7 +200,7 @@ fn json_report(
             "linearisation_error_um": sol.linearisation_error_m * 1e6,
         },
         "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
-        "drive": provenance(&input),
+        "drive": provenance(input),
     })
 }
 
@@ -326,7 +326,7 @@ fn text_report(
         outln!(out, "wrote {}", p.display());
     }
     outln!(out);
-    outln!(out, "{}", provenance_text(&input));
+    outln!(out, "{}", provenance_text(input));
     out
 }
 
