@@ -167,6 +167,43 @@ fn lengths_far_below_a_micrometre_and_unused_cam_terms() {
 }
 
 #[test]
+fn physically_impossible_bearings_and_tooth_pairs_are_refused_by_key() {
+    // Found by fuzzing the CLI: valid by schema, each ended in a solver
+    // non-convergence that named no input.
+    let load = |preset: &str, sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        drive::load(presets::find(preset).unwrap().text, &sets).unwrap_err()
+    };
+    let e = load("paper-1", &["bearing.outer_ring_thickness_mm=0.003"]);
+    assert_eq!(e.key(), Some("bearing.outer_ring_thickness_mm"), "{e}");
+    assert!(e.to_string().contains("D_w"), "{e}");
+    let e = load("paper-1", &["bearing.inner_ring_thickness_mm=0.1"]);
+    assert_eq!(e.key(), Some("bearing.inner_ring_thickness_mm"), "{e}");
+    let e = load(
+        "paper-2",
+        &["bearing.width_mm=0.024", "flexspline.face_width_mm=3"],
+    );
+    assert_eq!(e.key(), Some("bearing.width_mm"), "{e}");
+    assert!(e.to_string().contains("narrower than its balls"), "{e}");
+    for c in ["2e9", "0.01", "-3"] {
+        let e = load(
+            "paper-2",
+            &[&format!("mesh.tooth_pair_stiffness_n_per_mm_um={c}")],
+        );
+        assert_eq!(
+            e.key(),
+            Some("mesh.tooth_pair_stiffness_n_per_mm_um"),
+            "{e}"
+        );
+    }
+    // The bounds themselves are physical: the presets and c′ of plastics to steel pass.
+    for c in ["0.2", "14", "50"] {
+        let sets = vec![format!("mesh.tooth_pair_stiffness_n_per_mm_um={c}")];
+        assert!(drive::load(presets::find("paper-2").unwrap().text, &sets).is_ok());
+    }
+}
+
+#[test]
 fn a_wave_that_leaves_the_major_axis_out_of_mesh_names_its_key() {
     // Found by the fuzz run: ratio-99 with the four forces at β = 61° is valid, but
     // the tooth on the major axis is out of mesh after the unloaded solve; the error

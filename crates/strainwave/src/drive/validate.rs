@@ -25,6 +25,17 @@ fn within(key: &str, v: f64, lo: f64, hi: f64, what: &str) -> Result<f64> {
 
 /// A length, mm: from a micrometre to 100 m. Positive lengths far below (the fuzz run
 /// found widths, walls and balls of 10⁻³⁰⁰ mm) leave a stiffness or a load of zero.
+/// The least thickness of a bearing ring under its groove, per ball diameter D_w: a
+/// ring much thinner than the depth of a ball's Hertz contact stresses (a fraction of
+/// the contact width, itself a few hundredths of D_w) is not the ring the model
+/// assumes; the flexible bearings of harmonic drives have 0.2–0.3 D_w.
+pub const MIN_RING_THICKNESS_PER_BALL: f64 = 0.05;
+
+/// The tooth-pair stiffness c′ a gear pair can have, N/(mm·µm), exclusive: from plastic
+/// gears (E about 70 times below steel's, c′ near 0.2) to above any steel pair (ISO
+/// 6336-1's single-pair stiffness of solid steel spur gears is about 14).
+pub const TOOTH_PAIR_STIFFNESS_RANGE: (f64, f64) = (0.1, 100.0);
+
 fn length(key: &str, v: f64) -> Result<f64> {
     within(key, v, 1e-3, 1e5, " mm")
 }
@@ -179,10 +190,44 @@ impl DriveSpec {
         )?;
         length("bearing.inner_ring_thickness_mm", b.inner_ring_thickness_mm)?;
         length("bearing.outer_ring_thickness_mm", b.outer_ring_thickness_mm)?;
+        self.validate_bearing_proportions()?;
         non_negative("bearing.radial_clearance_mm", b.radial_clearance_mm)?;
         modulus("bearing.young_modulus_mpa", b.young_modulus_mpa)?;
         within("bearing.poisson_ratio", b.poisson_ratio, -1.0, 0.5, "")?;
         non_negative("bearing.rolling_resistance_k", b.rolling_resistance_k)?;
+        Ok(())
+    }
+
+    /// The bearing's physical proportions: the rings at least as wide as the balls (a
+    /// narrower ring cannot hold them in its groove) and each ring, under its groove, at
+    /// least [`MIN_RING_THICKNESS_PER_BALL`] of the ball diameter thick.
+    fn validate_bearing_proportions(&self) -> Result<()> {
+        let b = &self.bearing;
+        let dw = b.ball_diameter_mm;
+        if b.width_mm < dw {
+            return Err(Error::invalid(
+                "bearing.width_mm",
+                b.width_mm,
+                format!(
+                    "the bearing is narrower than its balls (D_w = {dw} mm): its rings could not hold them"
+                ),
+            ));
+        }
+        let least = MIN_RING_THICKNESS_PER_BALL * dw;
+        for (key, t) in [
+            ("bearing.inner_ring_thickness_mm", b.inner_ring_thickness_mm),
+            ("bearing.outer_ring_thickness_mm", b.outer_ring_thickness_mm),
+        ] {
+            if t < least {
+                return Err(Error::invalid(
+                    key,
+                    t,
+                    format!(
+                        "a ring thinner than {MIN_RING_THICKNESS_PER_BALL} D_w = {least:.3} mm under its groove is no ring under a ball's contact (flexible bearings have 0.2–0.3 D_w)"
+                    ),
+                ));
+            }
+        }
         Ok(())
     }
 
@@ -222,9 +267,13 @@ impl DriveSpec {
                 "must lie in [0, 1)",
             ));
         }
-        positive(
+        within(
             "mesh.tooth_pair_stiffness_n_per_mm_um",
             m.tooth_pair_stiffness_n_per_mm_um,
+            TOOTH_PAIR_STIFFNESS_RANGE.0,
+            TOOTH_PAIR_STIFFNESS_RANGE.1,
+            " N/(mm·µm), the range gears have (ISO 6336-1: about 14 for solid steel spur gears, \
+             tens of times less for plastics)",
         )?;
         non_negative("load.output_torque_nm", self.load.output_torque_nm)?;
         Ok(())
