@@ -1,0 +1,321 @@
+//! `strainwave._native.Model` and `Analysis`: [`strainwave::Model`] and
+//! [`strainwave::Analysis`], with results as dicts shaped as the command line's JSON
+//! (`strainwave efficiency --json`, `strainwave analyze --json`), units as there.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
+
+use pyo3::prelude::*;
+use serde_json::{json, Value};
+use strainwave::{Analysis, Drive, Efficiency, Model, Options};
+
+use crate::convert;
+use crate::drive::PyDrive;
+use crate::errors::OrPy;
+use crate::guard;
+
+/// The load-independent model of a drive.
+#[pyclass(name = "Model", module = "strainwave._native", frozen)]
+pub struct PyModel {
+    pub(crate) inner: Arc<Model>,
+}
+
+/// The drive with `load.output_torque_nm` set to `torque_nm`: the library checks the
+/// torque as it checks the key (finite, not negative), and the error names the key.
+fn checked_torque(drive: &Drive, torque_nm: f64) -> PyResult<()> {
+    drive
+        .with("load.output_torque_nm", torque_nm)
+        .map(|_| ())
+        .or_py()
+}
+
+/// A progress callback for [`Options::progress`]: `callback(done, total)` under the
+/// GIL, from whichever thread finished a state. An exception in it is printed, not
+/// raised (the solve cannot stop halfway).
+pub(crate) struct Progress {
+    callback: Option<Py<PyAny>>,
+    done: AtomicUsize,
+}
+
+impl Progress {
+    pub(crate) fn new(callback: Option<Py<PyAny>>) -> Progress {
+        Progress {
+            callback,
+            done: AtomicUsize::new(0),
+        }
+    }
+
+    pub(crate) fn tick(&self, total: usize) {
+        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(cb) = &self.callback {
+            Python::attach(|py| {
+                if let Err(e) = cb.call1(py, (done, total)) {
+                    e.write_unraisable(py, Some(cb.bind(py)));
+                }
+            });
+        }
+    }
+
+    pub(crate) fn is_some(&self) -> bool {
+        self.callback.is_some()
+    }
+}
+
+/// The command line's `efficiency --json`, but its `drive` block.
+pub(crate) fn efficiency_json(model: &Model, e: &Efficiency) -> Value {
+    let losses = model.loss_data();
+    let eta_h = e.ripple(|p| p.eta_generator);
+    let eta_m = e.ripple(|p| p.eta_mesh);
+    let rho = losses.reduced_radius_m;
+    json!({
+        "torque_nm": e.torque,
+        "eta_generator": e.eta_generator,
+        "eta_mesh": e.eta_mesh,
+        "eta_total": e.eta_total(),
+        "eta_generator_ripple": [eta_h.0, eta_h.1],
+        "eta_mesh_ripple": [eta_m.0, eta_m.1],
+        "loss_bearing_nm": e.bearing_loss,
+        "loss_mesh_nm": e.mesh_loss,
+        "driving_torque_nm": e.driving_torque,
+        "driving_torque_virtual_work_nm": e.virtual_work_torque,
+        "driving_torque_error": e.driving_torque / e.virtual_work_torque - 1.0,
+        "input_torque_nm": e.input_torque(),
+        "ball_speed_ratio": losses.ball_speed_ratio,
+        "reduced_radius": model.drive().spec().bearing.reduced_radius.name(),
+        "reduced_radius_mm": [rho.0 * 1e3, rho.1 * 1e3],
+        "profile_angle_deg": losses.profile_angle_rad.to_degrees(),
+        "periods_deg": [e.periods.0.to_degrees(), e.periods.1.to_degrees()],
+        "positions": e.positions.iter().map(|p| json!({
+            "angle_deg": p.psi.to_degrees(),
+            "driving_torque_nm": p.driving_torque,
+            "loss_bearing_nm": p.bearing_loss,
+            "loss_mesh_nm": p.mesh_loss,
+            "eta_generator": p.eta_generator,
+            "eta_mesh": p.eta_mesh,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+/// Millimetres from metres, rounded to 0.1 µm as the command line prints them.
+fn mm(x: f64) -> f64 {
+    (x * 1e7).round() / 1e4
+}
+
+/// The command line's `analyze --json`, but its `drive`, `branches` and `plots`.
+fn analysis_json(st: &Analysis, angle_deg: f64) -> Value {
+    let deg = |x: f64| x.to_degrees();
+    let sol = &st.solver;
+    json!({
+        "torque_nm": st.torque_nm,
+        "angle_deg": angle_deg,
+        "cage_angle_deg": deg(st.cage_angle_rad),
+        "driving_torque_nm": st.driving_torque_nm,
+        "driving_torque_traction_nm": st.traction_torque_nm,
+        "driving_torque_virtual_work_nm": st.virtual_work_torque_nm,
+        "driving_torque_error": st.virtual_work_error(),
+        "windup_deg": deg(st.windup_rad),
+        "rim_windup_deg": deg(st.rim_windup_rad),
+        "balls": st.balls.iter().map(|b| json!({
+            "angle_deg": deg(b.angle_rad).rem_euclid(360.0),
+            "load_n": b.load_n,
+            "deflection_um": b.deflection_m * 1e6,
+        })).collect::<Vec<_>>(),
+        "teeth": st.teeth.iter().map(|t| json!({
+            "index": t.index,
+            "angle_deg": deg(t.angle_rad),
+            "flank": t.flank,
+            "force_n": t.force_n,
+            "samples": t.z_m.iter().zip(&t.load_n_per_m).map(|(z, q)| json!({
+                "z_mm": mm(*z),
+                "load_n_per_mm": q * 1e-3,
+            })).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+        "total_tooth_force_n": st.total_tooth_force_n,
+        "tooth_torque_nm": -st.tooth_torque_nm,
+        "bore_contact": st.bore.iter().map(|b| json!({
+            "angle_deg": deg(b.angle_rad),
+            "pressure_n_per_mm": b.pressure_n_per_m * 1e-3,
+        })).collect::<Vec<_>>(),
+        "contact_zone_deg": st.contact_zones_rad.iter().map(|(s, e)| json!([deg(*s), deg(*e)])).collect::<Vec<_>>(),
+        "flexspline_net_force_n": st.flexspline_net_force_n,
+        "outer_ring_net_force_n": st.outer_ring_net_force_n,
+        "strain_energy_j": st.strain_energy_j,
+        "potential_j": st.potential_j,
+        "solver": {
+            "method": sol.method,
+            "iterations": sol.iterations,
+            "newton_iterations": sol.newton_iterations,
+            "residual": sol.residual,
+            "linearisation_rounds": sol.linearisation_rounds,
+            "contact_set_iterations": sol.contact_set_iterations,
+            "halved_rounds": sol.halved_rounds,
+            "harmonics_resolved": sol.harmonics_resolved,
+            "linearisation_error_um": sol.linearisation_error_m * 1e6,
+        },
+    })
+}
+
+#[pymethods]
+impl PyModel {
+    /// Builds the model of a drive (the geometry, the cam sized on the unloaded drive,
+    /// the elastic responses); the GIL is released meanwhile.
+    #[new]
+    fn new(py: Python<'_>, drive: PyRef<'_, PyDrive>) -> PyResult<PyModel> {
+        let d = drive.inner.clone();
+        guard(|| {
+            let m = py.detach(|| Model::new(&d)).or_py()?;
+            Ok(PyModel { inner: Arc::new(m) })
+        })
+    }
+
+    /// The drive of this model.
+    #[getter]
+    fn drive(&self) -> PyDrive {
+        PyDrive {
+            inner: self.inner.drive().clone(),
+        }
+    }
+
+    /// η_H, η_mesh and η at `torque_nm`, averaged over the generator angle: a dict as
+    /// `strainwave efficiency --json` prints it. `progress(done, total)` is called after
+    /// each state solved.
+    #[pyo3(signature = (torque_nm, *, progress=None, generator_positions=None, branch_steps=None))]
+    fn efficiency<'py>(
+        &self,
+        py: Python<'py>,
+        torque_nm: f64,
+        progress: Option<Py<PyAny>>,
+        generator_positions: Option<usize>,
+        branch_steps: Option<usize>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        guard(|| {
+            checked_torque(self.inner.drive(), torque_nm)?;
+            let p = Progress::new(progress);
+            let tick = |total: usize| p.tick(total);
+            let model = &self.inner;
+            let e = py
+                .detach(|| {
+                    model.efficiency_with(
+                        torque_nm,
+                        &Options {
+                            progress: if p.is_some() { Some(&tick) } else { None },
+                            generator_positions,
+                            branch_steps,
+                            ..Options::default()
+                        },
+                    )
+                })
+                .or_py()?;
+            convert::to_py(py, &efficiency_json(model, &e))
+        })
+    }
+
+    /// The loaded drive at generator angle `angle_deg` under `torque_nm`.
+    #[pyo3(signature = (torque_nm, angle_deg=0.0))]
+    fn analyze(&self, py: Python<'_>, torque_nm: f64, angle_deg: f64) -> PyResult<PyAnalysis> {
+        guard(|| {
+            checked_torque(self.inner.drive(), torque_nm)?;
+            let model = &self.inner;
+            let st = py.detach(|| model.analyze(torque_nm, angle_deg)).or_py()?;
+            Ok(PyAnalysis {
+                model: self.inner.clone(),
+                inner: st,
+                angle_deg,
+            })
+        })
+    }
+
+    /// The face-hat nodes along the face width, from the front face, mm.
+    #[getter]
+    fn face_nodes_mm(&self) -> Vec<f64> {
+        self.inner.face_nodes_m().iter().map(|z| z * 1e3).collect()
+    }
+
+    /// Radius of the flexspline's mid-surface, mm.
+    #[getter]
+    fn mid_radius_mm(&self) -> f64 {
+        self.inner.mid_radius_m() * 1e3
+    }
+}
+
+/// One solved force analysis ([`strainwave::Analysis`]) and its model.
+#[pyclass(name = "Analysis", module = "strainwave._native", frozen)]
+pub struct PyAnalysis {
+    model: Arc<Model>,
+    inner: Analysis,
+    angle_deg: f64,
+}
+
+#[pymethods]
+impl PyAnalysis {
+    /// The analysis as `strainwave analyze --json` prints it (but its `drive`,
+    /// `branches` and `plots`).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        guard(|| convert::to_py(py, &analysis_json(&self.inner, self.angle_deg)))
+    }
+
+    /// The radial displacement w of the flexspline's mid-surface, µm, at each pair of
+    /// `phi_deg` (from the major axis) and `z_mm` (from the front face); the GIL is
+    /// released meanwhile.
+    fn deflection_um(
+        &self,
+        py: Python<'_>,
+        phi_deg: Vec<f64>,
+        z_mm: Vec<f64>,
+    ) -> PyResult<Vec<f64>> {
+        guard(|| {
+            if phi_deg.len() != z_mm.len() {
+                return Err(pyo3::exceptions::PyValueError::new_err(
+                    "phi_deg and z_mm differ in length",
+                ));
+            }
+            let (model, st) = (&self.model, &self.inner);
+            py.detach(|| {
+                let field = model.deflection(st)?;
+                Ok(phi_deg
+                    .iter()
+                    .zip(&z_mm)
+                    .map(|(p, z)| field.radial_m(p.to_radians(), z * 1e-3) * 1e6)
+                    .collect())
+            })
+            .or_py()
+        })
+    }
+
+    /// (start, end) tooth angles of the mesh zones, degrees.
+    #[getter]
+    fn contact_zones_deg(&self) -> Vec<(f64, f64)> {
+        self.inner
+            .contact_zones_rad
+            .iter()
+            .map(|(s, e)| (s.to_degrees(), e.to_degrees()))
+            .collect()
+    }
+}
+
+/// Seconds of each of `repeat` calls in Rust alone (`_native._time_rust`).
+pub(crate) fn time_rust(
+    py: Python<'_>,
+    model: &PyModel,
+    torque_nm: f64,
+    repeat: usize,
+    angle_deg: Option<f64>,
+) -> PyResult<Vec<f64>> {
+    guard(|| {
+        let model = &model.inner;
+        py.detach(|| {
+            (0..repeat)
+                .map(|_| {
+                    let t = Instant::now();
+                    match angle_deg {
+                        Some(a) => model.analyze(torque_nm, a).map(|_| ()),
+                        None => model.efficiency(torque_nm).map(|_| ()),
+                    }?;
+                    Ok(t.elapsed().as_secs_f64())
+                })
+                .collect::<strainwave::Result<Vec<f64>>>()
+        })
+        .or_py()
+    })
+}
