@@ -46,6 +46,8 @@ enum Command {
     Fit(commands::fit::Args),
     /// Efficiency over a grid of drive keys and torques (CSV and SVG).
     Sweep(commands::sweep::Args),
+    /// Join the shards of a sweep (`sweep --shard K/N`) into the whole grid's sweep.csv.
+    Merge(commands::merge::Args),
     /// The paper's figures 2–8 and conclusions 1–8 on the built-in drives (the main job).
     Reproduce(commands::reproduce::Args),
 }
@@ -68,6 +70,7 @@ fn main() -> ExitCode {
         Command::Efficiency(a) => commands::efficiency::run(&a),
         Command::Fit(a) => commands::fit::run(&a),
         Command::Sweep(a) => commands::sweep::run(&a),
+        Command::Merge(a) => commands::merge::run(&a),
         Command::Reproduce(a) => commands::reproduce::run(&a),
     };
     let (text, code) = match result {

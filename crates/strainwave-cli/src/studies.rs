@@ -158,6 +158,9 @@ impl Checkpoints {
 /// from the checkpoints and how many copied from an equal curve.
 pub struct Ran {
     pub rows: Vec<Vec<Row>>,
+    /// Each row's index in its study's grid ([`Study::points`]): all of them, or a
+    /// shard's.
+    pub indices: Vec<Vec<usize>>,
     pub resumed: usize,
     pub shared: usize,
 }
@@ -168,17 +171,26 @@ pub struct Ran {
 /// curve kept there is not solved again; every curve solved is kept). A curve whose
 /// inputs are an earlier curve's ([`Study::curve_inputs`]) is not solved again either:
 /// it takes that curve's rows under its own points' names.
+///
+/// With `shard` = (K, N), only the K-th of N shares of the load curves is run: curve j
+/// (over all studies, in order) belongs to shard j mod N + 1. The shards of a grid are
+/// disjoint and cover it, and each row is what the whole run gives it (a curve depends
+/// on its own inputs only).
 pub fn run(
     studies: &[&Study],
     threads: usize,
     label: &str,
     checkpoints: &Checkpoints,
+    shard: Option<Shard>,
 ) -> miette::Result<Ran> {
     let points: Vec<Vec<Point>> = studies.iter().map(|s| s.points()).collect();
     let jobs: Vec<(usize, Vec<usize>)> = studies
         .iter()
         .enumerate()
         .flat_map(|(i, s)| s.curves().into_iter().map(move |c| (i, c)))
+        .enumerate()
+        .filter(|(j, _)| shard.is_none_or(|s| s.has(*j)))
+        .map(|(_, job)| job)
         .collect();
     let curve_points = |(i, curve): &(usize, Vec<usize>)| -> Vec<Point> {
         curve.iter().map(|&j| points[*i][j].clone()).collect()
@@ -195,7 +207,7 @@ pub fn run(
                 .unwrap_or(k)
         })
         .collect();
-    let total: usize = points.iter().map(Vec::len).sum();
+    let total: usize = jobs.iter().map(|(_, c)| c.len()).sum();
     let bar = crate::commands::efficiency::progress(total as u64, label);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -253,16 +265,60 @@ pub fn run(
             out[i][j] = Some(r);
         }
     }
+    let indices = out
+        .iter()
+        .map(|rows| {
+            rows.iter()
+                .enumerate()
+                .filter(|(_, r)| r.is_some())
+                .map(|(j, _)| j)
+                .collect()
+        })
+        .collect();
     let rows = out
         .into_iter()
         .map(|rows| rows.into_iter().flatten().collect())
         .collect();
     Ok(Ran {
         rows,
+        indices,
         resumed,
         shared,
     })
 }
+
+/// The K-th of N shards of a grid's load curves (`sweep --shard K/N`), 1 ≤ K ≤ N.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    pub k: usize,
+    pub n: usize,
+}
+
+impl Shard {
+    /// Parses `K/N`.
+    pub fn parse(s: &str) -> Result<Shard, String> {
+        let bad = || format!("`{s}`: a shard is K/N with 1 ≤ K ≤ N, e.g. 3/8");
+        let (k, n) = s.split_once('/').ok_or_else(bad)?;
+        let (k, n): (usize, usize) = (
+            k.trim().parse().map_err(|_| bad())?,
+            n.trim().parse().map_err(|_| bad())?,
+        );
+        if k == 0 || k > n {
+            return Err(bad());
+        }
+        Ok(Shard { k, n })
+    }
+
+    /// Whether load curve `j` (0-based, over the run's studies) is this shard's.
+    pub fn has(self, j: usize) -> bool {
+        j % self.n == self.k - 1
+    }
+}
+
+/// The first column of a shard's CSV: `INDEX/TOTAL`, the row's place in the grid and
+/// the grid's size, so that `strainwave merge` can order the rows and tell a missing
+/// shard.
+pub const SHARD_COLUMN: &str = "point";
 
 /// The output values of a row, as CSV fields (empty where the point failed).
 fn fields(row: &Row) -> Vec<String> {
@@ -306,20 +362,36 @@ fn fields(row: &Row) -> Vec<String> {
 
 /// The tidy CSV of a study, as text.
 pub fn csv_text(study: &Study, rows: &[Row]) -> miette::Result<String> {
+    csv_rows(study, rows, None)
+}
+
+/// The CSV of a shard of a study: [`csv_text`] with a first column [`SHARD_COLUMN`],
+/// `INDEX/TOTAL`, for the rows at grid indices `indices`.
+pub fn shard_csv_text(study: &Study, rows: &[Row], indices: &[usize]) -> miette::Result<String> {
+    csv_rows(study, rows, Some(indices))
+}
+
+fn csv_rows(study: &Study, rows: &[Row], indices: Option<&[usize]>) -> miette::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
-    let header: Vec<&str> = study
-        .keys()
+    let total = study.points().len();
+    let header: Vec<&str> = indices
+        .map(|_| SHARD_COLUMN)
         .into_iter()
+        .chain(study.keys())
         .chain(OUTPUT_COLUMNS.iter().copied())
         .collect();
     let fail = |e: csv::Error| miette::miette!("cannot write CSV: {e}");
     w.write_record(&header).map_err(fail)?;
-    for r in rows {
-        let rec: Vec<String> = r
-            .point
-            .values
-            .iter()
-            .map(|v| v.trim_matches('"').to_string())
+    for (i, r) in rows.iter().enumerate() {
+        let rec: Vec<String> = indices
+            .map(|ix| format!("{}/{total}", ix[i]))
+            .into_iter()
+            .chain(
+                r.point
+                    .values
+                    .iter()
+                    .map(|v| v.trim_matches('"').to_string()),
+            )
             .chain(fields(r))
             .collect();
         w.write_record(&rec).map_err(fail)?;
@@ -418,6 +490,18 @@ mod tests {
     use super::*;
     use strainwave::efficiency::{Efficiency, Position};
     use strainwave::study::Vary;
+
+    #[test]
+    fn shards_are_disjoint_and_cover_the_curves() {
+        assert_eq!(Shard::parse("2/3"), Ok(Shard { k: 2, n: 3 }));
+        for bad in ["0/3", "4/3", "3", "a/b", "1/0"] {
+            assert!(Shard::parse(bad).is_err(), "{bad}");
+        }
+        let shards: Vec<Shard> = (1..=3).map(|k| Shard { k, n: 3 }).collect();
+        for j in 0..10 {
+            assert_eq!(shards.iter().filter(|s| s.has(j)).count(), 1, "curve {j}");
+        }
+    }
 
     #[test]
     fn a_kept_curve_reads_back_to_the_same_bytes() {

@@ -6,6 +6,7 @@ pub mod deform;
 pub mod efficiency;
 pub mod fit;
 pub mod geometry;
+pub mod merge;
 pub mod presets;
 pub mod reproduce;
 pub mod shell_response;

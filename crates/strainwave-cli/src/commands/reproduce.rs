@@ -65,11 +65,13 @@ pub fn run(a: &Args) -> miette::Result<String> {
         rows,
         resumed,
         shared,
+        ..
     } = studies::run(
         &studies_ref,
         a.threads,
         "reproduce: study points",
         &checkpoints,
+        None,
     )?;
     let elapsed = started.elapsed().as_secs_f64();
     ensure_dir(&a.out)?;

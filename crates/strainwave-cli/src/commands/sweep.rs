@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use strainwave::study::{Study, Vary};
 
-use crate::files::ensure_dir;
+use crate::files::{ensure_dir, write_atomic};
 use crate::input::{report, DriveArgs};
 use crate::output::provenance_text;
 use crate::studies;
@@ -36,6 +36,12 @@ pub struct Args {
     /// DIR/.checkpoints instead of solving them again.
     #[arg(long)]
     pub resume: bool,
+    /// Run only the K-th of N shares of the grid's load curves (1 ≤ K ≤ N), for an
+    /// array job of a batch scheduler: writes DIR/sweep.shard-K-of-N.csv, whose first
+    /// column is each row's place in the grid; `strainwave merge` joins the N shards
+    /// into the sweep.csv of the whole grid, byte for byte.
+    #[arg(long, value_name = "K/N", value_parser = studies::Shard::parse)]
+    pub shard: Option<studies::Shard>,
 }
 
 fn parse_metric(s: &str) -> Result<Metric, String> {
@@ -72,20 +78,32 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let checkpoints = studies::Checkpoints::new(&a.out, a.resume)?;
     let studies::Ran {
         mut rows,
+        mut indices,
         resumed,
         shared,
-    } = studies::run(&[&study], a.threads, "sweep points", &checkpoints)?;
+    } = studies::run(&[&study], a.threads, "sweep points", &checkpoints, a.shard)?;
     let rows = rows.remove(0);
     ensure_dir(&a.out)?;
-    let paths = studies::write(
-        &a.out, "sweep", &study, &rows, a.metric, "Sweep", None, None,
-    )?;
+    let paths = match a.shard {
+        None => studies::write(
+            &a.out, "sweep", &study, &rows, a.metric, "Sweep", None, None,
+        )?,
+        Some(s) => {
+            let csv = studies::shard_csv_text(&study, &rows, &indices.remove(0))?;
+            let name = format!("sweep.shard-{}-of-{}.csv", s.k, s.n);
+            vec![write_atomic(&a.out.join(name), csv.as_bytes())?]
+        }
+    };
     checkpoints.finish()?;
     let failed = rows.iter().filter(|r| r.result.is_err()).count();
     let mut out = String::new();
+    let of = match a.shard {
+        Some(s) => format!(" (shard {}/{} of {})", s.k, s.n, study.points().len()),
+        None => String::new(),
+    };
     outln!(
         out,
-        "strainwave sweep — {} points of {}, {failed} failed, {resumed} resumed, {shared} copied from an equal curve",
+        "strainwave sweep — {} points{of} of {}, {failed} failed, {resumed} resumed, {shared} copied from an equal curve",
         rows.len(),
         input.source.name
     );
