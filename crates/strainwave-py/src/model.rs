@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use pyo3::prelude::*;
 use serde_json::{json, Value};
-use strainwave::{Analysis, Drive, Efficiency, Model, Options};
+use strainwave::{Analysis, Efficiency, Model, Options};
 
 use crate::convert;
 use crate::drive::PyDrive;
@@ -21,13 +21,22 @@ pub struct PyModel {
     pub(crate) inner: Arc<Model>,
 }
 
-/// The drive with `load.output_torque_nm` set to `torque_nm`: the library checks the
-/// torque as it checks the key (finite, not negative), and the error names the key.
-fn checked_torque(drive: &Drive, torque_nm: f64) -> PyResult<()> {
-    drive
-        .with("load.output_torque_nm", torque_nm)
-        .map(|_| ())
-        .or_py()
+/// Checks a torque as the library checks the key `load.output_torque_nm` (finite, not
+/// negative), so that the error names that key. Done here rather than by
+/// `Drive::with`, whose re-validation of the whole drive would cost a millisecond a call.
+fn checked_torque(torque_nm: f64) -> PyResult<()> {
+    if torque_nm.is_finite() && torque_nm >= 0.0 {
+        Ok(())
+    } else {
+        Err(crate::errors::to_py(
+            &strainwave::Error::invalid(
+                "load.output_torque_nm",
+                torque_nm,
+                "must be a finite, non-negative torque in N·m",
+            ),
+            None,
+        ))
+    }
 }
 
 /// A progress callback for [`Options::progress`]: `callback(done, total)` under the
@@ -190,7 +199,7 @@ impl PyModel {
         branch_steps: Option<usize>,
     ) -> PyResult<Bound<'py, PyAny>> {
         guard(|| {
-            checked_torque(self.inner.drive(), torque_nm)?;
+            checked_torque(torque_nm)?;
             let p = Progress::new(progress);
             let tick = |total: usize| p.tick(total);
             let model = &self.inner;
@@ -215,7 +224,7 @@ impl PyModel {
     #[pyo3(signature = (torque_nm, angle_deg=0.0))]
     fn analyze(&self, py: Python<'_>, torque_nm: f64, angle_deg: f64) -> PyResult<PyAnalysis> {
         guard(|| {
-            checked_torque(self.inner.drive(), torque_nm)?;
+            checked_torque(torque_nm)?;
             let model = &self.inner;
             let st = py.detach(|| model.analyze(torque_nm, angle_deg)).or_py()?;
             Ok(PyAnalysis {
