@@ -170,6 +170,23 @@ fn a_loss_only_key_reuses_the_force_analysis_with_the_same_result() {
 }
 
 #[test]
+fn a_start_in_the_middle_of_its_range_moves() {
+    // The middle of a range is where a start on a bound or outside it is put; the
+    // minimiser's first trust region scales with the parameter's norm, so the bound
+    // transform must not put the middle at zero (a fit from there stopped at once).
+    let truth = drive(&["mesh.friction_coefficient=0.1".to_string()]);
+    let points = fit::points::parse(&model_points(&truth, &[400.0, 800.0])).unwrap();
+    let keys = [FreeKey::parse("mesh.friction_coefficient=0.02:0.2").unwrap()];
+    for start in ["0.11", "0.02", "0.5"] {
+        let from = drive(&[format!("mesh.friction_coefficient={start}")]);
+        let r = fit::fit(&from, &keys, &points, Options::default(), |_| {}).unwrap();
+        let got = r.fitted["mesh.friction_coefficient"];
+        assert!(r.converged, "from {start}: {}", r.termination);
+        assert!((got / 0.1 - 1.0).abs() < 1e-4, "from {start}: fitted {got}");
+    }
+}
+
+#[test]
 fn a_bound_outside_the_valid_range_is_refused_naming_the_key() {
     let d = drive(&[]);
     let points = fit::points::parse("output_torque_nm,eta_generator\n800,0.97\n").unwrap();

@@ -14,8 +14,11 @@
 //! T_i; the cost is C(x) = ½ Σ_i r_i², minimised over lo_k ≤ x_k ≤ hi_k.
 //!
 //! **Bounds.** The minimiser works on unbounded u with the smooth transform
-//! x_k = lo_k + (hi_k − lo_k)(1 + sin u_k)/2, so every trial point lies within the
-//! bounds; the start is u_k = asin(2(x_k − lo_k)/(hi_k − lo_k) − 1). At a bound
+//! x_k = lo_k + (hi_k − lo_k)(1 + sin(u_k − π))/2, so every trial point lies within
+//! the bounds; the start is u_k = π + asin(2(x_k − lo_k)/(hi_k − lo_k) − 1). u is
+//! centred on π, not 0: the minimiser's first trust region is a multiple of the scaled
+//! ‖u‖, so a start in the middle of its range at u ≈ 0 (rounded to 10⁻¹⁶) would take
+//! steps of 10⁻¹⁴ and stop at once on the cost test. At a bound
 //! dx/du = 0: a fit that ends there reports the bound as active.
 //!
 //! **Minimiser.** MINPACK's Levenberg–Marquardt (`lmder`, trust region with scaled
@@ -139,28 +142,31 @@ pub(super) struct Problem<'a, P> {
 pub(super) fn to_x(keys: &[FreeKey], u: &[f64]) -> Vec<f64> {
     keys.iter()
         .zip(u)
-        .map(|(k, u)| (k.lo + (k.hi - k.lo) * (1.0 + u.sin()) / 2.0).clamp(k.lo, k.hi))
+        .map(|(k, u)| (k.lo + (k.hi - k.lo) * (1.0 + (u - U_CENTRE).sin()) / 2.0).clamp(k.lo, k.hi))
         .collect()
 }
 
 /// A Jacobian in x (one column per key) made one in u: column k times
-/// dx_k/du_k = (hi_k − lo_k) cos u_k / 2.
+/// dx_k/du_k = (hi_k − lo_k) cos(u_k − π) / 2.
 pub(super) fn to_u_jacobian(j: &mut DMatrix<f64>, keys: &[FreeKey], u: &[f64]) {
     for (k, (key, u)) in keys.iter().zip(u).enumerate() {
-        let dxdu = (key.hi - key.lo) * u.cos() / 2.0;
+        let dxdu = (key.hi - key.lo) * (u - U_CENTRE).cos() / 2.0;
         for i in 0..j.nrows() {
             j[(i, k)] *= dxdu;
         }
     }
 }
 
-/// Largest |u| of a start: the transform has no slope at a bound (dx/du = 0), so a
+/// The u of the middle of every range (see the module documentation).
+const U_CENTRE: f64 = std::f64::consts::PI;
+
+/// Largest |u − π| of a start: the transform has no slope at a bound (dx/du = 0), so a
 /// start on a bound (a preset's calibrated friction at 0.02 with the range 0.02–0.1)
 /// would never leave it; it is moved inside by (1 − cos 0.05)/2 ≈ 0.06 % of the range,
 /// where the slope is 5 % of its largest.
 const U_START_MAX: f64 = std::f64::consts::FRAC_PI_2 - 0.05;
 
-/// u of a start x (x within the bounds), at most [`U_START_MAX`] from the middle.
+/// u of a start x (x within the bounds), at most [`U_START_MAX`] from the middle π.
 pub(super) fn to_u(keys: &[FreeKey], x: &[f64]) -> Vec<f64> {
     keys.iter()
         .zip(x)
@@ -169,6 +175,7 @@ pub(super) fn to_u(keys: &[FreeKey], x: &[f64]) -> Vec<f64> {
                 .clamp(-1.0, 1.0)
                 .asin()
                 .clamp(-U_START_MAX, U_START_MAX)
+                + U_CENTRE
         })
         .collect()
 }
@@ -467,14 +474,14 @@ mod tests {
         let keys = [FreeKey::parse("mesh.friction_coefficient=0.02:0.1").unwrap()];
         for (x, inside) in [(0.02, 1.0), (0.1, -1.0)] {
             let u = to_u(&keys, &[x]);
-            assert_eq!(u[0].abs(), U_START_MAX);
+            assert!(((u[0] - U_CENTRE).abs() - U_START_MAX).abs() < 1e-15);
             let moved = to_x(&keys, &u)[0];
             // Inside, by about 0.06 % of the range, with slope there.
             assert!(
                 inside * (moved - x) > 0.0 && (moved - x).abs() < 1e-4,
                 "{moved}"
             );
-            assert!(u[0].cos() > 0.04);
+            assert!((u[0] - U_CENTRE).cos() > 0.04);
         }
         // An interior start is kept.
         let u = to_u(&keys, &[0.07]);
