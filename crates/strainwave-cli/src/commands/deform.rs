@@ -8,7 +8,7 @@ use strainwave::{DisplacementField, Unloaded};
 use strainwave_report::{Plot, Series};
 
 use crate::files::{ensure_dir, write_atomic};
-use crate::input::{report, DriveArgs};
+use crate::input::{report, DriveArgs, Input};
 use crate::output::{mm, provenance, provenance_text, to_json};
 
 /// Arguments of `deform`.
@@ -177,6 +177,28 @@ pub fn run(a: &Args) -> miette::Result<String> {
         }));
     }
 
+    Ok(text_report(
+        &input,
+        &u,
+        &lift_off,
+        (inter.value, inter.peak_overlap),
+        &plots,
+    ))
+}
+
+/// The human-readable report of the assembled drive: `lift_off` the bore's lift-off
+/// zones, `interference` (on the major axis, peak overlap), m.
+fn text_report(
+    input: &Input,
+    u: &Unloaded,
+    lift_off: &[(f64, f64)],
+    interference: (f64, f64),
+    plots: &[PathBuf],
+) -> String {
+    let drive = input.drive.spec();
+    let st = &u.state;
+    let field = u.model.field(st);
+    let sol = &st.solution;
     let mut out = String::new();
     outln!(
         out,
@@ -216,8 +238,8 @@ pub fn run(a: &Args) -> miette::Result<String> {
     outln!(
         out,
         "interference on the major axis = {:.4} mm (peak overlap {:.4} mm)",
-        inter.value * 1e3,
-        inter.peak_overlap * 1e3
+        interference.0 * 1e3,
+        interference.1 * 1e3
     );
     outln!(
         out,
@@ -265,12 +287,12 @@ pub fn run(a: &Args) -> miette::Result<String> {
             cells[2]
         );
     }
-    for p in &plots {
+    for p in plots {
         outln!(out, "wrote {}", p.display());
     }
     outln!(out);
-    outln!(out, "{}", provenance_text(&input));
-    Ok(out)
+    outln!(out, "{}", provenance_text(input));
+    out
 }
 
 /// Writes the deform plots; returns their paths.
