@@ -59,7 +59,5 @@ pub fn provenance_text(input: &Input) -> String {
     s
 }
 
-/// Millimetres from metres, rounded to 0.1 µm for output.
-pub fn mm(x: f64) -> f64 {
-    (x * 1e7).round() / 1e4
-}
+/// Millimetres from metres, rounded to 0.1 µm (the library's [`strainwave::json::mm`]).
+pub use strainwave::json::mm;

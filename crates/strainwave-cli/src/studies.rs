@@ -11,7 +11,7 @@
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
-use strainwave::study::{Metric, Point, Row, Study, TORQUE_KEY};
+use strainwave::study::{Metric, Point, Row, Study, OUTPUT_COLUMNS, TORQUE_KEY};
 use strainwave_report::{Plot, Series};
 
 use crate::files::{ensure_dir, write_atomic};
@@ -52,24 +52,6 @@ pub fn outcome(report: String, rows: &[&[Row]]) -> miette::Result<String> {
         .into())
     }
 }
-
-/// Output columns after the varied keys.
-pub const OUTPUT_COLUMNS: &[&str] = &[
-    "shift_circular",
-    "interference_mm",
-    "eta_generator",
-    "eta_generator_min",
-    "eta_generator_max",
-    "eta_mesh",
-    "eta_mesh_min",
-    "eta_mesh_max",
-    "eta_total",
-    "driving_torque_nm",
-    "driving_torque_virtual_work_nm",
-    "loss_bearing_nm",
-    "loss_mesh_nm",
-    "status",
-];
 
 /// Finished load curves of a run, one file each in `<out>/.checkpoints`, written whole
 /// as soon as the curve is solved. A file is named by a hash of the strainwave build,

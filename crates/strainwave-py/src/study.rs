@@ -5,30 +5,12 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PyString, PyTuple};
 use rayon::prelude::*;
-use strainwave::study::{Row, Study, Vary};
+use strainwave::study::{Row, Study, Vary, OUTPUT_COLUMNS};
 
 use crate::convert::grid_value;
 use crate::errors::OrPy;
 use crate::guard;
 use crate::model::Progress;
-
-/// The output columns after the varied keys, as the command line's `sweep.csv` has them.
-pub const OUTPUT_COLUMNS: [&str; 14] = [
-    "shift_circular",
-    "interference_mm",
-    "eta_generator",
-    "eta_generator_min",
-    "eta_generator_max",
-    "eta_mesh",
-    "eta_mesh_min",
-    "eta_mesh_max",
-    "eta_total",
-    "driving_torque_nm",
-    "driving_torque_virtual_work_nm",
-    "loss_bearing_nm",
-    "loss_mesh_nm",
-    "status",
-];
 
 /// One row of output: the 13 numbers of [`OUTPUT_COLUMNS`] (NaN where the point
 /// failed) and the status (`ok`, or why the point failed).

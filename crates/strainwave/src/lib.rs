@@ -78,6 +78,7 @@ pub mod study;
 pub use analysis::unloaded::Unloaded;
 pub use api::analysis::{Analysis, Ball, BorePressure, Branches, SolverReport, Tooth};
 pub use api::drive::{Drive, Value};
+pub use api::json;
 pub use api::model::{Deflection, LossData, Model, Options};
 pub use drive::schema::KeyDoc;
 pub use drive::DriveSpec;

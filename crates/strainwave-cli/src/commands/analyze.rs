@@ -10,7 +10,7 @@ use strainwave_report::{HeatCell, Plot, Series};
 
 use crate::files::{ensure_dir, write_atomic};
 use crate::input::{report, DriveArgs, Input};
-use crate::output::{mm, provenance, provenance_text, to_json};
+use crate::output::{provenance, provenance_text, to_json};
 
 /// The contact solver, as on the command line.
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
@@ -120,7 +120,7 @@ pub fn run(a: &Args) -> miette::Result<String> {
         None => Vec::new(),
     };
     if a.json {
-        return to_json(&json_report(a, &input, torque, &st, branch_json, &plots));
+        return to_json(&json_report(a, &input, &st, branch_json, &plots));
     }
     Ok(text_report(
         a,
@@ -136,72 +136,19 @@ pub fn run(a: &Args) -> miette::Result<String> {
 fn json_report(
     a: &Args,
     input: &Input,
-    torque: f64,
     st: &Analysis,
     branch_json: Option<Value>,
     plots: &[PathBuf],
 ) -> Value {
-    let sol = &st.solver;
-    let deg = |x: f64| x.to_degrees();
-    let balls: Vec<Value> = st
-        .balls
+    let mut v = strainwave::json::analysis(st, a.angle_deg);
+    v["driving_torque_note"] = json!("virtual work holds for the mean over the generator angle; at one angle M_d ripples with the teeth and balls");
+    v["branches"] = json!(branch_json);
+    v["plots"] = json!(plots
         .iter()
-        .map(|b| json!({"angle_deg": deg(b.angle_rad).rem_euclid(360.0), "load_n": b.load_n, "deflection_um": b.deflection_m * 1e6}))
-        .collect();
-    let teeth: Vec<Value> = st
-        .teeth
-        .iter()
-        .map(|t| {
-            json!({
-                "index": t.index,
-                "angle_deg": deg(t.angle_rad),
-                "flank": t.flank,
-                "force_n": t.force_n,
-                "samples": t.z_m.iter().zip(&t.load_n_per_m).map(|(z, q)| json!({"z_mm": mm(*z), "load_n_per_mm": q * 1e-3})).collect::<Vec<_>>(),
-            })
-        })
-        .collect();
-    let bore: Vec<Value> = st
-        .bore
-        .iter()
-        .map(|b| json!({"angle_deg": deg(b.angle_rad), "pressure_n_per_mm": b.pressure_n_per_m * 1e-3}))
-        .collect();
-    json!({
-        "torque_nm": torque,
-        "angle_deg": a.angle_deg,
-        "cage_angle_deg": deg(st.cage_angle_rad),
-        "driving_torque_nm": st.driving_torque_nm,
-        "driving_torque_traction_nm": st.traction_torque_nm,
-        "driving_torque_virtual_work_nm": st.virtual_work_torque_nm,
-        "driving_torque_error": st.virtual_work_error(),
-        "driving_torque_note": "virtual work holds for the mean over the generator angle; at one angle M_d ripples with the teeth and balls",
-        "windup_deg": deg(st.windup_rad),
-        "rim_windup_deg": deg(st.rim_windup_rad),
-        "balls": balls,
-        "teeth": teeth,
-        "total_tooth_force_n": st.total_tooth_force_n,
-        "tooth_torque_nm": -st.tooth_torque_nm,
-        "bore_contact": bore,
-        "contact_zone_deg": st.contact_zones_rad.iter().map(|(s, e)| json!([deg(*s), deg(*e)])).collect::<Vec<_>>(),
-        "flexspline_net_force_n": st.flexspline_net_force_n,
-        "outer_ring_net_force_n": st.outer_ring_net_force_n,
-        "strain_energy_j": st.strain_energy_j,
-        "potential_j": st.potential_j,
-        "branches": branch_json,
-        "solver": {
-            "method": sol.method,
-            "iterations": sol.iterations,
-            "newton_iterations": sol.newton_iterations,
-            "residual": sol.residual,
-            "linearisation_rounds": sol.linearisation_rounds,
-            "contact_set_iterations": sol.contact_set_iterations,
-            "halved_rounds": sol.halved_rounds,
-            "harmonics_resolved": sol.harmonics_resolved,
-            "linearisation_error_um": sol.linearisation_error_m * 1e6,
-        },
-        "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
-        "drive": provenance(input),
-    })
+        .map(|p| p.display().to_string())
+        .collect::<Vec<_>>());
+    v["drive"] = provenance(input);
+    v
 }
 
 /// The human-readable report of one analysis.

@@ -1,7 +1,6 @@
 //! `strainwave efficiency`: η_H (eqs. 1–6), η_mesh (eqs. 7–9) and η = η_H·η_mesh of a
 //! drive under one output torque, averaged over the generator angle.
 
-use serde_json::json;
 use strainwave::{Model, Options};
 
 use super::analyze::LoadArgs;
@@ -65,34 +64,9 @@ pub fn run(a: &Args) -> miette::Result<String> {
     let rho = losses.reduced_radius_m;
     let profile_deg = losses.profile_angle_rad.to_degrees();
     if a.json {
-        return to_json(&json!({
-            "torque_nm": torque,
-            "eta_generator": e.eta_generator,
-            "eta_mesh": e.eta_mesh,
-            "eta_total": e.eta_total(),
-            "eta_generator_ripple": [eta_h.0, eta_h.1],
-            "eta_mesh_ripple": [eta_m.0, eta_m.1],
-            "loss_bearing_nm": e.bearing_loss,
-            "loss_mesh_nm": e.mesh_loss,
-            "driving_torque_nm": e.driving_torque,
-            "driving_torque_virtual_work_nm": e.virtual_work_torque,
-            "driving_torque_error": e.driving_torque / e.virtual_work_torque - 1.0,
-            "input_torque_nm": e.input_torque(),
-            "ball_speed_ratio": losses.ball_speed_ratio,
-            "reduced_radius": form,
-            "reduced_radius_mm": [rho.0 * 1e3, rho.1 * 1e3],
-            "profile_angle_deg": profile_deg,
-            "periods_deg": [e.periods.0.to_degrees(), e.periods.1.to_degrees()],
-            "positions": e.positions.iter().map(|p| json!({
-                "angle_deg": p.psi.to_degrees(),
-                "driving_torque_nm": p.driving_torque,
-                "loss_bearing_nm": p.bearing_loss,
-                "loss_mesh_nm": p.mesh_loss,
-                "eta_generator": p.eta_generator,
-                "eta_mesh": p.eta_mesh,
-            })).collect::<Vec<_>>(),
-            "drive": provenance(&input),
-        }));
+        let mut v = strainwave::json::efficiency(&model, &e);
+        v["drive"] = provenance(&input);
+        return to_json(&v);
     }
     let mut out = String::new();
     outln!(

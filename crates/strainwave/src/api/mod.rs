@@ -3,4 +3,5 @@
 
 pub mod analysis;
 pub mod drive;
+pub mod json;
 pub mod model;

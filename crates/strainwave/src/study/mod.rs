@@ -26,6 +26,26 @@ use crate::error::{Error, Result};
 /// The key that holds the output torque.
 pub const TORQUE_KEY: &str = "load.output_torque_nm";
 
+/// The columns of a sweep's table after the varied keys (`sweep.csv`, the Python
+/// package's `sweep`): X_b, the interference, η_H, η_mesh with their ripple, η, M_d
+/// against virtual work, the two losses, and the point's status.
+pub const OUTPUT_COLUMNS: &[&str] = &[
+    "shift_circular",
+    "interference_mm",
+    "eta_generator",
+    "eta_generator_min",
+    "eta_generator_max",
+    "eta_mesh",
+    "eta_mesh_min",
+    "eta_mesh_max",
+    "eta_total",
+    "driving_torque_nm",
+    "driving_torque_virtual_work_nm",
+    "loss_bearing_nm",
+    "loss_mesh_nm",
+    "status",
+];
+
 /// A pseudo-key whose values are built-in drive names: the point's base drive.
 pub const PRESET_KEY: &str = "preset";
 
